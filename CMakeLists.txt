@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(cpt_auv
+  VERSION 0.1.0
+  DESCRIPTION "Moth-inspired chemical plume tracing: AUV payload firmware and host simulator"
+  LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# What to build. A cross build for the payload board turns the host parts off.
+option(CPT_BUILD_HOST_SIM "Build the host simulator (cpt-sim) and its libraries" ON)
+option(CPT_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(CPT_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+option(CPT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(CPT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/CptWarnings.cmake)
+
+add_subdirectory(hal)
+add_subdirectory(firmware)
+add_subdirectory(board)
+if(CPT_BUILD_HOST_SIM)
+  add_subdirectory(host_sim)
+endif()
+
+if(CPT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

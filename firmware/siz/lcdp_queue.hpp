@@ -1,0 +1,76 @@
+#pragma once
+// All LCDPs of a mission, in recording order, in a ring of compile-time capacity.
+//
+// Full-queue policy: the oldest LCDP is overwritten, and the event is counted. Why the oldest:
+// SIZ_F looks for the cluster of LCDPs the vehicle leaves around the source as it repeatedly
+// overshoots it; that cluster forms late in a mission, while the early LCDPs lie far down the
+// plume and are the first ones SIZ_F would discard. Refusing the newest instead would freeze
+// the estimate just when it becomes informative. The queue stays full after an overwrite, so
+// N_all >= N_ini still holds for SizF.
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "firmware/siz/lcdp.hpp"
+
+namespace cpt::siz {
+
+enum class [[nodiscard]] PushResult : std::uint8_t {
+  kStored,                // appended
+  kStoredOverwroteOldest, // appended; the queue was full, its oldest entry is gone
+  kRejectedNonFinite,     // a NaN or infinite coordinate or direction: not stored
+};
+
+template <std::size_t Capacity = 128>
+class LcdpQueue {
+  static_assert(Capacity > 0 && Capacity <= 65535, "capacity must fit a 16-bit count");
+
+ public:
+  static constexpr std::size_t kCapacity = Capacity;
+
+  // Records an LCDP; the queue assigns its sequence number.
+  PushResult push(hal::Vec2 position_m, std::uint64_t time_us, double upflow_rad) {
+    if (!hal::is_finite(position_m) || !std::isfinite(upflow_rad)) {
+      ++rejected_non_finite_;
+      return PushResult::kRejectedNonFinite;
+    }
+    const Lcdp entry{position_m, time_us, upflow_rad, next_sequence_++};
+    if (count_ < Capacity) {
+      ring_[(head_ + count_) % Capacity] = entry;
+      ++count_;
+      return PushResult::kStored;
+    }
+    ring_[head_] = entry;  // the slot of the oldest becomes the newest
+    head_ = (head_ + 1) % Capacity;
+    ++overwritten_;
+    return PushResult::kStoredOverwroteOldest;
+  }
+
+  // The i-th held LCDP, 0 = oldest. Precondition: i < size() (checked: an out-of-range index
+  // returns the newest entry rather than reading outside the ring).
+  const Lcdp& at(std::size_t i) const {
+    if (i >= count_) i = count_ == 0 ? 0 : count_ - 1;
+    return ring_[(head_ + i) % Capacity];
+  }
+
+  std::size_t size() const { return count_; }
+  bool empty() const { return count_ == 0; }
+  bool full() const { return count_ == Capacity; }
+  std::uint32_t recorded() const { return next_sequence_; }  // ever stored, since clear()
+  std::uint32_t overwritten() const { return overwritten_; }
+  std::uint32_t rejected_non_finite() const { return rejected_non_finite_; }
+
+  // A new mission: forgets every LCDP and resets the counters.
+  void clear() { *this = LcdpQueue{}; }
+
+ private:
+  std::array<Lcdp, Capacity> ring_{};
+  std::size_t head_ = 0;  // index of the oldest entry
+  std::size_t count_ = 0;
+  std::uint32_t next_sequence_ = 0;
+  std::uint32_t overwritten_ = 0;
+  std::uint32_t rejected_non_finite_ = 0;
+};
+
+}  // namespace cpt::siz

@@ -1,0 +1,98 @@
+#include "firmware/siz/siz_f.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cpt::siz {
+namespace {
+
+// Most up-flow first; equal coordinates: the older (smaller sequence) first. Sequences are
+// unique, so this is a strict total order and std::sort's result does not depend on the
+// implementation.
+bool ranks_before(const RankedLcdp& a, const RankedLcdp& b) {
+  if (a.along_upflow_m != b.along_upflow_m) return a.along_upflow_m > b.along_upflow_m;
+  return a.sequence < b.sequence;
+}
+
+hal::Vec2 mean_of(std::span<const RankedLcdp> kept) {
+  double sx = 0.0;
+  double sy = 0.0;
+  for (const RankedLcdp& r : kept) {
+    sx += r.position_m.x;
+    sy += r.position_m.y;
+  }
+  const auto n = static_cast<double>(kept.size());
+  return {sx / n, sy / n};
+}
+
+// Index of the kept LCDP farthest from `centre`; `distance2` receives its squared distance.
+// Ties go to the later (more down-flow) one. Distances that agree to within kTieTolerance
+// (relative) are ties: two LCDPs equidistant from the mean in exact arithmetic (always the
+// case when two are left) must not be told apart by rounding, or merely translating the
+// points would change which one is dropped.
+constexpr double kTieTolerance = 1e-9;
+
+std::size_t farthest_from(std::span<const RankedLcdp> kept, hal::Vec2 centre, double& distance2) {
+  double d2_max = 0.0;
+  for (const RankedLcdp& r : kept) {
+    const hal::Vec2 d = r.position_m - centre;
+    d2_max = std::max(d2_max, hal::dot(d, d));
+  }
+  const double tied = d2_max - kTieTolerance * d2_max;
+  std::size_t index = 0;
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    const hal::Vec2 d = kept[i].position_m - centre;
+    if (hal::dot(d, d) >= tied) index = i;
+  }
+  distance2 = d2_max;
+  return index;
+}
+
+}  // namespace
+
+SizResult rank_and_cluster(std::span<RankedLcdp> ranked, double flow_dir_rad,
+                           const SizParams& params) {
+  SizResult result;
+  result.n_all = static_cast<std::uint16_t>(std::min<std::size_t>(ranked.size(), 65535));
+  if (!std::isfinite(flow_dir_rad)) {
+    result.outcome = SizOutcome::kInvalidFlowDirection;
+    return result;
+  }
+  if (ranked.size() < params.n_ini || ranked.empty()) {
+    result.outcome = SizOutcome::kTooFewLcdps;
+    return result;
+  }
+
+  // Up-flow is the flow direction plus pi.
+  const hal::Vec2 upflow{-std::cos(flow_dir_rad), -std::sin(flow_dir_rad)};
+  for (RankedLcdp& r : ranked) r.along_upflow_m = hal::dot(r.position_m, upflow);
+  std::sort(ranked.begin(), ranked.end(), ranks_before);
+
+  // The kept LCDPs are always the prefix ranked[0, kept), still in ranking order: dropping
+  // one shifts the ones behind it forward. At most ranked.size() rounds.
+  std::size_t kept = ranked.size();
+  const std::size_t n_min = params.n_min;
+  while (kept >= n_min && kept > 0) {
+    const std::span<const RankedLcdp> cluster(ranked.data(), kept);
+    double d2_max = 0.0;
+    const std::size_t far = farthest_from(cluster, mean_of(cluster), d2_max);
+    if (std::sqrt(d2_max) > params.eps_f_m) {
+      std::copy(ranked.begin() + static_cast<std::ptrdiff_t>(far + 1),
+                ranked.begin() + static_cast<std::ptrdiff_t>(kept),
+                ranked.begin() + static_cast<std::ptrdiff_t>(far));
+      --kept;
+      continue;
+    }
+    result.outcome = SizOutcome::kDeclared;
+    result.declared = true;
+    result.source_m = ranked[0].position_m;
+    result.source_sequence = ranked[0].sequence;
+    result.kept = static_cast<std::uint16_t>(kept);
+    return result;
+  }
+  result.outcome = SizOutcome::kNoCluster;
+  result.kept = static_cast<std::uint16_t>(kept);
+  return result;
+}
+
+}  // namespace cpt::siz

@@ -1,0 +1,36 @@
+#pragma once
+// The mission log: fixed-size structured records (no text formatting on the target), written
+// to flash or a file by the board, to memory or CSV by the simulator.
+#include <array>
+#include <cstdint>
+
+#include "hal/status.hpp"
+
+namespace cpt::hal {
+
+enum class LogEvent : std::uint16_t {
+  kBoot = 0,
+  kBehaviourChange,    // values: from, to
+  kDetection,          // values: x, y, concentration
+  kLcdp,               // values: x, y, up-flow direction (rad), sequence
+  kSourceDeclared,     // values: x, y, kept, n_all
+  kFault,              // values: fault code, detail
+  kCounterSnapshot,    // values: counter id, value
+};
+
+struct LogRecord {
+  std::uint64_t time_us = 0;
+  LogEvent event = LogEvent::kBoot;
+  std::array<double, 4> values{};  // meaning given per event above
+};
+
+class MissionLog {
+ public:
+  // kCapacity when the log is full: the record is dropped and the caller counts it.
+  virtual Status write(const LogRecord& record) = 0;
+
+ protected:
+  ~MissionLog() = default;
+};
+
+}  // namespace cpt::hal

@@ -1,0 +1,19 @@
+#pragma once
+// A hardware (or simulated) watchdog: once armed, the board resets unless kick() arrives
+// within the timeout. The scheduler's main loop kicks it after each pass.
+#include <cstdint>
+
+#include "hal/status.hpp"
+
+namespace cpt::hal {
+
+class Watchdog {
+ public:
+  virtual Status arm(std::uint32_t timeout_ms) = 0;
+  virtual void kick() = 0;
+
+ protected:
+  ~Watchdog() = default;
+};
+
+}  // namespace cpt::hal

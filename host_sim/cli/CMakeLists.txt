@@ -1,0 +1,8 @@
+# cpt-sim: one executable, one source file per subcommand.
+add_executable(cpt-sim
+  main.cpp
+  lcdp_csv.cpp
+  siz_command.cpp
+)
+target_link_libraries(cpt-sim PRIVATE cpt::firmware CLI11::CLI11 nlohmann_json::nlohmann_json)
+cpt_host_rules(cpt-sim)

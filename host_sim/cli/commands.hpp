@@ -1,0 +1,9 @@
+#pragma once
+// Every cpt-sim subcommand registers itself on the top-level CLI11 app through one of these.
+#include <CLI/CLI.hpp>
+
+namespace cpt::sim {
+
+void add_siz_command(CLI::App& app);
+
+}  // namespace cpt::sim

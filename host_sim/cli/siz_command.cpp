@@ -1,0 +1,99 @@
+// `cpt-sim siz`: SIZ_F on a list of LCDPs from a file, through the firmware's own LcdpQueue
+// and SizF, so what it prints is what the vehicle would decide.
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "firmware/siz/lcdp_queue.hpp"
+#include "firmware/siz/siz_f.hpp"
+#include "host_sim/cli/command_error.hpp"
+#include "host_sim/cli/commands.hpp"
+#include "host_sim/cli/lcdp_csv.hpp"
+
+namespace cpt::sim {
+namespace {
+
+constexpr std::size_t kQueueCapacity = 128;  // the firmware's default
+
+struct SizOptions {
+  double eps_f_m = siz::SizParams{}.eps_f_m;
+  int n_min = siz::SizParams{}.n_min;
+  int n_ini = siz::SizParams{}.n_ini;
+  double flow_dir_deg = 0.0;
+  std::string file;
+};
+
+siz::SizParams to_params(const SizOptions& o) {
+  if (!std::isfinite(o.eps_f_m) || o.eps_f_m <= 0.0 || o.eps_f_m > siz::SizParams::kMaxEpsF_m) {
+    throw CommandError("--eps-f must be a finite number in (0, " +
+                       std::to_string(siz::SizParams::kMaxEpsF_m) + "] m");
+  }
+  if (o.n_ini < 1 || o.n_ini > static_cast<int>(kQueueCapacity)) {
+    throw CommandError("--n-ini must be in [1, " + std::to_string(kQueueCapacity) + "]");
+  }
+  if (o.n_min < 1 || o.n_min > o.n_ini) throw CommandError("--n-min must be in [1, n-ini]");
+  if (!std::isfinite(o.flow_dir_deg)) throw CommandError("--flow-dir-deg must be finite");
+  siz::SizParams p;
+  p.eps_f_m = o.eps_f_m;
+  p.n_min = static_cast<std::uint16_t>(o.n_min);
+  p.n_ini = static_cast<std::uint16_t>(o.n_ini);
+  return p;
+}
+
+void run_siz(const SizOptions& options) {
+  const siz::SizParams params = to_params(options);
+  const auto points = read_lcdp_csv(options.file, kQueueCapacity);
+
+  // The queue and SIZ_F are a few kilobytes: keep them off the stack.
+  auto queue = std::make_unique<siz::LcdpQueue<kQueueCapacity>>();
+  auto siz_f = std::make_unique<siz::SizF<kQueueCapacity>>();
+  if (!hal::ok(siz_f->configure(params))) throw CommandError("invalid SIZ_F parameters");
+  const double flow_dir_rad = options.flow_dir_deg * std::numbers::pi / 180.0;
+  const double upflow_rad = flow_dir_rad + std::numbers::pi;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    // The file holds detection order only; the index stands in for the time.
+    if (queue->push(points[i], i, upflow_rad) != siz::PushResult::kStored) {
+      throw CommandError(options.file + ": LCDP " + std::to_string(i + 1) + " was not stored");
+    }
+  }
+  const siz::SizResult r = siz_f->evaluate(*queue, flow_dir_rad);
+
+  nlohmann::ordered_json out;
+  out["declared"] = r.declared;
+  out["source"] = r.declared ? nlohmann::ordered_json::array({r.source_m.x, r.source_m.y})
+                             : nlohmann::ordered_json(nullptr);
+  out["kept"] = r.kept;
+  out["n_all"] = r.n_all;
+  out["outcome"] = siz::to_string(r.outcome);
+  std::cout << out.dump() << '\n';
+}
+
+}  // namespace
+
+void add_siz_command(CLI::App& app) {
+  auto options = std::make_shared<SizOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "siz",
+      "Run SIZ_F source identification on a list of LCDPs.\n"
+      "FILE is CSV: a header line 'x,y', then one LCDP per line in detection order (metres,\n"
+      "x east, y north). Prints one JSON line:\n"
+      "  {\"declared\": bool, \"source\": [x, y] or null, \"kept\": K, \"n_all\": N, \"outcome\": ...}\n"
+      "Bad input prints FILE:LINE: reason on stderr and exits with status 2.");
+  cmd->add_option("--eps-f", options->eps_f_m, "SIZ_F size eps_F in metres (> 0)")
+      ->capture_default_str();
+  cmd->add_option("--n-min", options->n_min, "minimum LCDPs kept to declare, 1 <= N_min <= N_ini")
+      ->capture_default_str();
+  cmd->add_option("--n-ini", options->n_ini, "LCDPs needed before any evaluation, <= 128")
+      ->capture_default_str();
+  cmd->add_option("--flow-dir-deg", options->flow_dir_deg,
+                  "direction the water moves toward, degrees counter-clockwise from +x (east)")
+      ->capture_default_str();
+  cmd->add_option("FILE", options->file, "CSV file of LCDPs")->required();
+  cmd->callback([options] { run_siz(*options); });
+}
+
+}  // namespace cpt::sim

@@ -1,0 +1,144 @@
+// Specification of the cooperative scheduler, driven by a fake clock that the tasks
+// themselves advance to simulate their execution time.
+#include "firmware/scheduler/scheduler.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace {
+
+using cpt::sched::Scheduler;
+using cpt::sched::TaskSpec;
+
+class FakeClock final : public cpt::hal::Clock {
+ public:
+  std::uint64_t now_us() const override { return now; }
+  std::uint64_t now = 0;
+};
+
+struct Recorder {
+  FakeClock* clock = nullptr;
+  std::vector<std::string> calls;        // "name@now"
+  std::array<std::uint64_t, 3> cost_us{};  // execution time each task pretends to take
+};
+
+template <int I>
+void task(Recorder& r, std::uint64_t now_us) {
+  r.calls.push_back(std::to_string(I) + "@" + std::to_string(now_us));
+  r.clock->now += r.cost_us[I];
+}
+
+// Periods 10 ms, 20 ms (phase 5 ms), 100 ms; budgets 1 ms, 2 ms, 3 ms.
+constexpr std::array<TaskSpec<Recorder>, 3> kTable{{
+    {"fast", 10'000, 1'000, 0, &task<0>},
+    {"mid", 20'000, 2'000, 5'000, &task<1>},
+    {"slow", 100'000, 3'000, 0, &task<2>},
+}};
+static_assert(cpt::sched::is_valid_task_table<Recorder>(kTable));
+
+struct SchedulerTest : ::testing::Test {
+  FakeClock clock;
+  Recorder rec{&clock, {}, {}};
+  Scheduler<Recorder, 3> sched{kTable, clock, rec};
+
+  std::size_t tick(std::uint64_t t) {
+    clock.now = t;
+    return sched.run_once(t);
+  }
+};
+
+TEST_F(SchedulerTest, RunsDueTasksInTableOrder) {
+  EXPECT_EQ(tick(0), 2u);  // fast and slow are released at 0; mid at 5 ms
+  EXPECT_EQ(rec.calls, (std::vector<std::string>{"0@0", "2@0"}));
+}
+
+TEST_F(SchedulerTest, HonoursPeriodsAndPhases) {
+  for (std::uint64_t t = 0; t <= 200'000; t += 1'000) (void)tick(t);
+  EXPECT_EQ(sched.counters(0).runs, 21u);  // 0, 10, ..., 200 ms
+  EXPECT_EQ(sched.counters(1).runs, 10u);  // 5, 25, ..., 185 ms
+  EXPECT_EQ(sched.counters(2).runs, 3u);   // 0, 100, 200 ms
+  EXPECT_EQ(rec.calls[1], "2@0");
+  EXPECT_EQ(rec.calls[2], "1@5000");
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(sched.counters(i).slips, 0u) << i;
+}
+
+TEST_F(SchedulerTest, NothingRunsBeforeItsRelease) {
+  (void)tick(0);
+  rec.calls.clear();
+  EXPECT_EQ(tick(4'999), 0u);
+  EXPECT_TRUE(rec.calls.empty());
+  EXPECT_EQ(tick(5'000), 1u);
+  EXPECT_EQ(rec.calls, (std::vector<std::string>{"1@5000"}));
+}
+
+TEST_F(SchedulerTest, JitterWithinAPeriodIsNotASlip) {
+  (void)tick(0);
+  (void)tick(19'000);  // fast was due at 10 ms: 9 ms late, still inside its period
+  EXPECT_EQ(sched.counters(0).runs, 2u);
+  EXPECT_EQ(sched.counters(0).slips, 0u);
+  EXPECT_EQ(sched.next_release_us(0), 20'000u);  // stays on its phase grid
+}
+
+TEST_F(SchedulerTest, ALateTaskRunsOnceAndCountsASlip) {
+  (void)tick(0);
+  rec.calls.clear();
+  (void)tick(55'000);  // fast missed 10, 20, 30, 40, 50 ms: one run, no burst
+  EXPECT_EQ(std::count(rec.calls.begin(), rec.calls.end(), "0@55000"), 1);
+  EXPECT_EQ(sched.counters(0).runs, 2u);
+  EXPECT_EQ(sched.counters(0).slips, 1u);
+  EXPECT_EQ(sched.counters(0).skipped_releases, 4u);  // 10..40 skipped, 50 taken late
+  EXPECT_EQ(sched.next_release_us(0), 60'000u);        // re-aligned to the phase grid
+  EXPECT_EQ(sched.next_release_us(1), 65'000u);
+}
+
+TEST_F(SchedulerTest, CountsOverrunsAndExecutionTimes) {
+  rec.cost_us = {1'500, 500, 3'000};  // fast exceeds its 1 ms budget, slow meets its 3 ms
+  (void)tick(0);
+  EXPECT_EQ(sched.counters(0).overruns, 1u);
+  EXPECT_EQ(sched.counters(0).last_us, 1'500u);
+  EXPECT_EQ(sched.counters(2).overruns, 0u);
+  EXPECT_EQ(sched.counters(2).last_us, 3'000u);
+
+  rec.cost_us[0] = 200;
+  (void)tick(10'000);
+  EXPECT_EQ(sched.counters(0).last_us, 200u);
+  EXPECT_EQ(sched.counters(0).worst_us, 1'500u);
+  EXPECT_EQ(sched.counters(0).overruns, 1u);
+  EXPECT_EQ(sched.counters(0).runs, 2u);
+}
+
+TEST_F(SchedulerTest, TasksAreTimedWithTheHalClock) {
+  rec.cost_us = {0, 0, 7'000};
+  (void)tick(0);
+  EXPECT_EQ(sched.counters(2).last_us, 7'000u);
+  EXPECT_EQ(sched.counters(2).overruns, 1u);
+}
+
+TEST_F(SchedulerTest, AClockSteppingBackwardsRunsNothingAndIsCounted) {
+  (void)tick(30'000);
+  rec.calls.clear();
+  EXPECT_EQ(tick(20'000), 0u);
+  EXPECT_TRUE(rec.calls.empty());
+  EXPECT_EQ(sched.clock_faults(), 1u);
+  EXPECT_EQ(tick(40'000), 1u);  // resumes when time moves on again
+}
+
+TEST(TaskTable, ValidationRejectsUnusableEntries) {
+  using Spec = TaskSpec<Recorder>;
+  constexpr std::array<Spec, 1> zero_period{{{"t", 0, 1, 0, &task<0>}}};
+  constexpr std::array<Spec, 1> zero_budget{{{"t", 10, 0, 0, &task<0>}}};
+  constexpr std::array<Spec, 1> phase_too_big{{{"t", 10, 1, 10, &task<0>}}};
+  constexpr std::array<Spec, 1> no_function{{{"t", 10, 1, 0, nullptr}}};
+  constexpr std::array<Spec, 1> no_name{{{nullptr, 10, 1, 0, &task<0>}}};
+  static_assert(!cpt::sched::is_valid_task_table<Recorder>(zero_period));
+  static_assert(!cpt::sched::is_valid_task_table<Recorder>(zero_budget));
+  static_assert(!cpt::sched::is_valid_task_table<Recorder>(phase_too_big));
+  static_assert(!cpt::sched::is_valid_task_table<Recorder>(no_function));
+  static_assert(!cpt::sched::is_valid_task_table<Recorder>(no_name));
+  SUCCEED();
+}
+
+}  // namespace

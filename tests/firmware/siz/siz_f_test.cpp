@@ -1,0 +1,193 @@
+// SIZ_F by hand-worked examples: every rule of Table I and every edge case, one test each.
+#include "firmware/siz/siz_f.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <initializer_list>
+#include <limits>
+#include <numbers>
+
+namespace {
+
+using cpt::hal::Vec2;
+using cpt::siz::LcdpQueue;
+using cpt::siz::SizF;
+using cpt::siz::SizOutcome;
+using cpt::siz::SizParams;
+using cpt::siz::SizResult;
+
+constexpr double kFlowEast = 0.0;  // water moves toward +x, so up-flow is -x
+constexpr double kFlowWest = std::numbers::pi;
+constexpr double kFlowNorth = std::numbers::pi / 2;
+
+SizParams params(double eps_f, int n_ini, int n_min) {
+  SizParams p;
+  p.eps_f_m = eps_f;
+  p.n_ini = static_cast<std::uint16_t>(n_ini);
+  p.n_min = static_cast<std::uint16_t>(n_min);
+  return p;
+}
+
+SizResult evaluate(std::initializer_list<Vec2> points, double flow_dir, const SizParams& p) {
+  LcdpQueue<16> queue;
+  for (const Vec2& v : points) EXPECT_EQ(queue.push(v, 0, flow_dir + std::numbers::pi),
+                                         cpt::siz::PushResult::kStored);
+  SizF<16> siz;
+  EXPECT_EQ(siz.configure(p), cpt::hal::Status::kOk);
+  return siz.evaluate(queue, flow_dir);
+}
+
+TEST(SizF, DeclaresTheMostUpflowPointOfATightCluster) {
+  // Mean (11.5, 0); the farthest points are 1.5 m away, inside eps_F = 5.
+  const auto r = evaluate({{11, 1}, {10, 0}, {12, -1}, {13, 0}}, kFlowEast, params(5, 4, 3));
+  EXPECT_EQ(r.outcome, SizOutcome::kDeclared);
+  EXPECT_TRUE(r.declared);
+  EXPECT_EQ(r.source_m, (Vec2{10, 0}));  // smallest x is most up-flow for an eastward flow
+  EXPECT_EQ(r.source_sequence, 1u);
+  EXPECT_EQ(r.kept, 4);
+  EXPECT_EQ(r.n_all, 4);
+}
+
+TEST(SizF, DropsTheFarthestPointWhileItIsBeyondEpsF) {
+  // Round 1: mean (23.25, 0), (60, 0) is 36.75 m away: dropped. Round 2: mean (11, 0),
+  // farthest 1 m: declare.
+  const auto r = evaluate({{10, 0}, {11, 0}, {12, 0}, {60, 0}}, kFlowEast, params(5, 4, 3));
+  EXPECT_TRUE(r.declared);
+  EXPECT_EQ(r.source_m, (Vec2{10, 0}));
+  EXPECT_EQ(r.kept, 3);
+}
+
+TEST(SizF, ADistanceEqualToEpsFIsKept) {
+  // Mean (5, 0); both points exactly 5 m away: "> eps_F" drops, "= eps_F" does not.
+  const auto r = evaluate({{0, 0}, {10, 0}}, kFlowEast, params(5, 2, 2));
+  EXPECT_TRUE(r.declared);
+  EXPECT_EQ(r.kept, 2);
+}
+
+TEST(SizF, OnEqualDistancesTheMoreDownflowPointIsDropped) {
+  // Round 1: mean (10, 0); (0, 0) and (20, 0) tie at 10 m > 5.5: the down-flow one goes.
+  // Round 2: mean (5, 0), both 5 m <= 5.5: declare (0, 0). Dropping (0, 0) instead would
+  // have declared (10, 0).
+  const auto east = evaluate({{0, 0}, {10, 0}, {20, 0}}, kFlowEast, params(5.5, 3, 2));
+  EXPECT_TRUE(east.declared);
+  EXPECT_EQ(east.source_m, (Vec2{0, 0}));
+  // With the flow reversed, (0, 0) is the down-flow one and (20, 0) the most up-flow.
+  const auto west = evaluate({{0, 0}, {10, 0}, {20, 0}}, kFlowWest, params(5.5, 3, 2));
+  EXPECT_TRUE(west.declared);
+  EXPECT_EQ(west.source_m, (Vec2{20, 0}));
+}
+
+TEST(SizF, OnEqualUpflowCoordinatesTheOlderPointRanksFirst) {
+  // Both lie 5 m along the up-flow axis; the older one is the declared source.
+  const auto a = evaluate({{5, 1}, {5, -1}}, kFlowEast, params(5, 2, 2));
+  EXPECT_EQ(a.source_m, (Vec2{5, 1}));
+  EXPECT_EQ(a.source_sequence, 0u);
+  const auto b = evaluate({{5, -1}, {5, 1}}, kFlowEast, params(5, 2, 2));
+  EXPECT_EQ(b.source_m, (Vec2{5, -1}));
+}
+
+TEST(SizF, RanksAlongTheCurrentFlowDirection) {
+  // The same points with a northward flow: up-flow is -y.
+  const auto r = evaluate({{0, 0}, {1, -2}, {2, 1}}, kFlowNorth, params(5, 3, 3));
+  EXPECT_TRUE(r.declared);
+  EXPECT_EQ(r.source_m, (Vec2{1, -2}));
+}
+
+TEST(SizF, NothingIsDeclaredBelowNIni) {
+  const auto r = evaluate({{10, 0}, {10, 1}, {10, 2}}, kFlowEast, params(5, 4, 3));
+  EXPECT_EQ(r.outcome, SizOutcome::kTooFewLcdps);
+  EXPECT_FALSE(r.declared);
+  EXPECT_EQ(r.kept, 0);
+  EXPECT_EQ(r.n_all, 3);
+}
+
+TEST(SizF, AnEmptyQueueDeclaresNothing) {
+  const auto r = evaluate({}, kFlowEast, params(5, 1, 1));
+  EXPECT_EQ(r.outcome, SizOutcome::kTooFewLcdps);
+  EXPECT_EQ(r.n_all, 0);
+}
+
+TEST(SizF, ExactlyNMinKeptDeclares) {
+  const auto r = evaluate({{0, 0}, {1, 0}, {2, 0}, {100, 0}}, kFlowEast, params(5, 4, 3));
+  EXPECT_TRUE(r.declared);
+  EXPECT_EQ(r.kept, 3);
+}
+
+TEST(SizF, FewerThanNMinLeftDeclaresNothing) {
+  // The same points with N_min = 4: after (100, 0) goes, 3 < 4 remain.
+  const auto r = evaluate({{0, 0}, {1, 0}, {2, 0}, {100, 0}}, kFlowEast, params(5, 4, 4));
+  EXPECT_EQ(r.outcome, SizOutcome::kNoCluster);
+  EXPECT_FALSE(r.declared);
+  EXPECT_EQ(r.kept, 3);
+}
+
+TEST(SizF, ScatteredPointsAreDroppedOneByOneUntilTooFewRemain) {
+  // Spread 40 m apart with eps_F = 5: every round drops one, the last round leaves 1 < 2.
+  const auto r = evaluate({{0, 0}, {40, 0}, {80, 0}, {120, 0}}, kFlowEast, params(5, 4, 2));
+  EXPECT_EQ(r.outcome, SizOutcome::kNoCluster);
+  EXPECT_EQ(r.kept, 1);
+}
+
+TEST(SizF, NMinOfOneDeclaresALonePoint) {
+  const auto r = evaluate({{3, 4}}, kFlowEast, params(5, 1, 1));
+  EXPECT_TRUE(r.declared);
+  EXPECT_EQ(r.source_m, (Vec2{3, 4}));
+  EXPECT_EQ(r.kept, 1);
+}
+
+TEST(SizF, ANonFiniteFlowDirectionIsRejectedAndCounted) {
+  LcdpQueue<4> queue;
+  for (int i = 0; i < 4; ++i) (void)queue.push({double(i), 0}, 0, 0);
+  SizF<4> siz;
+  ASSERT_EQ(siz.configure(params(5, 2, 2)), cpt::hal::Status::kOk);
+  const auto r = siz.evaluate(queue, std::numeric_limits<double>::quiet_NaN());
+  EXPECT_EQ(r.outcome, SizOutcome::kInvalidFlowDirection);
+  EXPECT_FALSE(r.declared);
+  EXPECT_EQ(siz.rejected_inputs(), 1u);
+  EXPECT_EQ(siz.evaluate(queue, std::numeric_limits<double>::infinity()).outcome,
+            SizOutcome::kInvalidFlowDirection);
+  EXPECT_EQ(siz.rejected_inputs(), 2u);
+  EXPECT_EQ(siz.evaluations(), 2u);
+}
+
+TEST(SizParams, ValidationRejectsEveryBadValue) {
+  EXPECT_EQ(params(5, 5, 3).validate(), cpt::hal::Status::kOk);
+  EXPECT_EQ(params(5, 3, 3).validate(), cpt::hal::Status::kOk);  // N_min == N_ini
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double eps : {0.0, -1.0, nan, inf, SizParams::kMaxEpsF_m * 2}) {
+    EXPECT_EQ(params(eps, 5, 3).validate(), cpt::hal::Status::kInvalidArgument) << eps;
+  }
+  EXPECT_EQ(params(5, 5, 0).validate(), cpt::hal::Status::kInvalidArgument);
+  EXPECT_EQ(params(5, 3, 4).validate(), cpt::hal::Status::kInvalidArgument);
+}
+
+TEST(SizF, ConfigureKeepsThePreviousParametersOnError) {
+  SizF<8> siz;
+  ASSERT_EQ(siz.configure(params(7, 4, 2)), cpt::hal::Status::kOk);
+  EXPECT_EQ(siz.configure(params(-1, 4, 2)), cpt::hal::Status::kInvalidArgument);
+  EXPECT_EQ(siz.configure(params(7, 9, 2)), cpt::hal::Status::kInvalidArgument);  // > capacity
+  EXPECT_EQ(siz.params().eps_f_m, 7.0);
+  EXPECT_EQ(siz.params().n_ini, 4);
+}
+
+TEST(SizF, AFullQueueAfterOverwritesStillEvaluates) {
+  LcdpQueue<4> queue;
+  // Four far down-flow points, then four clustered near the source: the first four are
+  // overwritten, the cluster is what SIZ_F sees.
+  for (int i = 0; i < 4; ++i) (void)queue.push({80.0 + 10 * i, 0}, 0, 0);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(queue.push({10.0 + i, 0.5 * i}, 0, 0),
+              cpt::siz::PushResult::kStoredOverwroteOldest);
+  }
+  SizF<4> siz;
+  ASSERT_EQ(siz.configure(params(5, 4, 3)), cpt::hal::Status::kOk);
+  const auto r = siz.evaluate(queue, kFlowEast);
+  EXPECT_TRUE(r.declared);
+  EXPECT_EQ(r.source_m, (Vec2{10, 0}));
+  EXPECT_EQ(r.source_sequence, 4u);
+  EXPECT_EQ(queue.overwritten(), 4u);
+}
+
+}  // namespace

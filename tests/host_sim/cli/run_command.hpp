@@ -1,0 +1,20 @@
+#pragma once
+// Runs cpt-sim as a user would, capturing its exit status, stdout and stderr.
+#include <string>
+#include <vector>
+
+namespace cpt::test {
+
+struct CommandResult {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+// args are passed to the shell single-quoted.
+CommandResult run_cpt_sim(const std::vector<std::string>& args);
+
+// Writes `text` to a fresh file in the test's temporary directory and returns its path.
+std::string write_temp_file(const std::string& name, const std::string& text);
+
+}  // namespace cpt::test

@@ -1,0 +1,141 @@
+// `cpt-sim siz` as a user meets it: good input gives one JSON line on stdout; every kind of
+// bad input gives a message naming the file and line on stderr, status 2 and an empty stdout.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "run_command.hpp"
+
+namespace {
+
+using cpt::test::run_cpt_sim;
+using cpt::test::write_temp_file;
+
+const std::vector<std::string> kParams = {"siz", "--eps-f", "5", "--n-min", "3",
+                                          "--n-ini", "5", "--flow-dir-deg", "0"};
+
+std::vector<std::string> with_file(const std::string& file) {
+  auto args = kParams;
+  args.push_back(file);
+  return args;
+}
+
+void expect_rejected(const cpt::test::CommandResult& r, const std::string& must_mention) {
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find(must_mention), std::string::npos) << r.err;
+}
+
+TEST(SizCli, DeclaresTheSourceOfTheShippedExample) {
+  const auto r = run_cpt_sim(with_file(CPT_EXAMPLES_DIR "/lcdps_paper.csv"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["declared"], true);
+  EXPECT_EQ(j["n_all"], 17);
+  EXPECT_NEAR(j["source"][0].get<double>(), 10.9, 1e-12);
+  EXPECT_NEAR(j["source"][1].get<double>(), 0.6, 1e-12);
+  EXPECT_GE(j["kept"].get<int>(), 3);
+}
+
+TEST(SizCli, ReportsNullSourceWhenNothingIsDeclared) {
+  const auto file = write_temp_file("few.csv", "x,y\n1,2\n3,4\n");
+  const auto r = run_cpt_sim(with_file(file));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["declared"], false);
+  EXPECT_TRUE(j["source"].is_null());
+  EXPECT_EQ(j["kept"], 0);
+  EXPECT_EQ(j["n_all"], 2);
+}
+
+TEST(SizCli, TheFlowDirectionDecidesWhichEndIsUpflow) {
+  const auto file = write_temp_file("line.csv", "x,y\n0,0\n1,0\n2,0\n");
+  auto args = kParams;
+  args[8] = "180";  // flow toward -x: the largest x is the most up-flow
+  args[6] = "3";
+  args.push_back(file);
+  const auto r = run_cpt_sim(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["source"][0], 2.0);
+}
+
+TEST(SizCli, AMissingFileIsAnError) {
+  expect_rejected(run_cpt_sim(with_file("/nonexistent/lcdps.csv")), "/nonexistent/lcdps.csv");
+}
+
+TEST(SizCli, AWrongHeaderNamesLineOne) {
+  const auto file = write_temp_file("header.csv", "a,b\n1,2\n");
+  expect_rejected(run_cpt_sim(with_file(file)), file + ":1:");
+}
+
+TEST(SizCli, AnEmptyFileIsAnError) {
+  const auto file = write_temp_file("empty.csv", "");
+  expect_rejected(run_cpt_sim(with_file(file)), file + ":1:");
+}
+
+TEST(SizCli, AMalformedLineIsNamed) {
+  const auto file = write_temp_file("bad.csv", "x,y\n1,2\n3,abc\n");
+  expect_rejected(run_cpt_sim(with_file(file)), file + ":3:");
+}
+
+TEST(SizCli, AWrongFieldCountIsNamed) {
+  const auto file = write_temp_file("three.csv", "x,y\n1,2,3\n");
+  expect_rejected(run_cpt_sim(with_file(file)), file + ":2:");
+  const auto one = write_temp_file("one.csv", "x,y\n1\n");
+  expect_rejected(run_cpt_sim(with_file(one)), one + ":2:");
+}
+
+TEST(SizCli, NonFiniteNumbersAreRejected) {
+  const auto nan = write_temp_file("nan.csv", "x,y\n1,2\nnan,0\n");
+  expect_rejected(run_cpt_sim(with_file(nan)), nan + ":3:");
+  const auto inf = write_temp_file("inf.csv", "x,y\ninf,0\n");
+  expect_rejected(run_cpt_sim(with_file(inf)), inf + ":2:");
+}
+
+TEST(SizCli, MorePointsThanTheQueueHoldsIsAnError) {
+  std::string text = "x,y\n";
+  for (int i = 0; i < 129; ++i) text += std::to_string(i) + ",0\n";
+  const auto file = write_temp_file("many.csv", text);
+  expect_rejected(run_cpt_sim(with_file(file)), file + ":130:");
+}
+
+TEST(SizCli, ExactlyAFullQueueIsAccepted) {
+  std::string text = "x,y\n";
+  for (int i = 0; i < 128; ++i) text += std::to_string(i % 3) + ",0\n";
+  const auto r = run_cpt_sim(with_file(write_temp_file("full.csv", text)));
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["n_all"], 128);
+}
+
+TEST(SizCli, InvalidParametersAreRejected) {
+  const std::string file = CPT_EXAMPLES_DIR "/lcdps_paper.csv";
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"--eps-f", "0"}, {"--eps-f", "-2"}, {"--eps-f", "nan"},  {"--n-min", "0"},
+      {"--n-min", "6"}, {"--n-ini", "0"},  {"--n-ini", "129"}, {"--flow-dir-deg", "inf"},
+      {"--n-min", "x"}};
+  for (const auto& [flag, value] : bad) {
+    auto args = kParams;
+    for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+      if (args[i] == flag) args[i + 1] = value;
+    }
+    args.push_back(file);
+    expect_rejected(run_cpt_sim(args), flag.substr(2));
+  }
+}
+
+TEST(SizCli, HelpDocumentsEveryOption) {
+  const auto r = run_cpt_sim({"siz", "--help"});
+  EXPECT_EQ(r.status, 0);
+  for (const char* word : {"--eps-f", "--n-min", "--n-ini", "--flow-dir-deg", "FILE", "x,y"}) {
+    EXPECT_NE(r.out.find(word), std::string::npos) << word;
+  }
+}
+
+TEST(SizCli, NoSubcommandIsAUsageError) {
+  const auto r = run_cpt_sim({});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(r.out.empty());
+}
+
+}  // namespace
