@@ -36,7 +36,7 @@ class Scheduler {
   // Runs every due task once, in table order. Returns the number of tasks run.
   std::size_t run_once(std::uint64_t now_us) {
     if (started_ && now_us < last_now_us_) {
-      ++clock_faults_;
+      clock_faults_ = saturating_add(clock_faults_, 1);
       return 0;
     }
     started_ = true;
@@ -66,7 +66,7 @@ class Scheduler {
     const std::uint64_t late_us = now_us - next_release_us_[i];
     const std::uint64_t missed = late_us / period;  // whole periods late
     if (missed > 0) {
-      ++counters_[i].slips;
+      counters_[i].slips = saturating_add(counters_[i].slips, 1);
       counters_[i].skipped_releases = saturating_add(counters_[i].skipped_releases, missed);
     }
     next_release_us_[i] += (missed + 1) * period;
@@ -83,7 +83,7 @@ class Scheduler {
     c.runs = saturating_add(c.runs, 1);
     c.last_us = elapsed32;
     c.worst_us = std::max(c.worst_us, elapsed32);
-    if (elapsed32 > table_[i].budget_us) ++c.overruns;
+    if (elapsed32 > table_[i].budget_us) c.overruns = saturating_add(c.overruns, 1);
   }
 
   static std::uint32_t saturating_add(std::uint32_t a, std::uint64_t b) {

@@ -25,17 +25,21 @@ struct Recorder {
   std::array<std::uint64_t, 3> cost_us{};  // execution time each task pretends to take
 };
 
-template <int I>
-void task(Recorder& r, std::uint64_t now_us) {
-  r.calls.push_back(std::to_string(I) + "@" + std::to_string(now_us));
-  r.clock->now += r.cost_us[I];
+void run_task(Recorder& r, int index, std::uint64_t now_us) {
+  r.calls.push_back(std::to_string(index) + "@" + std::to_string(now_us));
+  r.clock->now += r.cost_us[static_cast<std::size_t>(index)];
 }
+// Plain functions, not a template: GCC's -fsanitize=null cannot fold a template's address in
+// the constant expression that validates the table.
+void task0(Recorder& r, std::uint64_t now_us) { run_task(r, 0, now_us); }
+void task1(Recorder& r, std::uint64_t now_us) { run_task(r, 1, now_us); }
+void task2(Recorder& r, std::uint64_t now_us) { run_task(r, 2, now_us); }
 
 // Periods 10 ms, 20 ms (phase 5 ms), 100 ms; budgets 1 ms, 2 ms, 3 ms.
 constexpr std::array<TaskSpec<Recorder>, 3> kTable{{
-    {"fast", 10'000, 1'000, 0, &task<0>},
-    {"mid", 20'000, 2'000, 5'000, &task<1>},
-    {"slow", 100'000, 3'000, 0, &task<2>},
+    {"fast", 10'000, 1'000, 0, &task0},
+    {"mid", 20'000, 2'000, 5'000, &task1},
+    {"slow", 100'000, 3'000, 0, &task2},
 }};
 static_assert(cpt::sched::is_valid_task_table<Recorder>(kTable));
 
@@ -128,11 +132,11 @@ TEST_F(SchedulerTest, AClockSteppingBackwardsRunsNothingAndIsCounted) {
 
 TEST(TaskTable, ValidationRejectsUnusableEntries) {
   using Spec = TaskSpec<Recorder>;
-  constexpr std::array<Spec, 1> zero_period{{{"t", 0, 1, 0, &task<0>}}};
-  constexpr std::array<Spec, 1> zero_budget{{{"t", 10, 0, 0, &task<0>}}};
-  constexpr std::array<Spec, 1> phase_too_big{{{"t", 10, 1, 10, &task<0>}}};
+  constexpr std::array<Spec, 1> zero_period{{{"t", 0, 1, 0, &task0}}};
+  constexpr std::array<Spec, 1> zero_budget{{{"t", 10, 0, 0, &task0}}};
+  constexpr std::array<Spec, 1> phase_too_big{{{"t", 10, 1, 10, &task0}}};
   constexpr std::array<Spec, 1> no_function{{{"t", 10, 1, 0, nullptr}}};
-  constexpr std::array<Spec, 1> no_name{{{nullptr, 10, 1, 0, &task<0>}}};
+  constexpr std::array<Spec, 1> no_name{{{nullptr, 10, 1, 0, &task0}}};
   static_assert(!cpt::sched::is_valid_task_table<Recorder>(zero_period));
   static_assert(!cpt::sched::is_valid_task_table<Recorder>(zero_budget));
   static_assert(!cpt::sched::is_valid_task_table<Recorder>(phase_too_big));
