@@ -1,0 +1,56 @@
+#pragma once
+// The Reacquire-Plume cast: a cloverleaf centred on the LCDP. Each leaf runs out from the
+// centre along its axis, turns across it and comes back, and is longer than the vehicle's
+// turning radius so that the vehicle can actually fly it; the first leaf points down-flow so
+// that a vehicle which overshot the source re-crosses the plume behind it (Kang et al. II.A).
+// The whole pattern is repeated N_re times.
+//
+// Leaf k (k = 0 .. leaves-1) has axis a_k = down-flow + k * 2 pi / leaves and three
+// waypoints: centre + L * u(a_k - h), centre + L * u(a_k + h), centre. With half-angle h the
+// leaf's far end is 2 L sin h wide, chosen >= twice the turning radius.
+#include <cstdint>
+
+#include "hal/status.hpp"
+#include "hal/vec2.hpp"
+
+namespace cpt::guidance {
+
+struct CloverleafParams {
+  double leaf_length_m = 25.0;  // > turning radius (10-15 m for a REMUS, per the paper)
+  double half_angle_rad = 0.5;  // ~29 deg: far end 2*25*sin(0.5) = 24 m wide
+  std::uint8_t leaves = 4;
+  std::uint8_t repetitions = 2;  // N_re: 2 or 3 in the paper's in-water tests
+  double turning_radius_m = 10.0;  // the vehicle's, for validation
+
+  // leaves in [2, 8], repetitions in [1, 10], half-angle in (0, pi/leaves), turning radius
+  // > 0, leaf length > turning radius and a far end at least two turning radii wide.
+  hal::Status validate() const;
+};
+
+class CloverleafPlanner {
+ public:
+  hal::Status configure(const CloverleafParams& params);
+
+  // Starts a new cast around `centre_m`, the first leaf toward `downflow_rad`.
+  void start(hal::Vec2 centre_m, double downflow_rad);
+
+  // The waypoint to steer to now; kNoData once the pattern is complete.
+  hal::Status current(hal::Vec2& waypoint_m) const;
+  // Moves on to the next waypoint (call when the current one is reached).
+  void advance();
+  bool done() const { return index_ >= total(); }
+  std::uint16_t index() const { return index_; }
+  std::uint16_t total() const {
+    return static_cast<std::uint16_t>(3u * params_.leaves * params_.repetitions);
+  }
+  const CloverleafParams& params() const { return params_; }
+
+ private:
+  CloverleafParams params_{};
+  hal::Vec2 centre_m_{};
+  double downflow_rad_ = 0.0;
+  std::uint16_t index_ = 0;
+  bool started_ = false;
+};
+
+}  // namespace cpt::guidance

@@ -1,0 +1,90 @@
+#include "firmware/guidance/find_plume_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "firmware/guidance/angles.hpp"
+
+namespace cpt::guidance {
+
+hal::Status FindPlumeParams::validate() const {
+  if (!std::isfinite(lane_spacing_m) || lane_spacing_m <= 0.0 || lane_spacing_m > 1000.0) {
+    return hal::Status::kInvalidArgument;
+  }
+  if (!std::isfinite(edge_margin_m) || edge_margin_m < 0.0) return hal::Status::kInvalidArgument;
+  return hal::Status::kOk;
+}
+
+hal::Status FindPlumePlanner::configure(const FindPlumeParams& params, Rect operation_area) {
+  if (!hal::ok(params.validate())) return hal::Status::kInvalidArgument;
+  const double w = operation_area.max_m.x - operation_area.min_m.x;
+  const double h = operation_area.max_m.y - operation_area.min_m.y;
+  if (!(w > 2.0 * params.edge_margin_m) || !(h > 2.0 * params.edge_margin_m)) {
+    return hal::Status::kInvalidArgument;
+  }
+  params_ = params;
+  area_ = {{operation_area.min_m.x + params.edge_margin_m,
+            operation_area.min_m.y + params.edge_margin_m},
+           {operation_area.max_m.x - params.edge_margin_m,
+            operation_area.max_m.y - params.edge_margin_m}};
+  return hal::Status::kOk;
+}
+
+void FindPlumePlanner::start(hal::Vec2 from_m, double upflow_rad) {
+  up_ = unit(upflow_rad);
+  across_ = unit(upflow_rad + std::numbers::pi / 2.0);
+  // The area's extent along both axes: project its four corners.
+  const hal::Vec2 corners[4] = {area_.min_m, {area_.max_m.x, area_.min_m.y}, area_.max_m,
+                                {area_.min_m.x, area_.max_m.y}};
+  along_min_ = along_max_ = hal::dot(corners[0], up_);
+  across_min_ = across_max_ = hal::dot(corners[0], across_);
+  for (const hal::Vec2& c : corners) {
+    along_min_ = std::min(along_min_, hal::dot(c, up_));
+    along_max_ = std::max(along_max_, hal::dot(c, up_));
+    across_min_ = std::min(across_min_, hal::dot(c, across_));
+    across_max_ = std::max(across_max_, hal::dot(c, across_));
+  }
+  along_ = std::clamp(hal::dot(from_m, up_), along_min_, along_max_);
+  direction_ = 1.0;
+  at_far_end_ = false;
+  // First run toward the side of the area farther from where we are.
+  to_max_side_ = hal::dot(from_m, across_) < 0.5 * (across_min_ + across_max_);
+  legs_ = 0;
+}
+
+hal::Vec2 FindPlumePlanner::point(double along_m, double across_m) const {
+  const hal::Vec2 p = along_m * up_ + across_m * across_;
+  return {std::clamp(p.x, area_.min_m.x, area_.max_m.x),
+          std::clamp(p.y, area_.min_m.y, area_.max_m.y)};
+}
+
+hal::Vec2 FindPlumePlanner::current() const {
+  const double across = to_max_side_ ? across_max_ : across_min_;
+  if (!at_far_end_) return point(along_, across);
+  // Stepping to the next lane along the edge we are on.
+  double next = along_ + direction_ * params_.lane_spacing_m;
+  next = std::clamp(next, along_min_, along_max_);
+  return point(next, across);
+}
+
+void FindPlumePlanner::advance() {
+  ++legs_;
+  if (!at_far_end_) {
+    at_far_end_ = true;
+    return;
+  }
+  // Arrived on the next lane: it runs back across.
+  along_ += direction_ * params_.lane_spacing_m;
+  if (along_ >= along_max_) {
+    along_ = along_max_;
+    direction_ = -1.0;
+  } else if (along_ <= along_min_) {
+    along_ = along_min_;
+    direction_ = 1.0;
+  }
+  at_far_end_ = false;
+  to_max_side_ = !to_max_side_;
+}
+
+}  // namespace cpt::guidance

@@ -1,0 +1,60 @@
+#pragma once
+// The rectangle the vehicle may be sent into: the operation area enlarged to contain home.
+// Every goal the guidance steers toward is clamped into it, so no set-point can send the
+// vehicle out of the area it was cleared to work in.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "hal/status.hpp"
+#include "hal/vec2.hpp"
+
+namespace cpt::guidance {
+
+struct Rect {
+  hal::Vec2 min_m;
+  hal::Vec2 max_m;
+};
+
+class Geofence {
+ public:
+  // kInvalidArgument for a non-finite or empty area, a negative or non-finite margin.
+  hal::Status configure(Rect operation_area, hal::Vec2 home_m, double margin_m) {
+    if (!hal::is_finite(operation_area.min_m) || !hal::is_finite(operation_area.max_m) ||
+        !hal::is_finite(home_m) || !std::isfinite(margin_m) || margin_m < 0.0 ||
+        operation_area.min_m.x >= operation_area.max_m.x ||
+        operation_area.min_m.y >= operation_area.max_m.y) {
+      return hal::Status::kInvalidArgument;
+    }
+    fence_.min_m = {std::min(operation_area.min_m.x, home_m.x) - margin_m,
+                    std::min(operation_area.min_m.y, home_m.y) - margin_m};
+    fence_.max_m = {std::max(operation_area.max_m.x, home_m.x) + margin_m,
+                    std::max(operation_area.max_m.y, home_m.y) + margin_m};
+    area_ = operation_area;
+    return hal::Status::kOk;
+  }
+
+  bool contains(hal::Vec2 p) const {
+    return p.x >= fence_.min_m.x && p.x <= fence_.max_m.x && p.y >= fence_.min_m.y &&
+           p.y <= fence_.max_m.y;
+  }
+
+  // The nearest point of the fence; counts the clamps it had to make.
+  hal::Vec2 clamp(hal::Vec2 p) {
+    const hal::Vec2 q{std::clamp(p.x, fence_.min_m.x, fence_.max_m.x),
+                      std::clamp(p.y, fence_.min_m.y, fence_.max_m.y)};
+    if (!(q == p)) ++clamps_;
+    return q;
+  }
+
+  const Rect& fence() const { return fence_; }
+  const Rect& operation_area() const { return area_; }
+  std::uint32_t clamps() const { return clamps_; }
+
+ private:
+  Rect fence_{{0.0, 0.0}, {0.0, 0.0}};
+  Rect area_{{0.0, 0.0}, {0.0, 0.0}};
+  std::uint32_t clamps_ = 0;
+};
+
+}  // namespace cpt::guidance
