@@ -2,9 +2,12 @@
 # a board or the simulator links a HAL back end to it.
 add_library(cpt_firmware STATIC
   siz/siz_f.cpp
+  sensing/chemical_detector.cpp
+  sensing/flow_estimator.cpp
   behaviour/behaviour_machine.cpp
   guidance/cloverleaf_planner.cpp
   guidance/find_plume_planner.cpp
+  app/payload_app.cpp
 )
 add_library(cpt::firmware ALIAS cpt_firmware)
 target_link_libraries(cpt_firmware PUBLIC cpt::hal)

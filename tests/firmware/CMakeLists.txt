@@ -3,7 +3,12 @@ cpt_add_test(siz_test
   SOURCES siz/lcdp_queue_test.cpp siz/siz_f_test.cpp siz/siz_f_property_test.cpp
   LIBS cpt::firmware)
 add_subdirectory(no_heap)
+cpt_add_test(sensing_test
+  SOURCES sensing/sensor_health_test.cpp sensing/chemical_detector_test.cpp
+          sensing/flow_estimator_test.cpp
+  LIBS cpt::firmware)
 cpt_add_test(behaviour_test
   SOURCES behaviour/transition_table_test.cpp behaviour/behaviour_machine_test.cpp
   LIBS cpt::firmware)
 cpt_add_test(guidance_test SOURCES guidance/guidance_test.cpp LIBS cpt::firmware)
+cpt_add_test(payload_app_test SOURCES app/payload_app_test.cpp LIBS cpt::firmware)

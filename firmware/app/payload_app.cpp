@@ -1,0 +1,296 @@
+#include "firmware/app/payload_app.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "firmware/guidance/angles.hpp"
+
+namespace cpt::app {
+namespace {
+
+using behaviour::Behaviour;
+
+std::uint64_t seconds_to_us(double s) { return static_cast<std::uint64_t>(s * 1.0e6); }
+
+sensing::ContentCheck check_navigation(const hal::NavigationSample& s) {
+  if (!s.valid) return sensing::ContentCheck::kInvalid;
+  if (!hal::is_finite(s.position_m) || !std::isfinite(s.heading_rad) ||
+      !std::isfinite(s.depth_m)) {
+    return sensing::ContentCheck::kNonFinite;
+  }
+  return sensing::ContentCheck::kOk;
+}
+
+std::uint32_t saturating_increment(std::uint32_t v) { return v == UINT32_MAX ? v : v + 1; }
+
+}  // namespace
+
+PayloadApp::PayloadApp(const PayloadHal& hal) : hal_(hal), scheduler_(kTasks, hal.clock, *this) {}
+
+hal::Status PayloadApp::configure(const PayloadParams& params) {
+  if (!hal::ok(params.validate())) return hal::Status::kInvalidArgument;
+  const MissionParams& m = params.mission;
+  // Configure every module; any refusal leaves the application unconfigured.
+  const hal::Status steps[] = {
+      detector_.configure(params.detector),
+      flow_.configure(params.flow),
+      siz_.configure(params.siz),
+      geofence_.configure(m.operation_area, m.home_m, m.geofence_margin_m),
+      find_plume_.configure(params.find_plume, m.operation_area),
+      cloverleaf_.configure(params.cloverleaf),
+      follower_.configure(params.waypoint),
+  };
+  for (const hal::Status s : steps) {
+    if (!hal::ok(s)) {
+      configured_ = false;
+      return hal::Status::kInvalidArgument;
+    }
+  }
+  params_ = params;
+  // Enter the search area at its point nearest home, inset like the search lanes.
+  const double inset = params.find_plume.edge_margin_m;
+  entry_point_m_ = {std::clamp(m.home_m.x, m.operation_area.min_m.x + inset,
+                               m.operation_area.max_m.x - inset),
+                    std::clamp(m.home_m.y, m.operation_area.min_m.y + inset,
+                               m.operation_area.max_m.y - inset)};
+  configured_ = true;
+  if (m.auto_start) start_requested_ = true;
+  (void)hal_.watchdog.arm(1000);  // a board without a watchdog reports kNotReady: harmless
+  return hal::Status::kOk;
+}
+
+void PayloadApp::run_once(std::uint64_t now_us) {
+  hal_.watchdog.kick();
+  if (!configured_) return;
+  (void)scheduler_.run_once(now_us);
+}
+
+// ---- acquisition --------------------------------------------------------------------------
+
+void PayloadApp::acquire_task(PayloadApp& app, std::uint64_t now_us) {
+  app.acquire_navigation(now_us);
+  app.acquire_chemistry(now_us);
+  app.acquire_flow(now_us);
+}
+
+void PayloadApp::acquire_navigation(std::uint64_t now_us) {
+  hal::NavigationSample s{};
+  if (!hal::ok(hal_.navigation.latest(s))) return;  // nothing yet: the timeout will tell
+  const std::uint64_t max_age = seconds_to_us(params_.mission.navigation_max_age_s);
+  if (sensing::accepted(navigation_health_.vet(s.time_us, now_us, max_age, check_navigation(s)))) {
+    navigation_ = s;
+  }
+}
+
+void PayloadApp::acquire_chemistry(std::uint64_t now_us) {
+  hal::ChemicalSample s{};
+  if (!hal::ok(hal_.chemical.latest(s))) return;
+  const bool located = navigation_health_.is_fresh(
+      now_us, seconds_to_us(params_.mission.navigation_max_age_s));
+  const sensing::SampleVerdict v =
+      located ? detector_.update(s, now_us, navigation_.position_m) : detector_.update(s, now_us);
+  if (sensing::accepted(v) && detector_.newest_is_detection()) pending_detection_ = true;
+}
+
+void PayloadApp::acquire_flow(std::uint64_t now_us) {
+  hal::DvlSample s{};
+  if (!hal::ok(hal_.flow.latest(s))) return;
+  (void)flow_.update(s, now_us);  // every verdict is counted by the estimator's health
+}
+
+// ---- control ------------------------------------------------------------------------------
+
+void PayloadApp::control_task(PayloadApp& app, std::uint64_t now_us) {
+  const bool nav_ok = app.navigation_health_.is_fresh(
+      now_us, seconds_to_us(app.params_.mission.navigation_max_age_s));
+  behaviour::BehaviourInputs in;
+  in.now_us = now_us;
+  in.start_command = app.start_requested_;
+  in.navigation_ok = nav_ok;
+  in.new_detection = app.pending_detection_;
+  in.goal_reached = app.goal_reached_;
+  in.reacquire_done = app.machine_.behaviour == Behaviour::kReacquire && app.cloverleaf_.done();
+  in.source_declared = app.telemetry_.source_declared;
+  app.pending_detection_ = false;
+  app.goal_reached_ = false;
+
+  const behaviour::StepResult r = behaviour::step(app.machine_, in, app.params_.behaviour);
+  if (r.changed && r.state.behaviour != app.machine_.behaviour) {
+    app.log(hal::LogEvent::kBehaviourChange, static_cast<double>(app.machine_.behaviour),
+            static_cast<double>(r.state.behaviour), static_cast<double>(r.event));
+  }
+  app.machine_ = r.state;
+  if (r.event == behaviour::Event::kStart) {
+    app.telemetry_.mission_started = true;
+    app.telemetry_.mission_start_us = now_us;
+  }
+  app.handle_actions(r.actions, now_us);
+  app.steer(now_us);
+  if (!nav_ok) {
+    app.telemetry_.control_steps_without_navigation =
+        saturating_increment(app.telemetry_.control_steps_without_navigation);
+  }
+  app.hal_.watchdog.kick();
+}
+
+double PayloadApp::current_upflow(std::uint64_t now_us) {
+  const sensing::FlowEstimate f = flow_.estimate(now_us);
+  telemetry_.flow = f;
+  if (f.valid) {
+    upflow_rad_ = f.upflow_rad;
+    has_upflow_ = true;
+  } else {
+    telemetry_.control_steps_without_flow =
+        saturating_increment(telemetry_.control_steps_without_flow);
+  }
+  // Never a valid flow yet: assume the vehicle points up-flow (it keeps its heading).
+  return has_upflow_ ? upflow_rad_ : navigation_.heading_rad;
+}
+
+void PayloadApp::handle_actions(std::uint8_t actions, std::uint64_t now_us) {
+  if (actions & behaviour::kActionRecordLcdp) record_lcdp(now_us);
+  if (actions & behaviour::kActionStartCloverleaf) {
+    const sensing::Detection& d = detector_.last_located_detection();
+    const hal::Vec2 centre = d.has_position ? d.position_m : navigation_.position_m;
+    cloverleaf_.start(centre, current_upflow(now_us) + std::numbers::pi);
+  }
+  if (actions & behaviour::kActionStartFindPlume) {
+    find_plume_.start(navigation_.position_m, current_upflow(now_us));
+  }
+  if (actions & behaviour::kActionReportSource) {
+    log(hal::LogEvent::kSourceDeclared, telemetry_.source_m.x, telemetry_.source_m.y,
+        telemetry_.last_siz.kept, telemetry_.last_siz.n_all);
+  }
+}
+
+void PayloadApp::record_lcdp(std::uint64_t now_us) {
+  const sensing::Detection& d = detector_.last_located_detection();
+  if (!d.has_position) {
+    telemetry_.lcdps_without_position = saturating_increment(telemetry_.lcdps_without_position);
+    return;
+  }
+  const double upflow = current_upflow(now_us);
+  const siz::PushResult pushed = lcdps_.push(d.position_m, d.time_us, upflow);
+  if (pushed == siz::PushResult::kRejectedNonFinite) return;  // counted by the queue
+  telemetry_.lcdps = lcdps_.recorded();
+  telemetry_.lcdps_overwritten = lcdps_.overwritten();
+  log(hal::LogEvent::kLcdp, d.position_m.x, d.position_m.y, upflow,
+      static_cast<double>(lcdps_.recorded()));
+
+  const siz::SizResult result = siz_.evaluate(lcdps_, upflow - std::numbers::pi);
+  telemetry_.last_siz = result;
+  if (result.declared && !telemetry_.source_declared) {
+    telemetry_.source_declared = true;
+    telemetry_.source_m = result.source_m;
+    telemetry_.declared_at_us = now_us;
+  }
+}
+
+hal::Vec2 PayloadApp::goal_for_behaviour(hal::Vec2 p, bool& waypoint_goal) const {
+  waypoint_goal = true;
+  switch (machine_.behaviour) {
+    case Behaviour::kTransit: return entry_point_m_;
+    case Behaviour::kFindPlume: return find_plume_.current();
+    case Behaviour::kReacquire: {
+      hal::Vec2 w{};
+      return hal::ok(cloverleaf_.current(w)) ? w : p;
+    }
+    case Behaviour::kDeclareSource:
+    case Behaviour::kReturnHome:
+    case Behaviour::kAtHome: return params_.mission.home_m;
+    case Behaviour::kTrackIn:
+    case Behaviour::kTrackOut: {
+      waypoint_goal = false;
+      const double offset = machine_.behaviour == Behaviour::kTrackIn
+                                ? params_.behaviour.beta_rad
+                                : params_.behaviour.cast_rad;
+      const double heading = upflow_rad_ + machine_.side * offset;
+      return p + params_.mission.lookahead_m * guidance::unit(heading);
+    }
+    case Behaviour::kIdle:
+    case Behaviour::kAbort: break;
+  }
+  waypoint_goal = false;
+  return p;
+}
+
+void PayloadApp::steer(std::uint64_t now_us) {
+  const Behaviour b = machine_.behaviour;
+  (void)current_upflow(now_us);
+  hal::VehicleCommand cmd{};
+  cmd.time_us = now_us;
+  cmd.heading_rad = navigation_.heading_rad;
+  cmd.depth_m = params_.mission.depth_m;
+  const bool nav_ok = navigation_health_.is_fresh(
+      now_us, seconds_to_us(params_.mission.navigation_max_age_s));
+  if (b == Behaviour::kIdle || b == Behaviour::kAtHome || b == Behaviour::kAbort || !nav_ok) {
+    // Stopped, or no idea where we are: no speed. Abort also surfaces.
+    cmd.speed_mps = 0.0;
+    if (b == Behaviour::kAbort) cmd.depth_m = 0.0;
+    if (!nav_ok && b != Behaviour::kAbort && b != Behaviour::kIdle && b != Behaviour::kAtHome) {
+      cmd = telemetry_.command;  // hold the last set-point until navigation returns or aborts
+      cmd.time_us = now_us;
+    }
+    send_command(cmd);
+    return;
+  }
+
+  const hal::Vec2 p = navigation_.position_m;
+  bool waypoint_goal = false;
+  hal::Vec2 goal = geofence_.clamp(goal_for_behaviour(p, waypoint_goal));
+  follower_.set_goal(goal);
+  bool reached = false;
+  double heading = follower_.heading(p, reached);
+  if (waypoint_goal && reached) {
+    if (b == Behaviour::kFindPlume || b == Behaviour::kReacquire) {
+      if (b == Behaviour::kFindPlume) find_plume_.advance();
+      if (b == Behaviour::kReacquire) cloverleaf_.advance();
+      goal = geofence_.clamp(goal_for_behaviour(p, waypoint_goal));
+      follower_.set_goal(goal);
+      heading = follower_.heading(p, reached);
+    } else {
+      goal_reached_ = true;  // Transit and ReturnHome: an event for the next step
+    }
+  }
+  telemetry_.goal_m = goal;
+  telemetry_.geofence_clamps = geofence_.clamps();
+  cmd.heading_rad = guidance::wrap_pi(heading);
+  cmd.speed_mps = params_.mission.cruise_speed_mps;
+  send_command(cmd);
+}
+
+void PayloadApp::send_command(const hal::VehicleCommand& command) {
+  if (!hal::ok(hal_.commands.send(command))) {
+    telemetry_.commands_rejected = saturating_increment(telemetry_.commands_rejected);
+  }
+  telemetry_.command = command;
+  telemetry_.behaviour = machine_.behaviour;
+  telemetry_.over_time = machine_.over_time;
+  telemetry_.navigation_ok = navigation_health_.has_accepted();
+  telemetry_.navigation = navigation_;
+  telemetry_.detecting = detector_.newest_is_detection();
+  telemetry_.concentration = detector_.newest_concentration();
+  telemetry_.upflow_rad = upflow_rad_;
+}
+
+// ---- health -------------------------------------------------------------------------------
+
+void PayloadApp::health_task(PayloadApp& app, std::uint64_t) {
+  app.log(hal::LogEvent::kCounterSnapshot, app.telemetry_.lcdps,
+          app.detector_.health().counters().rejected(),
+          app.flow_.health().counters().rejected(),
+          app.navigation_health_.counters().rejected());
+}
+
+void PayloadApp::log(hal::LogEvent event, double a, double b, double c, double d) {
+  hal::LogRecord r;
+  r.time_us = hal_.clock.now_us();
+  r.event = event;
+  r.values = {a, b, c, d};
+  if (!hal::ok(hal_.log.write(r))) {
+    telemetry_.log_records_dropped = saturating_increment(telemetry_.log_records_dropped);
+  }
+}
+
+}  // namespace cpt::app

@@ -1,0 +1,154 @@
+#pragma once
+// The payload application: sensing, the behaviour state machine, SIZ_F, guidance, telemetry
+// and health wired into three scheduler tasks. It talks to the world through the HAL only, so
+// the same object runs on the board and in the simulator's lock-step world.
+//
+//   task      period  phase  what
+//   acquire    20 ms   0 ms  read navigation, chemical sensor and DVL; vet every sample
+//   control   100 ms  10 ms  step the behaviours, record LCDPs + SIZ_F, guidance, command
+//   health   1000 ms  50 ms  counter snapshot to the mission log
+//
+// No heap: every member has a fixed size; sizeof(PayloadApp) is the application's RAM.
+#include <array>
+#include <cstdint>
+
+#include "firmware/app/payload_params.hpp"
+#include "firmware/behaviour/behaviour_machine.hpp"
+#include "firmware/guidance/cloverleaf_planner.hpp"
+#include "firmware/guidance/find_plume_planner.hpp"
+#include "firmware/guidance/geofence.hpp"
+#include "firmware/guidance/waypoint_follower.hpp"
+#include "firmware/scheduler/scheduler.hpp"
+#include "firmware/sensing/chemical_detector.hpp"
+#include "firmware/sensing/flow_estimator.hpp"
+#include "firmware/sensing/sensor_health.hpp"
+#include "firmware/siz/lcdp_queue.hpp"
+#include "firmware/siz/siz_f.hpp"
+#include "hal/chemical_sensor.hpp"
+#include "hal/clock.hpp"
+#include "hal/flow_sensor.hpp"
+#include "hal/mission_log.hpp"
+#include "hal/navigation_source.hpp"
+#include "hal/vehicle_command_sink.hpp"
+#include "hal/watchdog.hpp"
+
+namespace cpt::app {
+
+struct PayloadHal {
+  hal::Clock& clock;
+  hal::ChemicalSensor& chemical;
+  hal::FlowSensor& flow;
+  hal::NavigationSource& navigation;
+  hal::VehicleCommandSink& commands;
+  hal::MissionLog& log;
+  hal::Watchdog& watchdog;
+};
+
+// What the application publishes about itself (over CAN on a board, to the trace in the sim).
+struct Telemetry {
+  behaviour::Behaviour behaviour = behaviour::Behaviour::kIdle;
+  bool mission_started = false;
+  std::uint64_t mission_start_us = 0;
+  bool over_time = false;
+  // belief about the vehicle and the water
+  bool navigation_ok = false;
+  hal::NavigationSample navigation{};
+  bool detecting = false;
+  double concentration = 0.0;
+  sensing::FlowEstimate flow{};
+  double upflow_rad = 0.0;  // the one guidance uses (the last valid estimate)
+  // what the application asks for
+  hal::VehicleCommand command{};
+  hal::Vec2 goal_m{};
+  // source identification
+  std::uint32_t lcdps = 0;
+  siz::SizResult last_siz{};
+  bool source_declared = false;
+  hal::Vec2 source_m{};
+  std::uint64_t declared_at_us = 0;
+  // counted troubles
+  std::uint32_t commands_rejected = 0;
+  std::uint32_t log_records_dropped = 0;
+  std::uint32_t lcdps_without_position = 0;
+  std::uint32_t lcdps_overwritten = 0;
+  std::uint32_t control_steps_without_flow = 0;
+  std::uint32_t control_steps_without_navigation = 0;
+  std::uint32_t geofence_clamps = 0;
+};
+
+class PayloadApp {
+ public:
+  static constexpr std::size_t kLcdpCapacity = 128;
+  static constexpr std::size_t kTaskCount = 3;
+
+  explicit PayloadApp(const PayloadHal& hal);
+
+  // Validates and applies every parameter; kInvalidArgument leaves the application
+  // unconfigured (it then runs nothing but the watchdog kick) or as it was.
+  hal::Status configure(const PayloadParams& params);
+  bool configured() const { return configured_; }
+
+  // The start command (from the vehicle computer on a board; at once with auto_start).
+  void start_mission() { start_requested_ = true; }
+
+  // One pass of the main loop at the HAL clock's now_us.
+  void run_once(std::uint64_t now_us);
+
+  const Telemetry& telemetry() const { return telemetry_; }
+  const siz::LcdpQueue<kLcdpCapacity>& lcdps() const { return lcdps_; }
+  const sched::Scheduler<PayloadApp, kTaskCount>& scheduler() const { return scheduler_; }
+  const sensing::ChemicalDetector& detector() const { return detector_; }
+  const sensing::FlowEstimator& flow_estimator() const { return flow_; }
+  const sensing::SensorHealth& navigation_health() const { return navigation_health_; }
+
+ private:
+  static void acquire_task(PayloadApp& app, std::uint64_t now_us);
+  static void control_task(PayloadApp& app, std::uint64_t now_us);
+  static void health_task(PayloadApp& app, std::uint64_t now_us);
+
+  void acquire_navigation(std::uint64_t now_us);
+  void acquire_chemistry(std::uint64_t now_us);
+  void acquire_flow(std::uint64_t now_us);
+  void handle_actions(std::uint8_t actions, std::uint64_t now_us);
+  void record_lcdp(std::uint64_t now_us);
+  void steer(std::uint64_t now_us);
+  hal::Vec2 goal_for_behaviour(hal::Vec2 position_m, bool& waypoint_goal) const;
+  void send_command(const hal::VehicleCommand& command);
+  void log(hal::LogEvent event, double a, double b = 0.0, double c = 0.0, double d = 0.0);
+  double current_upflow(std::uint64_t now_us);
+
+  static constexpr std::array<sched::TaskSpec<PayloadApp>, kTaskCount> kTasks{{
+      {"acquire", 20'000, 2'000, 0, &PayloadApp::acquire_task},
+      {"control", 100'000, 5'000, 10'000, &PayloadApp::control_task},
+      {"health", 1'000'000, 2'000, 50'000, &PayloadApp::health_task},
+  }};
+
+  PayloadHal hal_;
+  PayloadParams params_{};
+  bool configured_ = false;
+  bool start_requested_ = false;
+
+  sensing::ChemicalDetector detector_;
+  sensing::FlowEstimator flow_;
+  sensing::SensorHealth navigation_health_;
+  hal::NavigationSample navigation_{};
+  bool pending_detection_ = false;  // a detection since the last control step
+
+  behaviour::MachineState machine_{};
+  siz::LcdpQueue<kLcdpCapacity> lcdps_;
+  siz::SizF<kLcdpCapacity> siz_;
+
+  guidance::Geofence geofence_;
+  guidance::FindPlumePlanner find_plume_;
+  guidance::CloverleafPlanner cloverleaf_;
+  guidance::WaypointFollower follower_;
+  hal::Vec2 entry_point_m_{};
+  bool goal_reached_ = false;
+  bool has_upflow_ = false;
+  double upflow_rad_ = 0.0;
+
+  Telemetry telemetry_{};
+  sched::Scheduler<PayloadApp, kTaskCount> scheduler_;
+};
+
+}  // namespace cpt::app

@@ -1,0 +1,73 @@
+#pragma once
+// Every parameter of the payload application in one struct: the mission's geometry and each
+// module's own parameter struct. validate() checks each part and how they fit together.
+#include <cmath>
+#include <cstdint>
+
+#include "firmware/behaviour/behaviour_params.hpp"
+#include "firmware/guidance/cloverleaf_planner.hpp"
+#include "firmware/guidance/find_plume_planner.hpp"
+#include "firmware/guidance/geofence.hpp"
+#include "firmware/guidance/waypoint_follower.hpp"
+#include "firmware/sensing/chemical_detector_params.hpp"
+#include "firmware/sensing/flow_estimator_params.hpp"
+#include "firmware/siz/siz_params.hpp"
+#include "hal/status.hpp"
+#include "hal/vec2.hpp"
+
+namespace cpt::app {
+
+struct MissionParams {
+  // The paper scenario: operation area [0,100] x [-50,50] m, home (110, 40) outside it.
+  guidance::Rect operation_area{{0.0, -50.0}, {100.0, 50.0}};
+  hal::Vec2 home_m{110.0, 40.0};
+  double geofence_margin_m = 10.0;  // the fence is the area enlarged to contain home, + this
+  double cruise_speed_mps = 2.0;    // through the water
+  double depth_m = 2.0;             // the survey depth (positive down)
+  double lookahead_m = 20.0;        // heading-only behaviours steer at a point this far ahead
+  double navigation_max_age_s = 1.0;  // a navigation sample older than this is not used
+  bool auto_start = true;           // start at the first tick (the simulator; a board waits)
+
+  hal::Status validate() const {
+    const bool finite = hal::is_finite(operation_area.min_m) &&
+                        hal::is_finite(operation_area.max_m) && hal::is_finite(home_m) &&
+                        std::isfinite(geofence_margin_m) && std::isfinite(cruise_speed_mps) &&
+                        std::isfinite(depth_m) && std::isfinite(lookahead_m) &&
+                        std::isfinite(navigation_max_age_s);
+    if (!finite) return hal::Status::kInvalidArgument;
+    if (operation_area.min_m.x >= operation_area.max_m.x ||
+        operation_area.min_m.y >= operation_area.max_m.y) {
+      return hal::Status::kInvalidArgument;
+    }
+    if (geofence_margin_m < 0.0 || cruise_speed_mps <= 0.0 || cruise_speed_mps > 5.0 ||
+        depth_m < 0.0 || depth_m > 1000.0 || lookahead_m <= 0.0 || navigation_max_age_s <= 0.0 ||
+        navigation_max_age_s > 60.0) {
+      return hal::Status::kInvalidArgument;
+    }
+    return hal::Status::kOk;
+  }
+};
+
+struct PayloadParams {
+  MissionParams mission;
+  sensing::ChemicalDetectorParams detector;
+  sensing::FlowEstimatorParams flow;
+  behaviour::BehaviourParams behaviour;
+  siz::SizParams siz;
+  guidance::CloverleafParams cloverleaf;
+  guidance::FindPlumeParams find_plume;
+  guidance::WaypointParams waypoint;
+
+  hal::Status validate() const {
+    const hal::Status parts[] = {mission.validate(),   detector.validate(),
+                                 flow.validate(),      behaviour.validate(),
+                                 siz.validate(),       cloverleaf.validate(),
+                                 find_plume.validate(), waypoint.validate()};
+    for (const hal::Status s : parts) {
+      if (!hal::ok(s)) return s;
+    }
+    return hal::Status::kOk;
+  }
+};
+
+}  // namespace cpt::app

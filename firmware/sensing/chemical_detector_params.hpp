@@ -1,0 +1,34 @@
+#pragma once
+// Parameters of the binary chemical detector.
+#include <cmath>
+#include <cstdint>
+
+#include "hal/status.hpp"
+
+namespace cpt::sensing {
+
+struct ChemicalDetectorParams {
+  // A sample is a detection when its concentration is strictly above this, in the sensor's
+  // units (the simulator's filament model: molecules/cm^3). The scenario sets it: 100.0 is a
+  // placeholder of the right kind, not a calibrated value. Range: finite, > 0 (a threshold of
+  // 0 or below would call clean water a detection).
+  double threshold = 100.0;
+  // A sample older than this when it is examined is stale and not used; the detector also
+  // stops reporting a detection once its newest accepted sample is older than this.
+  // Range: [kMinMaxAge_us, kMaxMaxAge_us].
+  std::uint64_t max_age_us = 1'000'000;
+
+  static constexpr std::uint64_t kMinMaxAge_us = 1'000;       // below a tick of any task
+  static constexpr std::uint64_t kMaxMaxAge_us = 60'000'000;  // a minute-old odour hit is history
+
+  // kInvalidArgument unless every field is inside its documented range.
+  hal::Status validate() const {
+    if (!std::isfinite(threshold) || threshold <= 0.0) return hal::Status::kInvalidArgument;
+    if (max_age_us < kMinMaxAge_us || max_age_us > kMaxMaxAge_us) {
+      return hal::Status::kInvalidArgument;
+    }
+    return hal::Status::kOk;
+  }
+};
+
+}  // namespace cpt::sensing

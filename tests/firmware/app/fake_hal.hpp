@@ -1,0 +1,67 @@
+#pragma once
+// A HAL whose every sample the test sets by hand, and which records what the application
+// sends. For specifying the payload application without any physics.
+#include <vector>
+
+#include "firmware/app/payload_app.hpp"
+
+namespace cpt::test {
+
+struct FakeHal final : hal::Clock,
+                       hal::ChemicalSensor,
+                       hal::FlowSensor,
+                       hal::NavigationSource,
+                       hal::VehicleCommandSink,
+                       hal::MissionLog,
+                       hal::Watchdog {
+  std::uint64_t now = 0;
+  hal::ChemicalSample chemical{};
+  hal::DvlSample dvl{};
+  hal::NavigationSample nav{};
+  bool have_chemical = false, have_dvl = false, have_nav = false;
+  std::vector<hal::VehicleCommand> commands;
+  std::vector<hal::LogRecord> records;
+  int kicks = 0;
+
+  std::uint64_t now_us() const override { return now; }
+  hal::Status latest(hal::ChemicalSample& out) override {
+    if (!have_chemical) return hal::Status::kNoData;
+    out = chemical;
+    return hal::Status::kOk;
+  }
+  hal::Status latest(hal::DvlSample& out) override {
+    if (!have_dvl) return hal::Status::kNoData;
+    out = dvl;
+    return hal::Status::kOk;
+  }
+  hal::Status latest(hal::NavigationSample& out) override {
+    if (!have_nav) return hal::Status::kNoData;
+    out = nav;
+    return hal::Status::kOk;
+  }
+  hal::Status send(const hal::VehicleCommand& c) override {
+    commands.push_back(c);
+    return hal::Status::kOk;
+  }
+  hal::Status write(const hal::LogRecord& r) override {
+    records.push_back(r);
+    return hal::Status::kOk;
+  }
+  hal::Status arm(std::uint32_t) override { return hal::Status::kOk; }
+  void kick() override { ++kicks; }
+
+  app::PayloadHal payload_hal() { return {*this, *this, *this, *this, *this, *this, *this}; }
+
+  // Fresh samples at `now`: the vehicle at `p` heading `heading`, a flow toward +x at 1 m/s,
+  // and a concentration.
+  void sense(hal::Vec2 p, double heading, double concentration) {
+    nav = {now, p, heading, 2.0, true};
+    have_nav = true;
+    dvl = {now, {2.0, 0.0}, {1.0, 0.0}, true, true};  // over ground - through water = +1 x
+    have_dvl = true;
+    chemical = {now, concentration, true};
+    have_chemical = true;
+  }
+};
+
+}  // namespace cpt::test

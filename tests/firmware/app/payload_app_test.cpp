@@ -1,0 +1,159 @@
+// The payload application over a hand-driven HAL: what it commands in each behaviour, where
+// it records LCDPs, and what it does when its inputs go bad.
+#include "firmware/app/payload_app.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include "fake_hal.hpp"
+
+namespace {
+
+using cpt::app::PayloadApp;
+using cpt::app::PayloadParams;
+using cpt::behaviour::Behaviour;
+using cpt::hal::Vec2;
+
+struct AppTest : ::testing::Test {
+  cpt::test::FakeHal hal;
+  std::unique_ptr<PayloadApp> app = std::make_unique<PayloadApp>(hal.payload_hal());
+  PayloadParams params;
+
+  void SetUp() override { ASSERT_EQ(app->configure(params), cpt::hal::Status::kOk); }
+
+  // Runs the main loop every 10 ms for `seconds` with the vehicle held at p.
+  void run(double seconds, Vec2 p, double concentration = 0.0, double heading = 0.0) {
+    const int steps = static_cast<int>(seconds * 100 + 0.5);
+    for (int i = 0; i < steps; ++i) {
+      hal.now += 10'000;
+      hal.sense(p, heading, concentration);
+      app->run_once(hal.now);
+    }
+  }
+  Behaviour behaviour() const { return app->telemetry().behaviour; }
+};
+
+TEST_F(AppTest, StartsWithATransitTowardTheSearchArea) {
+  run(0.5, params.mission.home_m);
+  EXPECT_EQ(behaviour(), Behaviour::kTransit);
+  ASSERT_FALSE(hal.commands.empty());
+  const auto& c = hal.commands.back();
+  EXPECT_DOUBLE_EQ(c.speed_mps, params.mission.cruise_speed_mps);
+  EXPECT_DOUBLE_EQ(c.depth_m, params.mission.depth_m);
+  // Home (110, 40) to the entry point: home clamped into the search lanes, (95, 40): west.
+  EXPECT_NEAR(std::abs(c.heading_rad), std::numbers::pi, 1e-9);
+}
+
+TEST_F(AppTest, RejectsInvalidParametersAndThenRunsNothing) {
+  cpt::test::FakeHal other;
+  PayloadApp bad(other.payload_hal());
+  PayloadParams p;
+  p.siz.n_min = 9;
+  p.siz.n_ini = 3;
+  EXPECT_EQ(bad.configure(p), cpt::hal::Status::kInvalidArgument);
+  EXPECT_FALSE(bad.configured());
+  other.sense({0, 0}, 0, 0);
+  bad.run_once(10'000);
+  EXPECT_TRUE(other.commands.empty());
+  EXPECT_EQ(other.kicks, 1);  // the watchdog is still kicked
+}
+
+TEST_F(AppTest, ADetectionStartsTrackInTowardUpFlowWithTheOffset) {
+  run(0.5, params.mission.home_m);
+  run(0.3, {50, 0}, 1e6);
+  EXPECT_EQ(behaviour(), Behaviour::kTrackIn);
+  const double upflow = std::numbers::pi;  // flow toward +x
+  const double h = app->telemetry().command.heading_rad;
+  const double off = std::abs(std::remainder(h - upflow, 2 * std::numbers::pi));
+  EXPECT_NEAR(off, params.behaviour.beta_rad, 1e-6);
+}
+
+TEST_F(AppTest, LosingContactForLambdaRecordsAnLcdpAtTheLastDetection) {
+  run(0.5, params.mission.home_m);
+  run(0.2, {40, 3}, 1e6);     // detections at (40, 3)
+  run(0.2, {41, 3}, 1e6);     // the last ones at (41, 3)
+  run(params.behaviour.lambda_s + 0.5, {45, 3}, 0.0);
+  EXPECT_EQ(behaviour(), Behaviour::kReacquire);
+  ASSERT_EQ(app->lcdps().size(), 1u);
+  EXPECT_EQ(app->lcdps().at(0).position_m, (Vec2{41, 3}));
+  EXPECT_NEAR(app->lcdps().at(0).upflow_rad, std::numbers::pi, 1e-9);
+  EXPECT_EQ(app->telemetry().lcdps, 1u);
+  // The cloverleaf's first leaf points down-flow (+x) from the LCDP.
+  const Vec2 g = app->telemetry().goal_m;
+  EXPECT_GT(g.x, 41.0);
+}
+
+TEST_F(AppTest, EnoughClusteredLcdpsDeclareTheSourceAndSendTheVehicleHome) {
+  run(0.5, params.mission.home_m);
+  for (int i = 0; i < params.siz.n_ini; ++i) {
+    run(0.2, {12.0 + 0.5 * i, 0.3 * i}, 1e6);
+    run(params.behaviour.lambda_s + 0.3, {20, 20}, 0.0);
+  }
+  ASSERT_TRUE(app->telemetry().source_declared);
+  EXPECT_NEAR(app->telemetry().source_m.x, 12.0, 1e-9);
+  run(0.3, {20, 20});
+  EXPECT_EQ(behaviour(), Behaviour::kReturnHome);
+  bool logged = false;
+  for (const auto& r : hal.records) logged |= r.event == cpt::hal::LogEvent::kSourceDeclared;
+  EXPECT_TRUE(logged);
+  run(0.3, params.mission.home_m);
+  EXPECT_EQ(behaviour(), Behaviour::kAtHome);
+  EXPECT_DOUBLE_EQ(hal.commands.back().speed_mps, 0.0);
+}
+
+TEST_F(AppTest, StaleNavigationHoldsTheLastSetPointThenAborts) {
+  run(0.5, params.mission.home_m);
+  const auto before = app->telemetry().command;
+  // Navigation stops updating; the other sensors go on.
+  for (int i = 0; i < 300; ++i) {
+    hal.now += 10'000;
+    const auto nav = hal.nav;
+    hal.sense(params.mission.home_m, 0.0, 0.0);
+    hal.nav = nav;
+    app->run_once(hal.now);
+  }
+  EXPECT_EQ(behaviour(), Behaviour::kTransit);  // 3 s < the 5 s timeout
+  EXPECT_DOUBLE_EQ(hal.commands.back().heading_rad, before.heading_rad);
+  EXPECT_GT(app->telemetry().control_steps_without_navigation, 0u);
+  for (int i = 0; i < 400; ++i) {  // navigation lost at 1.5 s: the 5 s timeout ends at 6.5 s
+    hal.now += 10'000;
+    app->run_once(hal.now);
+  }
+  EXPECT_EQ(behaviour(), Behaviour::kAbort);
+  EXPECT_DOUBLE_EQ(hal.commands.back().speed_mps, 0.0);
+  EXPECT_DOUBLE_EQ(hal.commands.back().depth_m, 0.0);  // Abort surfaces
+}
+
+TEST_F(AppTest, InvalidChemicalSamplesAreCountedAndNeverDetections) {
+  run(0.5, params.mission.home_m);
+  for (int i = 0; i < 50; ++i) {
+    hal.now += 10'000;
+    hal.sense({50, 0}, 0, std::nan(""));
+    app->run_once(hal.now);
+  }
+  EXPECT_NE(behaviour(), Behaviour::kTrackIn);
+  EXPECT_GT(app->detector().health().counters().rejected_non_finite, 0u);
+}
+
+TEST_F(AppTest, SetPointsNeverLeaveTheGeofence) {
+  run(0.5, params.mission.home_m);
+  run(0.2, {98, 48}, 1e6);  // Track-In at the corner: the look-ahead point is outside
+  const Vec2 g = app->telemetry().goal_m;
+  EXPECT_LE(g.x, 110 + params.mission.geofence_margin_m);
+  EXPECT_LE(g.y, 50 + params.mission.geofence_margin_m);
+}
+
+TEST_F(AppTest, TasksRunAtTheirDocumentedRates) {
+  run(10.0, params.mission.home_m);
+  const auto& s = app->scheduler();
+  EXPECT_EQ(std::string(s.task(0).name), "acquire");
+  EXPECT_EQ(s.counters(0).runs, 501u);  // 20 ms from t = 0: releases 0, 20, ..., 10000 ms
+  EXPECT_EQ(s.counters(1).runs, 100u);  // 100 ms
+  EXPECT_EQ(s.counters(2).runs, 10u);   // 1 s
+  EXPECT_EQ(s.counters(0).slips + s.counters(1).slips + s.counters(2).slips, 0u);
+}
+
+}  // namespace
