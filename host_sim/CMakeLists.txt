@@ -10,8 +10,8 @@ target_include_directories(cpt_sim_core INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(cpt_sim_core INTERFACE cpt::hal)
 
 # Physics modules register here, one line each (keep the order: cli last).
-# add_subdirectory(plume)
-# add_subdirectory(vehicle)
-# add_subdirectory(sensors)
-# add_subdirectory(sim_hal)
+add_subdirectory(plume)
+add_subdirectory(vehicle)
+add_subdirectory(sensors)
+add_subdirectory(sim_hal)
 add_subdirectory(cli)

@@ -5,5 +5,7 @@
 namespace cpt::sim {
 
 void add_siz_command(CLI::App& app);
+void add_plume_command(CLI::App& app);
+void add_vehicle_check_command(CLI::App& app);
 
 }  // namespace cpt::sim

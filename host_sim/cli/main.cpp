@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
       "Every subcommand has its own --help."};
   app.require_subcommand(1);
   cpt::sim::add_siz_command(app);
+  cpt::sim::add_plume_command(app);
+  cpt::sim::add_vehicle_check_command(app);
 
   try {
     app.parse(argc, argv);
@@ -21,6 +23,9 @@ int main(int argc, char** argv) {
     (void)app.exit(e);  // prints the reason and a pointer to --help on stderr
     return cpt::sim::kExitBadInput;
   } catch (const cpt::sim::CommandError& e) {
+    std::cerr << "cpt-sim: error: " << e.what() << '\n';
+    return cpt::sim::kExitBadInput;
+  } catch (const std::invalid_argument& e) {  // a parameter struct's validate()
     std::cerr << "cpt-sim: error: " << e.what() << '\n';
     return cpt::sim::kExitBadInput;
   } catch (const std::exception& e) {

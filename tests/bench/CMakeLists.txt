@@ -21,3 +21,10 @@ if(VALGRIND)
       -DPROBE=$<TARGET_FILE:siz_f_one_evaluation> -DBUDGET=1000000
       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_instruction_budget.cmake)
 endif()
+
+# The filament plume model at steady state in the paper scenario (issue 3): simulated seconds
+# per wall-clock second on one core.
+add_executable(plume_bench plume_bench.cpp)
+target_link_libraries(plume_bench PRIVATE cpt::plume benchmark::benchmark)
+target_include_directories(plume_bench PRIVATE ${PROJECT_SOURCE_DIR})
+cpt_host_rules(plume_bench)

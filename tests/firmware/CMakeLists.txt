@@ -3,6 +3,7 @@ cpt_add_test(siz_test
   SOURCES siz/lcdp_queue_test.cpp siz/siz_f_test.cpp siz/siz_f_property_test.cpp
   LIBS cpt::firmware)
 add_subdirectory(no_heap)
+add_subdirectory(link_check)
 cpt_add_test(sensing_test
   SOURCES sensing/sensor_health_test.cpp sensing/chemical_detector_test.cpp
           sensing/flow_estimator_test.cpp

@@ -1,1 +1,6 @@
 add_subdirectory(cli)
+add_subdirectory(plume)
+add_subdirectory(random)
+add_subdirectory(vehicle)
+add_subdirectory(sensors)
+add_subdirectory(sim_hal)

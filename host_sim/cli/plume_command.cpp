@@ -1,0 +1,291 @@
+// `cpt-sim plume`: the filament plume model alone (issue 3). Runs the paper scenario for a
+// number of simulated seconds and reports what a sensor would have met: a summary on stdout
+// (text, or one JSON object with --json), optionally one CSV row per step with the
+// concentration at each probe, and an SVG picture of the final state.
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "host_sim/cli/command_error.hpp"
+#include "host_sim/cli/commands.hpp"
+#include "host_sim/plume/plume_model.hpp"
+#include "host_sim/plume/plume_svg.hpp"
+
+namespace cpt::sim {
+namespace {
+
+struct PlumeOptions {
+  double seconds = 120.0;
+  std::uint64_t seed = 1;
+  double dt_s = 0.01;
+  std::string meander = "large";
+  std::string release = "regular";
+  std::vector<std::string> probes;
+  double threshold = 1.0e8;  // molecules per m^3 (= 100 per cm^3)
+  double tide_deg_per_s = 0.0;
+  double vertical_dispersion_mps = 0.0;
+  double source_depth_m = 0.0;
+  std::string svg;
+  std::string csv;
+  bool json = false;
+};
+
+struct Probe {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double z_m = 0.0;
+  std::uint64_t above = 0;
+};
+
+// Welford's running mean and variance.
+struct Running {
+  std::uint64_t n = 0;
+  double mean = 0.0;
+  double m2 = 0.0;
+  void add(double v) {
+    ++n;
+    const double d = v - mean;
+    mean += d / static_cast<double>(n);
+    m2 += d * (v - mean);
+  }
+  double std() const { return n > 1 ? std::sqrt(m2 / static_cast<double>(n - 1)) : 0.0; }
+};
+
+double parse_number(const std::string& text, const std::string& what) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v)) {
+    throw CommandError(what + ": '" + text + "' is not a finite number");
+  }
+  return v;
+}
+
+Probe parse_probe(const std::string& text, double default_z) {
+  std::vector<std::string> parts;
+  std::stringstream ss(text);
+  std::string part;
+  while (std::getline(ss, part, ',')) parts.push_back(part);
+  if (!text.empty() && text.back() == ',') parts.push_back("");
+  if (parts.size() != 2 && parts.size() != 3) {
+    throw CommandError("--probe '" + text + "': expected X,Y or X,Y,Z (metres)");
+  }
+  Probe p;
+  p.x_m = parse_number(parts[0], "--probe " + text);
+  p.y_m = parse_number(parts[1], "--probe " + text);
+  p.z_m = parts.size() == 3 ? parse_number(parts[2], "--probe " + text) : default_z;
+  if (p.z_m < 0.0) throw CommandError("--probe '" + text + "': depth Z must be >= 0");
+  return p;
+}
+
+PlumeParams to_params(const PlumeOptions& o) {
+  PlumeParams p;
+  if (o.meander == "small") {
+    p.meander = meander_params(Meander::kSmall);
+  } else if (o.meander == "large") {
+    p.meander = meander_params(Meander::kLarge);
+  } else {
+    throw CommandError("--meander must be 'small' or 'large', not '" + o.meander + "'");
+  }
+  if (o.release == "regular") {
+    p.release_mode = ReleaseMode::kRegular;
+  } else if (o.release == "poisson") {
+    p.release_mode = ReleaseMode::kPoisson;
+  } else {
+    throw CommandError("--release must be 'regular' or 'poisson', not '" + o.release + "'");
+  }
+  if (!std::isfinite(o.tide_deg_per_s)) throw CommandError("--tide-deg-per-s must be finite");
+  p.tide_rotation_rad_s = o.tide_deg_per_s * std::numbers::pi / 180.0;
+  p.vertical_dispersion_mps = o.vertical_dispersion_mps;
+  p.source_depth_m = o.source_depth_m;
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    throw CommandError(e.what());
+  }
+  return p;
+}
+
+void check_run_options(const PlumeOptions& o) {
+  if (!std::isfinite(o.seconds) || !(o.seconds > 0.0) || o.seconds > 1.0e6) {
+    throw CommandError("--seconds must be a finite number in (0, 1e6]");
+  }
+  if (!std::isfinite(o.dt_s) || !(o.dt_s > 0.0) || o.dt_s > 1.0) {
+    throw CommandError("--dt must be a finite number in (0, 1] s");
+  }
+  if (o.seconds / o.dt_s > 1.0e9) throw CommandError("--seconds / --dt exceeds 1e9 steps");
+  if (!std::isfinite(o.threshold) || o.threshold < 0.0) {
+    throw CommandError("--threshold must be a finite number >= 0");
+  }
+}
+
+std::string probe_label(const Probe& p) {
+  std::ostringstream s;
+  s << p.x_m << ',' << p.y_m;
+  return s.str();
+}
+
+void run_plume(const PlumeOptions& o) {
+  check_run_options(o);
+  const PlumeParams params = to_params(o);
+  std::vector<Probe> probes;
+  for (const auto& text : o.probes) probes.push_back(parse_probe(text, params.source_depth_m));
+
+  // Open the outputs before the run, so that a bad path fails at once.
+  std::ofstream csv;
+  if (!o.csv.empty()) {
+    csv.open(o.csv);
+    if (!csv) throw CommandError("--csv: cannot write '" + o.csv + "'");
+    csv.precision(9);
+    csv << "t_s";
+    for (std::size_t k = 0; k < probes.size(); ++k) csv << ",c" << k + 1;
+    csv << '\n';
+  }
+  std::ofstream svg;
+  if (!o.svg.empty()) {
+    svg.open(o.svg);
+    if (!svg) throw CommandError("--svg: cannot write '" + o.svg + "'");
+  }
+
+  PlumeModel plume(params, o.seed);
+  const auto steps = static_cast<std::uint64_t>(std::llround(o.seconds / o.dt_s));
+  const double cx = 0.5 * (params.area_x_min_m + params.area_x_max_m);
+  const double cy = 0.5 * (params.area_y_min_m + params.area_y_max_m);
+  Running u_stat;
+  Running v_stat;
+  Running heading_stat;
+  for (std::uint64_t s = 0; s < std::max<std::uint64_t>(steps, 1); ++s) {
+    plume.advance(o.dt_s);
+    const hal::Vec2 w = plume.flow().velocity_at(cx, cy);
+    const hal::Vec2 mean = plume.mean_flow();
+    u_stat.add(w.x);
+    v_stat.add(w.y);
+    // Heading relative to the current mean flow's direction, wrapped to (-180, 180].
+    double rel = std::atan2(w.y, w.x) - std::atan2(mean.y, mean.x);
+    rel = std::remainder(rel, 2.0 * std::numbers::pi);
+    heading_stat.add(rel * 180.0 / std::numbers::pi);
+    if (csv.is_open()) csv << plume.time_s();
+    for (Probe& p : probes) {
+      const double c = plume.chemistry().concentration_at(p.x_m, p.y_m, p.z_m);
+      if (c > o.threshold) ++p.above;
+      if (csv.is_open()) csv << ',' << c;
+    }
+    if (csv.is_open()) csv << '\n';
+  }
+  if (csv.is_open() && !csv.flush()) throw CommandError("--csv: writing '" + o.csv + "' failed");
+
+  if (svg.is_open()) {
+    SvgOptions so;
+    for (std::size_t k = 0; k < probes.size(); ++k) {
+      so.probes.push_back({{probes[k].x_m, probes[k].y_m}, "probe " + std::to_string(k + 1)});
+    }
+    so.home = SvgMarker{{110.0, 40.0}, "home"};
+    std::ostringstream title;
+    title << "Filament plume (Farrell et al. 2002), " << o.meander << " meander, seed " << o.seed
+          << ", t = " << plume.time_s() << " s, " << plume.filaments().size()
+          << " filaments; discs: 2R, arrows: 2 s of current";
+    so.title = title.str();
+    write_plume_svg(svg, plume, so);
+    if (!svg.flush()) throw CommandError("--svg: writing '" + o.svg + "' failed");
+  }
+
+  const auto n = static_cast<double>(u_stat.n);
+  if (o.json) {
+    nlohmann::ordered_json out;
+    out["seed"] = o.seed;
+    out["seconds"] = plume.time_s();
+    out["dt"] = o.dt_s;
+    out["meander"] = o.meander;
+    out["filaments"] = plume.filaments().size();
+    out["released"] = plume.filaments().released();
+    out["removed"] = plume.filaments().removed();
+    out["dropped"] = plume.filaments().dropped_releases();
+    out["center"] = {cx, cy};
+    out["center_u_mean"] = u_stat.mean;
+    out["center_v_mean"] = v_stat.mean;
+    out["center_u_std"] = u_stat.std();
+    out["center_v_std"] = v_stat.std();
+    out["center_heading_std_deg"] = heading_stat.std();
+    out["threshold"] = o.threshold;
+    auto list = nlohmann::ordered_json::array();
+    for (const Probe& p : probes) {
+      nlohmann::ordered_json j;
+      j["x"] = p.x_m;
+      j["y"] = p.y_m;
+      j["z"] = p.z_m;
+      j["fraction_above"] = static_cast<double>(p.above) / n;
+      list.push_back(j);
+    }
+    out["probes"] = list;
+    out["wind_solver_steps"] = plume.wind().solver_steps();
+    out["wind_solver_substeps"] = plume.wind().solver_substeps();
+    std::cout << out.dump() << '\n';
+    return;
+  }
+  std::cout << "plume: " << o.meander << " meander, seed " << o.seed << ", t = " << plume.time_s()
+            << " s, dt = " << o.dt_s << " s\n"
+            << "filaments: " << plume.filaments().size() << " alive, "
+            << plume.filaments().released() << " released, " << plume.filaments().removed()
+            << " removed, " << plume.filaments().dropped_releases() << " dropped\n"
+            << "wind at the area's centre (" << cx << ", " << cy << "): u mean " << u_stat.mean
+            << " m/s, u std " << u_stat.std() << " m/s, v mean " << v_stat.mean << " m/s, v std "
+            << v_stat.std() << " m/s, heading std " << heading_stat.std() << " deg\n";
+  for (std::size_t k = 0; k < probes.size(); ++k) {
+    std::cout << "probe " << k + 1 << " (" << probe_label(probes[k]) << ", z " << probes[k].z_m
+              << "): above " << o.threshold << " for "
+              << 100.0 * static_cast<double>(probes[k].above) / n << " % of the time\n";
+  }
+}
+
+}  // namespace
+
+void add_plume_command(CLI::App& app) {
+  auto o = std::make_shared<PlumeOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "plume",
+      "Run the filament plume model (Farrell et al. 2002) of the paper scenario alone.\n"
+      "Area [0,100] x [-50,50] m, source (10, 0), 5 filaments/s, mean flow 1 m/s toward +x.\n"
+      "Prints a summary (filament count, wind statistics at the area's centre, per-probe\n"
+      "fraction of time above --threshold); --json prints it as one JSON object with the keys\n"
+      "filaments, center_u_mean, center_u_std, center_v_std, center_heading_std_deg, probes.\n"
+      "Bad arguments print a reason on stderr and exit with status 2.");
+  cmd->add_option("--seconds", o->seconds, "simulated time, s")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "run seed (the same seed gives the same run)")
+      ->capture_default_str();
+  cmd->add_option("--dt", o->dt_s, "time step, s, in (0, 1]")->capture_default_str();
+  cmd->add_option("--meander", o->meander, "small | large (Farrell 2002's two settings)")
+      ->capture_default_str();
+  cmd->add_option("--release", o->release, "regular | poisson filament releases")
+      ->capture_default_str();
+  cmd->add_option("--probe", o->probes,
+                  "X,Y[,Z]: a point where the concentration is sampled every step (repeatable;"
+                  " Z = depth, default the source depth)");
+  cmd->add_option("--threshold", o->threshold,
+                  "detection threshold for fraction_above, molecules/m^3")
+      ->capture_default_str();
+  cmd->add_option("--tide-deg-per-s", o->tide_deg_per_s,
+                  "rotation rate of the mean flow's direction (tides), deg/s")
+      ->capture_default_str();
+  cmd->add_option("--vertical-dispersion", o->vertical_dispersion_mps,
+                  "vertical dispersion, published-step m/s (0: 2-D plume)")
+      ->capture_default_str();
+  cmd->add_option("--source-depth", o->source_depth_m, "source depth, m")->capture_default_str();
+  cmd->add_option("--svg", o->svg, "write a picture of the final state to this file");
+  cmd->add_option("--csv", o->csv, "write t_s and the concentration at each probe, per step");
+  cmd->add_flag("--json", o->json, "print the summary as one JSON object");
+  cmd->callback([o] { run_plume(*o); });
+}
+
+}  // namespace cpt::sim

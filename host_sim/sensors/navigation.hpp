@@ -1,0 +1,59 @@
+#pragma once
+// The vehicle computer's navigation solution as the payload receives it (a DVL-aided
+// dead-reckoning INS): at `rate_hz`, truth plus
+//
+//   position: drift(t) + white noise (position_noise_std_m per axis)
+//             drift(t) = drift_velocity_mps * t + random walk with
+//             drift_random_walk_m_per_sqrt_s (per axis: variance grows as sigma^2 t)
+//   heading:  heading_bias_rad + white noise (heading_noise_std_rad), wrapped
+//   depth:    white noise (depth_noise_std_m); a pressure sensor does not drift
+//
+// The random walk is advanced at each report by the time since the previous one, so its
+// statistics do not depend on the physics step. A report is lost (valid = false) with
+// `dropout_probability` (values NaN); the drift keeps growing underneath.
+#include <cstdint>
+#include <optional>
+
+#include "hal/navigation_source.hpp"
+#include "host_sim/random/rng.hpp"
+#include "host_sim/sensors/sample_clock.hpp"
+#include "host_sim/vehicle/vehicle.hpp"
+
+namespace cpt::sim {
+
+struct NavigationParams {
+  double rate_hz = 10.0;                          // vehicle computer's navigation broadcast
+  double position_noise_std_m = 0.1;              // per axis (assumed)
+  double drift_random_walk_m_per_sqrt_s = 0.02;   // ~0.6 m (1 sigma) after 1000 s (assumed)
+  hal::Vec2 drift_velocity_mps{};                 // systematic drift, e.g. a compass bias
+  double heading_noise_std_rad = 0.0087;          // 0.5 deg (assumed)
+  double heading_bias_rad = 0.0;
+  double depth_noise_std_m = 0.02;                // (assumed)
+  double dropout_probability = 0.0;               // per report
+
+  // Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
+class NavigationModel {
+ public:
+  NavigationModel(const NavigationParams& params, std::uint64_t noise_seed,
+                  std::uint64_t dropout_seed);
+
+  // Call once per physics step, after the vehicle has advanced to now_us.
+  void update(std::uint64_t now_us, const VehicleTruth& vehicle);
+  const std::optional<hal::NavigationSample>& latest() const { return latest_; }
+  // The accumulated drift (truth, for tests and plots).
+  hal::Vec2 drift_m() const { return drift_m_; }
+
+ private:
+  NavigationParams params_;
+  SampleClock clock_;
+  Xoshiro256pp noise_;
+  Xoshiro256pp dropouts_;
+  hal::Vec2 drift_m_{};
+  std::uint64_t last_report_us_ = 0;
+  std::optional<hal::NavigationSample> latest_;
+};
+
+}  // namespace cpt::sim

@@ -1,0 +1,115 @@
+// `cpt-sim plume` as a user meets it.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "run_command.hpp"
+
+namespace {
+
+using cpt::test::run_cpt_sim;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string temp_path(const std::string& name) { return cpt::test::write_temp_file(name, ""); }
+
+TEST(PlumeCli, JsonSummaryHasTheDocumentedKeys) {
+  const auto r = run_cpt_sim({"plume", "--seconds", "20", "--seed", "3", "--probe", "20,0",
+                              "--probe", "40,5,0", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"filaments", "center_u_mean", "center_u_std", "center_v_std",
+                          "center_heading_std_deg", "probes"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  // 20 s at 5 per second, none has reached x = 100 yet (101 if t lands a hair past 20 s).
+  EXPECT_NEAR(j["filaments"].get<double>(), 100.0, 1.0);
+  ASSERT_EQ(j["probes"].size(), 2u);
+  EXPECT_EQ(j["probes"][1]["x"], 40.0);
+  EXPECT_EQ(j["probes"][1]["y"], 5.0);
+  const double f = j["probes"][0]["fraction_above"];
+  EXPECT_GE(f, 0.0);
+  EXPECT_LE(f, 1.0);
+  EXPECT_GT(j["center_u_std"].get<double>(), 0.0);
+}
+
+TEST(PlumeCli, TheSeedDecidesTheOutput) {
+  const std::vector<std::string> a = {"plume", "--seconds", "10", "--seed", "5", "--json"};
+  auto b = a;
+  b[4] = "6";
+  const auto r1 = run_cpt_sim(a), r2 = run_cpt_sim(a), r3 = run_cpt_sim(b);
+  ASSERT_EQ(r1.status, 0) << r1.err;
+  EXPECT_EQ(r1.out, r2.out);
+  EXPECT_NE(r1.out, r3.out);
+}
+
+TEST(PlumeCli, TextSummaryByDefault) {
+  const auto r = run_cpt_sim({"plume", "--seconds", "5", "--meander", "small", "--probe", "15,0"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("filaments: 25 alive"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("probe 1 (15,0"), std::string::npos) << r.out;
+}
+
+TEST(PlumeCli, CsvHasOneRowPerStepAndSvgShowsTheState) {
+  const std::string csv = temp_path("plume.csv");
+  const std::string svg = temp_path("plume.svg");
+  const auto r = run_cpt_sim({"plume", "--seconds", "2", "--dt", "0.02", "--meander", "small",
+                              "--probe", "10.5,0", "--probe", "30,0", "--csv", csv, "--svg", svg});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(slurp(csv));
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "t_s,c1,c2");
+  int rows = 0;
+  double max_c1 = 0.0;
+  while (std::getline(lines, line)) {
+    ++rows;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 2) << line;
+    max_c1 = std::max(max_c1, std::stod(line.substr(line.find(',') + 1)));
+  }
+  EXPECT_EQ(rows, 100);
+  EXPECT_GT(max_c1, 0.0);  // half a metre down-flow of the source, filaments pass
+  const std::string picture = slurp(svg);
+  EXPECT_EQ(picture.rfind("<svg", 0), 0u);
+  EXPECT_NE(picture.find("</svg>"), std::string::npos);
+  EXPECT_NE(picture.find("<circle"), std::string::npos);
+  EXPECT_NE(picture.find("<line"), std::string::npos);
+  EXPECT_NE(picture.find("probe 2"), std::string::npos);
+  EXPECT_NE(picture.find("source"), std::string::npos);
+}
+
+TEST(PlumeCli, BadArgumentsExitWithStatus2) {
+  const std::vector<std::vector<std::string>> bad = {
+      {"plume", "--meander", "medium"},
+      {"plume", "--dt", "0"},
+      {"plume", "--dt", "nan"},
+      {"plume", "--seconds", "-1"},
+      {"plume", "--seed", "abc"},
+      {"plume", "--probe", "1"},
+      {"plume", "--probe", "1,x"},
+      {"plume", "--probe", "1,2,-3"},
+      {"plume", "--release", "sometimes"},
+      {"plume", "--threshold", "-1"},
+      {"plume", "--source-depth", "-2"},
+      {"plume", "--seconds", "1", "--csv", "/nonexistent-dir/x.csv"},
+  };
+  for (const auto& args : bad) {
+    const auto r = run_cpt_sim(args);
+    std::string joined;
+    for (const auto& a : args) joined += a + " ";
+    EXPECT_EQ(r.status, 2) << joined << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << joined << "\n" << r.out;
+    EXPECT_FALSE(r.err.empty()) << joined;
+  }
+}
+
+}  // namespace

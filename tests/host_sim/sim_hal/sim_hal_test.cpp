@@ -1,0 +1,124 @@
+// The simulated HAL back ends one by one: their Status contracts as hal/ documents them.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "host_sim/sim_hal/sim_devices.hpp"
+
+namespace {
+
+using cpt::hal::Status;
+using namespace cpt::sim;
+
+std::vector<std::byte> bytes(std::initializer_list<int> v) {
+  std::vector<std::byte> out;
+  for (int b : v) out.push_back(static_cast<std::byte>(b));
+  return out;
+}
+
+TEST(MemoryParameterStore, FollowsTheHalContract) {
+  MemoryParameterStore store(8);
+  std::array<std::byte, 16> buffer{};
+  std::size_t length = 99;
+  EXPECT_EQ(store.load(buffer, length), Status::kNoData);
+  EXPECT_EQ(length, 0u);
+  const auto blob = bytes({1, 2, 3, 4, 5});
+  ASSERT_EQ(store.store(blob), Status::kOk);
+  ASSERT_EQ(store.load(buffer, length), Status::kOk);
+  EXPECT_EQ(length, 5u);
+  EXPECT_TRUE(std::equal(blob.begin(), blob.end(), buffer.begin()));
+  // Too small a buffer: kCapacity, nothing copied, the size reported.
+  std::array<std::byte, 3> small{};
+  EXPECT_EQ(store.load(small, length), Status::kCapacity);
+  EXPECT_EQ(length, 5u);
+  EXPECT_EQ(small[0], std::byte{0});
+  // A blob beyond the capacity is refused whole; the old one stays.
+  EXPECT_EQ(store.store(bytes({9, 9, 9, 9, 9, 9, 9, 9, 9})), Status::kCapacity);
+  ASSERT_EQ(store.load(buffer, length), Status::kOk);
+  EXPECT_EQ(length, 5u);
+  EXPECT_EQ(buffer[0], std::byte{1});
+}
+
+TEST(MemoryMissionLog, KeepsRecordsUpToItsCapacity) {
+  MemoryMissionLog log(2);
+  cpt::hal::LogRecord r;
+  r.time_us = 10;
+  r.event = cpt::hal::LogEvent::kDetection;
+  r.values = {1.5, -2.25, 0.1, 0.0};
+  EXPECT_EQ(log.write(r), Status::kOk);
+  r.time_us = 20;
+  EXPECT_EQ(log.write(r), Status::kOk);
+  EXPECT_EQ(log.write(r), Status::kCapacity);
+  EXPECT_EQ(log.records().size(), 2u);
+  EXPECT_EQ(log.dropped(), 1u);
+  std::ostringstream csv;
+  log.write_csv(csv);
+  EXPECT_EQ(csv.str(),
+            "time_us,event,v0,v1,v2,v3\n"
+            "10,2,1.5,-2.25,0.10000000000000001,0\n"
+            "20,2,1.5,-2.25,0.10000000000000001,0\n");
+}
+
+TEST(SimWatchdog, BitesOnlyWhenArmedAndStarved) {
+  SimClock clock;
+  SimWatchdog dog(clock);
+  dog.check(10'000'000);
+  EXPECT_EQ(dog.bites(), 0u);  // not armed
+  EXPECT_EQ(dog.arm(0), Status::kInvalidArgument);
+  ASSERT_EQ(dog.arm(100), Status::kOk);
+  for (std::uint64_t t = 0; t <= 1'000'000; t += 10'000) {
+    clock.set(t);
+    dog.kick();
+    dog.check(t);
+  }
+  EXPECT_EQ(dog.bites(), 0u);
+  // Starved: bites once the 100 ms have passed, then again every 100 ms.
+  for (std::uint64_t t = 1'010'000; t <= 1'350'000; t += 10'000) dog.check(t);
+  EXPECT_EQ(dog.bites(), 3u);
+  EXPECT_EQ(dog.first_bite_us(), 1'110'000u);
+}
+
+TEST(SimVehicleCommandSink, ForwardsFiniteSetpointsToTheAutopilots) {
+  Vehicle vehicle(VehicleParams{});
+  SimVehicleCommandSink sink(vehicle);
+  cpt::hal::VehicleCommand c;
+  c.heading_rad = 1.0;
+  c.speed_mps = 1.5;
+  c.depth_m = 3.0;
+  ASSERT_EQ(sink.send(c), Status::kOk);
+  EXPECT_EQ(vehicle.setpoint().heading_rad, 1.0);
+  EXPECT_EQ(vehicle.setpoint().speed_mps, 1.5);
+  EXPECT_EQ(vehicle.setpoint().depth_m, 3.0);
+  c.speed_mps = std::nan("");
+  EXPECT_EQ(sink.send(c), Status::kInvalidArgument);
+  EXPECT_EQ(vehicle.setpoint().speed_mps, 1.5);  // not sent
+  c.speed_mps = 2.0;
+  sink.set_busy(true);
+  EXPECT_EQ(sink.send(c), Status::kWouldBlock);
+  EXPECT_EQ(vehicle.setpoint().speed_mps, 1.5);
+  sink.set_busy(false);
+  EXPECT_EQ(sink.send(c), Status::kOk);
+  EXPECT_EQ(vehicle.setpoint().speed_mps, 2.0);
+  EXPECT_EQ(sink.accepted(), 2u);
+  EXPECT_EQ(sink.rejected(), 2u);
+}
+
+TEST(SimSensors, ReportNoDataBeforeTheFirstSample) {
+  Fluorometer f(FluorometerParams{}, 1, 2);
+  Dvl d(DvlParams{}, 1, 2);
+  NavigationModel n(NavigationParams{}, 1, 2);
+  SimChemicalSensor chem(f);
+  SimFlowSensor flow(d);
+  SimNavigation nav(n);
+  cpt::hal::ChemicalSample cs;
+  cpt::hal::DvlSample ds;
+  cpt::hal::NavigationSample ns;
+  EXPECT_EQ(chem.latest(cs), Status::kNoData);
+  EXPECT_EQ(flow.latest(ds), Status::kNoData);
+  EXPECT_EQ(nav.latest(ns), Status::kNoData);
+}
+
+}  // namespace
