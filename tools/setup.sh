@@ -9,6 +9,7 @@ packages=(
   libbenchmark-dev valgrind                # benchmarks, instruction counts
   libeigen3-dev libnlopt-cxx-dev           # host_sim numerics and tuning
   libcli11-dev nlohmann-json3-dev libfmt-dev  # host_sim command line, JSON, formatting
+  libopenmpi-dev openmpi-bin               # campaigns across MPI ranks (CPT_WITH_MPI)
 )
 
 missing=()

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "firmware/guidance/angles.hpp"
+#include "firmware/guidance/current_compensation.hpp"
 
 namespace cpt::app {
 namespace {
@@ -255,6 +256,11 @@ void PayloadApp::steer(std::uint64_t now_us) {
   }
   telemetry_.goal_m = goal;
   telemetry_.geofence_clamps = geofence_.clamps();
+  // Steer so that the track over ground, not the bow, points at the goal.
+  if (has_upflow_) {
+    heading = guidance::crab_heading(heading, telemetry_.flow.mean_flow_mps,
+                                     params_.mission.cruise_speed_mps);
+  }
   cmd.heading_rad = guidance::wrap_pi(heading);
   cmd.speed_mps = params_.mission.cruise_speed_mps;
   send_command(cmd);

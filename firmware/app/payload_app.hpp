@@ -80,6 +80,7 @@ class PayloadApp {
  public:
   static constexpr std::size_t kLcdpCapacity = 128;
   static constexpr std::size_t kTaskCount = 3;
+  static constexpr std::size_t kControlTask = 1;  // index in kTasks, for tracing
 
   explicit PayloadApp(const PayloadHal& hal);
 

@@ -21,7 +21,7 @@ struct MissionParams {
   // The paper scenario: operation area [0,100] x [-50,50] m, home (110, 40) outside it.
   guidance::Rect operation_area{{0.0, -50.0}, {100.0, 50.0}};
   hal::Vec2 home_m{110.0, 40.0};
-  double geofence_margin_m = 10.0;  // the fence is the area enlarged to contain home, + this
+  double geofence_margin_m = 5.0;   // the fence is the area enlarged to contain home, + this
   double cruise_speed_mps = 2.0;    // through the water
   double depth_m = 2.0;             // the survey depth (positive down)
   double lookahead_m = 20.0;        // heading-only behaviours steer at a point this far ahead

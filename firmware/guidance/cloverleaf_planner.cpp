@@ -11,14 +11,11 @@ hal::Status CloverleafParams::validate() const {
   if (leaves < 2 || leaves > 8 || repetitions < 1 || repetitions > 10) {
     return hal::Status::kInvalidArgument;
   }
-  if (!std::isfinite(leaf_length_m) || !std::isfinite(half_angle_rad) ||
-      !std::isfinite(turning_radius_m) || turning_radius_m <= 0.0) {
+  if (!std::isfinite(leaf_length_m) || !std::isfinite(turning_radius_m) ||
+      turning_radius_m <= 0.0) {
     return hal::Status::kInvalidArgument;
   }
-  const double max_half = std::numbers::pi / leaves;
-  if (half_angle_rad <= 0.0 || half_angle_rad >= max_half) return hal::Status::kInvalidArgument;
-  if (leaf_length_m <= turning_radius_m) return hal::Status::kInvalidArgument;
-  if (2.0 * leaf_length_m * std::sin(half_angle_rad) < 2.0 * turning_radius_m) {
+  if (leaf_length_m <= turning_radius_m || leaf_length_m > 1000.0) {
     return hal::Status::kInvalidArgument;
   }
   return hal::Status::kOk;
@@ -41,15 +38,13 @@ void CloverleafPlanner::start(hal::Vec2 centre_m, double downflow_rad) {
 
 hal::Status CloverleafPlanner::current(hal::Vec2& waypoint_m) const {
   if (!started_ || done()) return hal::Status::kNoData;
-  const unsigned within_leaf = index_ % 3u;
-  if (within_leaf == 2u) {
+  if (index_ % kWaypointsPerLeaf == 1u) {
     waypoint_m = centre_m_;
     return hal::Status::kOk;
   }
-  const unsigned leaf = (index_ / 3u) % params_.leaves;
+  const unsigned leaf = (index_ / kWaypointsPerLeaf) % params_.leaves;
   const double axis = downflow_rad_ + 2.0 * std::numbers::pi * leaf / params_.leaves;
-  const double side = within_leaf == 0u ? -params_.half_angle_rad : params_.half_angle_rad;
-  waypoint_m = centre_m_ + params_.leaf_length_m * unit(axis + side);
+  waypoint_m = centre_m_ + params_.leaf_length_m * unit(axis);
   return hal::Status::kOk;
 }
 

@@ -1,13 +1,13 @@
 #pragma once
 // The Reacquire-Plume cast: a cloverleaf centred on the LCDP. Each leaf runs out from the
-// centre along its axis, turns across it and comes back, and is longer than the vehicle's
-// turning radius so that the vehicle can actually fly it; the first leaf points down-flow so
-// that a vehicle which overshot the source re-crosses the plume behind it (Kang et al. II.A).
-// The whole pattern is repeated N_re times.
+// centre along its axis and back; the vehicle flies the turn at the far end at its own
+// turning radius, so a leaf is a teardrop about two turning radii wide. A leaf must be longer
+// than the turning radius (Kang et al. II.A: 10-15 m for a REMUS) or there is no room for
+// that turn. The first leaf points down-flow, so that a vehicle which overshot the source
+// re-crosses the plume behind it. The whole pattern is repeated N_re times.
 //
-// Leaf k (k = 0 .. leaves-1) has axis a_k = down-flow + k * 2 pi / leaves and three
-// waypoints: centre + L * u(a_k - h), centre + L * u(a_k + h), centre. With half-angle h the
-// leaf's far end is 2 L sin h wide, chosen >= twice the turning radius.
+// Leaf k (k = 0 .. leaves-1) has axis a_k = down-flow + k * 2 pi / leaves and two waypoints:
+// centre + L * u(a_k), then centre.
 #include <cstdint>
 
 #include "hal/status.hpp"
@@ -16,19 +16,20 @@
 namespace cpt::guidance {
 
 struct CloverleafParams {
-  double leaf_length_m = 25.0;  // > turning radius (10-15 m for a REMUS, per the paper)
-  double half_angle_rad = 0.5;  // ~29 deg: far end 2*25*sin(0.5) = 24 m wide
+  double leaf_length_m = 20.0;  // > turning radius (10-15 m for a REMUS, per the paper)
   std::uint8_t leaves = 4;
   std::uint8_t repetitions = 2;  // N_re: 2 or 3 in the paper's in-water tests
   double turning_radius_m = 10.0;  // the vehicle's, for validation
 
-  // leaves in [2, 8], repetitions in [1, 10], half-angle in (0, pi/leaves), turning radius
-  // > 0, leaf length > turning radius and a far end at least two turning radii wide.
+  // leaves in [2, 8], repetitions in [1, 10], turning radius > 0, leaf length > turning
+  // radius and at most 1000 m.
   hal::Status validate() const;
 };
 
 class CloverleafPlanner {
  public:
+  static constexpr unsigned kWaypointsPerLeaf = 2;  // the far end, then the centre
+
   hal::Status configure(const CloverleafParams& params);
 
   // Starts a new cast around `centre_m`, the first leaf toward `downflow_rad`.
@@ -41,7 +42,7 @@ class CloverleafPlanner {
   bool done() const { return index_ >= total(); }
   std::uint16_t index() const { return index_; }
   std::uint16_t total() const {
-    return static_cast<std::uint16_t>(3u * params_.leaves * params_.repetitions);
+    return static_cast<std::uint16_t>(kWaypointsPerLeaf * params_.leaves * params_.repetitions);
   }
   const CloverleafParams& params() const { return params_; }
 

@@ -3,10 +3,12 @@ add_executable(cpt-sim
   main.cpp
   lcdp_csv.cpp
   siz_command.cpp
+  run_command.cpp
+  mission_campaign.cpp
   plume_command.cpp
   vehicle_command.cpp
 )
-target_link_libraries(cpt-sim PRIVATE cpt::firmware CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_link_libraries(cpt-sim PRIVATE cpt::plume)
+target_link_libraries(cpt-sim PRIVATE cpt::firmware cpt::mission CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(cpt-sim PRIVATE cpt::plume cpt::campaign_cli)
 target_link_libraries(cpt-sim PRIVATE cpt::vehicle)
 cpt_host_rules(cpt-sim)

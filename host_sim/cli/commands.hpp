@@ -5,6 +5,8 @@
 namespace cpt::sim {
 
 void add_siz_command(CLI::App& app);
+void add_run_command(CLI::App& app);
+void add_mission_campaign_command(CLI::App& app);  // mission_campaign.cpp
 void add_plume_command(CLI::App& app);
 void add_vehicle_check_command(CLI::App& app);
 

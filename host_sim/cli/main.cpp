@@ -5,6 +5,7 @@
 
 #include "host_sim/cli/command_error.hpp"
 #include "host_sim/cli/commands.hpp"
+#include "host_sim/scenario/json_reader.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -12,6 +13,8 @@ int main(int argc, char** argv) {
       "Every subcommand has its own --help."};
   app.require_subcommand(1);
   cpt::sim::add_siz_command(app);
+  cpt::sim::add_run_command(app);
+  cpt::sim::add_mission_campaign_command(app);
   cpt::sim::add_plume_command(app);
   cpt::sim::add_vehicle_check_command(app);
 
@@ -23,6 +26,9 @@ int main(int argc, char** argv) {
     (void)app.exit(e);  // prints the reason and a pointer to --help on stderr
     return cpt::sim::kExitBadInput;
   } catch (const cpt::sim::CommandError& e) {
+    std::cerr << "cpt-sim: error: " << e.what() << '\n';
+    return cpt::sim::kExitBadInput;
+  } catch (const cpt::sim::ScenarioError& e) {  // a scenario or params file
     std::cerr << "cpt-sim: error: " << e.what() << '\n';
     return cpt::sim::kExitBadInput;
   } catch (const std::invalid_argument& e) {  // a parameter struct's validate()

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "fake_hal.hpp"
+#include "firmware/guidance/current_compensation.hpp"
 
 namespace {
 
@@ -65,10 +66,20 @@ TEST_F(AppTest, ADetectionStartsTrackInTowardUpFlowWithTheOffset) {
   run(0.5, params.mission.home_m);
   run(0.3, {50, 0}, 1e6);
   EXPECT_EQ(behaviour(), Behaviour::kTrackIn);
-  const double upflow = std::numbers::pi;  // flow toward +x
+  // The ground track heads up-flow (flow toward +x) offset by beta; the bow crabs into the
+  // 1 m/s current to hold that track.
+  const double upflow = std::numbers::pi;
   const double h = app->telemetry().command.heading_rad;
-  const double off = std::abs(std::remainder(h - upflow, 2 * std::numbers::pi));
-  EXPECT_NEAR(off, params.behaviour.beta_rad, 1e-6);
+  const Vec2 flow = app->telemetry().flow.mean_flow_mps;
+  const double side = app->telemetry().behaviour == Behaviour::kTrackIn ? 1.0 : 0.0;
+  ASSERT_EQ(side, 1.0);
+  bool matched = false;
+  for (const double s : {1.0, -1.0}) {
+    const double track = upflow + s * params.behaviour.beta_rad;
+    const double want = cpt::guidance::crab_heading(track, flow, params.mission.cruise_speed_mps);
+    matched |= std::abs(std::remainder(h - want, 2 * std::numbers::pi)) < 1e-6;
+  }
+  EXPECT_TRUE(matched) << h;
 }
 
 TEST_F(AppTest, LosingContactForLambdaRecordsAnLcdpAtTheLastDetection) {

@@ -33,21 +33,16 @@ TEST(Cloverleaf, FirstLeafPointsDownFlowAndEveryLeafIsLongerThanTheTurningRadius
   ASSERT_EQ(p.configure(params), Status::kOk);
   const Vec2 centre{30, -5};
   p.start(centre, 0.0);  // flow toward +x
-  ASSERT_EQ(p.total(), 3 * params.leaves * params.repetitions);
-  Vec2 a, b;
-  ASSERT_EQ(p.current(a), Status::kOk);
+  ASSERT_EQ(p.total(), 2 * params.leaves * params.repetitions);
+  Vec2 far, back;
+  ASSERT_EQ(p.current(far), Status::kOk);
+  const Vec2 out = far - centre;
+  EXPECT_NEAR(std::atan2(out.y, out.x), 0.0, 1e-12);  // down-flow
+  EXPECT_NEAR(norm(out), params.leaf_length_m, 1e-9);
+  EXPECT_GT(norm(out), params.turning_radius_m);
   p.advance();
-  ASSERT_EQ(p.current(b), Status::kOk);
-  // The first leaf's two far points straddle the down-flow axis.
-  const Vec2 mid = 0.5 * (a + b) - centre;
-  EXPECT_NEAR(std::atan2(mid.y, mid.x), 0.0, 1e-12);
-  EXPECT_NEAR(norm(a - centre), params.leaf_length_m, 1e-9);
-  EXPECT_GT(norm(a - centre), params.turning_radius_m);
-  EXPECT_GE(norm(a - b), 2 * params.turning_radius_m);
-  p.advance();
-  Vec2 c;
-  ASSERT_EQ(p.current(c), Status::kOk);
-  EXPECT_EQ(c, centre);  // each leaf returns to the centre
+  ASSERT_EQ(p.current(back), Status::kOk);
+  EXPECT_EQ(back, centre);  // each leaf returns to the centre
 }
 
 TEST(Cloverleaf, LeavesAreEvenlySpacedAndThePatternRepeatsNRe) {
@@ -58,14 +53,13 @@ TEST(Cloverleaf, LeavesAreEvenlySpacedAndThePatternRepeatsNRe) {
   p.start({0, 0}, kPi / 2);
   std::vector<double> axes;
   while (!p.done()) {
-    Vec2 w1, w2;
-    ASSERT_EQ(p.current(w1), Status::kOk);
+    Vec2 far, back;
+    ASSERT_EQ(p.current(far), Status::kOk);
     p.advance();
-    ASSERT_EQ(p.current(w2), Status::kOk);
+    ASSERT_EQ(p.current(back), Status::kOk);
+    EXPECT_EQ(back, (Vec2{0, 0}));
     p.advance();
-    p.advance();  // the centre
-    const Vec2 m = 0.5 * (w1 + w2);
-    axes.push_back(std::atan2(m.y, m.x));
+    axes.push_back(std::atan2(far.y, far.x));
   }
   ASSERT_EQ(axes.size(), 4u * 3u);
   for (std::size_t i = 0; i < axes.size(); ++i) {
@@ -80,10 +74,10 @@ TEST(Cloverleaf, ParametersThatTheVehicleCannotFlyAreRejected) {
   p.leaf_length_m = p.turning_radius_m;  // not longer than the turning radius
   EXPECT_EQ(p.validate(), Status::kInvalidArgument);
   p = {};
-  p.half_angle_rad = 0.1;  // far end 2*25*sin(0.1) = 5 m: narrower than a turn
+  p.repetitions = 0;
   EXPECT_EQ(p.validate(), Status::kInvalidArgument);
   p = {};
-  p.repetitions = 0;
+  p.leaves = 1;
   EXPECT_EQ(p.validate(), Status::kInvalidArgument);
   p = {};
   p.leaf_length_m = std::nan("");

@@ -1,0 +1,46 @@
+#include "host_sim/campaign/run_csv.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <stdexcept>
+
+namespace cpt::sim::campaign {
+namespace {
+
+std::string number(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace
+
+void write_runs_csv(std::ostream& out, const CampaignRuns& runs) {
+  if (runs.indices.size() != runs.results.size()) {
+    throw std::invalid_argument("write_runs_csv: indices and results differ in size");
+  }
+  out << kRunCsvHeader << '\n';
+  for (std::size_t k = 0; k < runs.results.size(); ++k) {
+    const MissionResult& r = runs.results[k];
+    out << runs.indices[k] << ',' << r.seed << ',' << to_string(r.outcome) << ','
+        << (r.declared ? 1 : 0) << ',';
+    if (r.declared) {
+      out << number(r.source_m.x) << ',' << number(r.source_m.y) << ',' << number(r.error_m)
+          << ',' << number(r.identification_time_s);
+    } else {
+      out << ",,,";
+    }
+    out << ',' << r.lcdps << ',' << number(r.distance_m) << ',' << (r.home_reached ? 1 : 0)
+        << ',' << number(r.mission_time_s) << '\n';
+  }
+}
+
+void write_runs_csv(const std::string& path, const CampaignRuns& runs) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  write_runs_csv(out, runs);
+  out.flush();
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+}  // namespace cpt::sim::campaign

@@ -1,0 +1,205 @@
+// `cpt-sim campaign`: runs the campaign across threads (and MPI ranks when started by
+// mpirun), then prints the summary of the completed runs; see campaign_command.hpp.
+#include "host_sim/cli/campaign_command.hpp"
+
+#include <unistd.h>
+
+#include <charconv>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+#include "host_sim/campaign/cluster.hpp"
+#include "host_sim/campaign/distributed.hpp"
+#include "host_sim/campaign/progress_reporter.hpp"
+#include "host_sim/campaign/run_csv.hpp"
+#include "host_sim/campaign/sigint.hpp"
+#include "host_sim/campaign/summary.hpp"
+#include "host_sim/cli/command_error.hpp"
+
+namespace cpt::sim {
+namespace {
+
+namespace cg = campaign;
+
+constexpr long long kMaxRuns = 100'000'000;
+constexpr long long kMaxJobs = 1024;
+
+struct CampaignOptions {
+  long long runs = 0;
+  long long jobs = 0;  // 0: every core (shared between the MPI ranks of one machine)
+  std::string seed = "1";
+  std::string scenario;
+  std::string params;
+  std::string csv;
+  std::string json;
+  std::string progress = "auto";
+};
+
+std::uint64_t parse_seed(const std::string& text) {
+  std::uint64_t v = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || ec != std::errc() || ptr != end) {
+    throw CommandError("--seed must be an unsigned 64-bit integer, not '" + text + "'");
+  }
+  return v;
+}
+
+cg::ProgressStyle parse_style(const std::string& s) {
+  if (s == "auto") return cg::ProgressStyle::kAuto;
+  if (s == "bar") return cg::ProgressStyle::kBar;
+  if (s == "lines") return cg::ProgressStyle::kLines;
+  if (s == "none") return cg::ProgressStyle::kNone;
+  throw CommandError("--progress must be auto, bar, lines or none, not '" + s + "'");
+}
+
+// An output file, opened (and so checked) before the campaign spends its time.
+std::unique_ptr<std::ofstream> open_output(const std::string& path, const char* option) {
+  auto f = std::make_unique<std::ofstream>(path);
+  if (!*f) throw CommandError(std::string(option) + ": cannot open '" + path + "' for writing");
+  return f;
+}
+
+void finish_output(std::ofstream& f, const std::string& path) {
+  f.flush();
+  if (!f) throw CommandError("writing '" + path + "' failed");
+}
+
+void run_campaign_command(const CampaignOptions& o, const MissionFactory& factory) {
+  if (o.runs < 1 || o.runs > kMaxRuns) {
+    throw CommandError("--runs must be in [1, " + std::to_string(kMaxRuns) + "]");
+  }
+  if (o.jobs < 0 || o.jobs > kMaxJobs) {
+    throw CommandError("--jobs must be in [0, " + std::to_string(kMaxJobs) + "] (0: every core)");
+  }
+  const std::uint64_t seed = parse_seed(o.seed);
+  const cg::ProgressStyle style = parse_style(o.progress);
+  const bool json_to_stdout = o.json == "-";
+  if (!o.csv.empty() && o.csv == o.json) throw CommandError("--csv and --json name the same file");
+
+  cg::Cluster* cluster = nullptr;
+  try {
+    cluster = &cg::process_cluster();
+  } catch (const cg::ClusterError& e) {
+    throw CommandError(e.what());
+  }
+  const bool root = cluster->rank() == 0;
+
+  // Set up on every rank (the mission, then rank 0 opens its outputs, so a bad path fails
+  // before any mission is flown and bad input clobbers no file), then agree: a rank that failed must not leave the others waiting.
+  std::unique_ptr<std::ofstream> csv_file, json_file;
+  cg::MissionFn mission;
+  std::string setup_error;
+  try {
+    mission = factory(o.scenario, o.params);
+    if (!mission) throw CommandError("the mission factory returned no mission function");
+    if (root && !o.csv.empty()) csv_file = open_output(o.csv, "--csv");
+    if (root && !o.json.empty() && !json_to_stdout) json_file = open_output(o.json, "--json");
+  } catch (const std::exception& e) {
+    setup_error = e.what();
+    if (setup_error.empty()) setup_error = "setting up the campaign failed";
+  }
+  if (cluster->any(!setup_error.empty())) {
+    throw CommandError(!setup_error.empty() ? setup_error
+                                            : "another MPI rank could not set up the campaign "
+                                              "(its message is on its stderr)");
+  }
+
+  const auto runs = static_cast<std::size_t>(o.runs);
+  cg::RunnerOptions options;
+  options.jobs = o.jobs == 0 ? cg::default_jobs_per_rank(*cluster) : static_cast<std::size_t>(o.jobs);
+  std::string label = "campaign";
+  if (cluster->size() > 1) label += " (rank 0 of " + std::to_string(cluster->size()) + ")";
+  cg::ProgressReporter reporter(
+      std::cerr, root ? cg::resolve_style(style, STDERR_FILENO) : cg::ProgressStyle::kNone, label);
+  if (root && style != cg::ProgressStyle::kNone) {
+    std::cerr << "campaign: seed " << seed << ", " << runs << " runs, " << options.jobs
+              << (options.jobs == 1 ? " thread" : " threads")
+              << (cluster->size() > 1 ? " per rank, " : ", ") << cluster->description() << '\n';
+  }
+
+  cg::SigintCancellation sigint;
+  options.cancel = &sigint.flag();
+  options.on_progress = reporter.callback();
+  const cg::CampaignRuns result = cg::run_campaign(mission, seed, runs, options, *cluster);
+  reporter.finish();
+  if (!root) return;
+
+  const cg::CampaignSummary summary = cg::summarize(result.results, result.requested);
+  nlohmann::ordered_json json;
+  json["seed"] = seed;
+  json.update(cg::to_json(summary));
+  if (csv_file) {
+    cg::write_runs_csv(*csv_file, result);
+    finish_output(*csv_file, o.csv);
+  }
+  if (json_file) {
+    *json_file << json.dump(2) << '\n';
+    finish_output(*json_file, o.json);
+  }
+  const std::string text = "campaign seed " + std::to_string(seed) + "\n" + cg::to_text(summary);
+  if (json_to_stdout) {
+    std::cout << json.dump(2) << '\n';
+    std::cerr << text;
+  } else {
+    std::cout << text;
+  }
+  std::cout.flush();
+}
+
+}  // namespace
+
+void add_campaign_command(CLI::App& app, MissionFactory factory) {
+  if (!factory) throw std::invalid_argument("add_campaign_command: empty mission factory");
+  auto options = std::make_shared<CampaignOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "campaign",
+      "Run a Monte Carlo campaign of N independent missions and summarise them.\n"
+      "Run i is seeded from (S, i) alone (stream_seed(S, kScenario, i); the CSV records\n"
+      "it), so the results do not depend on --jobs, on the order runs finish in, or on the\n"
+      "number of MPI ranks (mpirun -n P cpt-sim campaign ... splits the runs across the\n"
+      "ranks; rank 0 prints). Prints the summary on stdout:\n"
+      "success rate with its 95 % Wilson interval, declared-wrong / over-time / aborted\n"
+      "counts, identification time of the successes (mean, median, p90), localisation\n"
+      "error of the declared sources (mean, median, max) and mean distance travelled.\n"
+      "Progress goes to stderr (a bar on a terminal, plain lines otherwise). Ctrl-C stops\n"
+      "starting runs, lets the runs in flight finish and summarises the completed runs\n"
+      "(\"interrupted\": true in the JSON); a second Ctrl-C quits at once.");
+  cmd->add_option("--runs", options->runs, "number of runs N (required, >= 1)")
+      ->required()
+      ->type_name("N");
+  cmd->add_option("--jobs", options->jobs,
+                  "worker threads J per process; 0 = every core (default; shared between the "
+                  "MPI ranks on one machine)")
+      ->type_name("J")
+      ->capture_default_str();
+  cmd->add_option("--seed", options->seed, "campaign seed S, an unsigned 64-bit integer")
+      ->type_name("S")
+      ->capture_default_str();
+  cmd->add_option("--scenario", options->scenario,
+                  "scenario file (JSON); default: the built-in paper scenario")
+      ->type_name("FILE");
+  cmd->add_option("--params", options->params, "firmware parameter file; default: the defaults")
+      ->type_name("FILE");
+  cmd->add_option("--csv", options->csv,
+                  "write one CSV row per completed run to FILE (index, seed, outcome, declared, "
+                  "source_x_m, source_y_m, error_m, identification_time_s, lcdps, distance_m, "
+                  "home_reached, mission_time_s)")
+      ->type_name("FILE");
+  cmd->add_option("--json", options->json,
+                  "write the summary as JSON to FILE; '-' prints it on stdout instead of the "
+                  "text summary, which then goes to stderr")
+      ->type_name("FILE");
+  cmd->add_option("--progress", options->progress, "progress display: auto, bar, lines or none")
+      ->type_name("MODE")
+      ->capture_default_str();
+  cmd->callback([options, factory = std::move(factory)] { run_campaign_command(*options, factory); });
+}
+
+}  // namespace cpt::sim

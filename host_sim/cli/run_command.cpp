@@ -1,0 +1,116 @@
+// `cpt-sim run`: one closed-loop mission of the firmware against the simulated plume and
+// vehicle, from home to a declared source and back home.
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "host_sim/cli/command_error.hpp"
+#include "host_sim/cli/commands.hpp"
+#include "host_sim/mission/mission_csv.hpp"
+#include "host_sim/mission/mission_runner.hpp"
+#include "host_sim/mission/mission_svg.hpp"
+#include "host_sim/mission/scenario_json.hpp"
+
+namespace cpt::sim {
+namespace {
+
+struct RunOptions {
+  std::uint64_t seed = 1;
+  std::string scenario_file;
+  std::string params_file;
+  std::string svg_file;
+  std::string csv_file;
+  bool json = false;
+};
+
+nlohmann::ordered_json to_json(const MissionResult& r) {
+  nlohmann::ordered_json j;
+  j["seed"] = r.seed;
+  j["outcome"] = to_string(r.outcome);
+  j["source"] = r.declared ? nlohmann::ordered_json::array({r.source_m.x, r.source_m.y})
+                           : nlohmann::ordered_json(nullptr);
+  j["error_m"] = r.declared ? nlohmann::ordered_json(r.error_m) : nlohmann::ordered_json(nullptr);
+  j["identification_time_s"] = r.declared ? nlohmann::ordered_json(r.identification_time_s)
+                                          : nlohmann::ordered_json(nullptr);
+  j["lcdps"] = r.lcdps;
+  j["distance_m"] = r.distance_m;
+  j["home_reached"] = r.home_reached;
+  j["mission_time_s"] = r.mission_time_s;
+  return j;
+}
+
+void print_text(const MissionResult& r, const Scenario& sc) {
+  std::cout << std::fixed << std::setprecision(2);
+  std::cout << "outcome:             " << to_string(r.outcome) << '\n';
+  if (r.declared) {
+    std::cout << "declared source:     (" << r.source_m.x << ", " << r.source_m.y << ") m\n"
+              << "true source:         (" << true_source(sc).x << ", " << true_source(sc).y
+              << ") m\n"
+              << "error:               " << r.error_m << " m\n"
+              << "identification time: " << r.identification_time_s << " s\n";
+  } else {
+    std::cout << "declared source:     none\n";
+  }
+  std::cout << "LCDPs:               " << r.lcdps << '\n'
+            << "distance travelled:  " << r.distance_m << " m\n"
+            << "home reached:        " << (r.home_reached ? "yes" : "no") << '\n'
+            << "mission time:        " << r.mission_time_s << " s\n";
+}
+
+void run(const RunOptions& o) {
+  const Scenario scenario = load_scenario(o.scenario_file, o.params_file);
+  MissionTrace trace;
+  MissionOptions options;
+  const bool want_trace = !o.svg_file.empty() || !o.csv_file.empty();
+  if (want_trace) options.trace = &trace;
+  std::ofstream svg;
+  if (!o.svg_file.empty()) {
+    svg.open(o.svg_file);
+    if (!svg) throw CommandError(o.svg_file + ": cannot write");
+  }
+  std::ofstream csv;
+  if (!o.csv_file.empty()) {
+    csv.open(o.csv_file);
+    if (!csv) throw CommandError(o.csv_file + ": cannot write");
+  }
+  options.at_end = [&](const PlumeModel& plume, const MissionResult& r) {
+    if (svg.is_open()) write_mission_svg(svg, scenario, plume, trace, r);
+  };
+  const MissionResult result = run_mission(scenario, o.seed, options);
+  if (csv.is_open()) write_trace_csv(csv, trace);
+  if (o.json) {
+    std::cout << to_json(result).dump() << '\n';
+  } else {
+    print_text(result, scenario);
+  }
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "run",
+      "Run one closed-loop mission: the firmware's payload application on the simulated HAL,\n"
+      "against the filament plume and the vehicle model, from home to a declared source and\n"
+      "back home. Without --scenario it runs the built-in paper scenario.");
+  cmd->add_option("--seed", o->seed, "the run's seed: it determines plume, noise, everything")
+      ->capture_default_str();
+  cmd->add_option("--scenario", o->scenario_file, "scenario JSON file (see docs/scenario.md)");
+  cmd->add_option("--params", o->params_file,
+                  "firmware params JSON file (the keys of a scenario's \"firmware\" section), "
+                  "applied over the scenario's");
+  cmd->add_option("--svg", o->svg_file, "write the mission figure (SVG) here");
+  cmd->add_option("--csv", o->csv_file, "write the trace (one row per control step) here");
+  cmd->add_flag("--json", o->json,
+                "print the outcome as one JSON object: outcome, source, error_m, "
+                "identification_time_s, lcdps, distance_m, home_reached, mission_time_s");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace cpt::sim

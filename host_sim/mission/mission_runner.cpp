@@ -1,0 +1,139 @@
+#include "host_sim/mission/mission_runner.hpp"
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "host_sim/plume/plume_model.hpp"
+
+namespace cpt::sim {
+namespace {
+
+using behaviour::Behaviour;
+
+app::PayloadHal payload_hal(const SimHal& h) {
+  return {h.clock, h.chemical, h.flow, h.navigation, h.vehicle_command, h.log, h.watchdog};
+}
+
+double seconds(std::uint64_t us) { return static_cast<double>(us) * 1e-6; }
+
+bool terminal(Behaviour b) { return b == Behaviour::kAtHome || b == Behaviour::kAbort; }
+
+// Follows a running mission step by step: distance, hits, LCDPs and the trace.
+class MissionObserver {
+ public:
+  MissionObserver(const World& world, const app::PayloadApp& app, MissionTrace* trace)
+      : world_(world), app_(app), trace_(trace), previous_(world.vehicle().truth().position_m) {}
+
+  void after_step(bool control_step) {
+    const auto& truth = world_.vehicle().truth();
+    distance_m_ += hal::norm(truth.position_m - previous_);
+    previous_ = truth.position_m;
+    if (!trace_) return;
+    const app::Telemetry& t = app_.telemetry();
+    if (t.detecting && !was_detecting_) trace_->hits.push_back(t.navigation.position_m);
+    was_detecting_ = t.detecting;
+    while (trace_->lcdps.size() < app_.lcdps().size()) {
+      trace_->lcdps.push_back(app_.lcdps().at(trace_->lcdps.size()).position_m);
+    }
+    if (control_step) trace_->rows.push_back(row(truth, t));
+  }
+
+  double distance_m() const { return distance_m_; }
+
+ private:
+  TraceRow row(const VehicleTruth& truth, const app::Telemetry& t) const {
+    TraceRow r;
+    r.t_s = seconds(world_.now_us() - t.mission_start_us);
+    r.position_m = truth.position_m;
+    r.heading_rad = truth.heading_rad;
+    r.believed_m = t.navigation.position_m;
+    r.behaviour = t.behaviour;
+    r.detecting = t.detecting;
+    r.concentration = t.concentration;
+    r.flow_valid = t.flow.valid;
+    r.upflow_rad = t.upflow_rad;
+    r.true_flow_mps = world_.environment().flow().velocity_at(truth.position_m.x,
+                                                              truth.position_m.y);
+    r.command_heading_rad = t.command.heading_rad;
+    r.goal_m = t.goal_m;
+    return r;
+  }
+
+  const World& world_;
+  const app::PayloadApp& app_;
+  MissionTrace* trace_;
+  hal::Vec2 previous_;
+  double distance_m_ = 0.0;
+  bool was_detecting_ = false;
+};
+
+MissionResult outcome_of(const Scenario& sc, const app::Telemetry& t, const World& world,
+                         double distance_m, std::uint64_t seed) {
+  MissionResult r;
+  r.seed = seed;
+  r.lcdps = t.lcdps;
+  r.distance_m = distance_m;
+  r.mission_time_s = seconds(world.now_us() - t.mission_start_us);
+  r.home_reached = t.behaviour == Behaviour::kAtHome &&
+                   hal::norm(world.vehicle().truth().position_m - sc.firmware.mission.home_m) <=
+                       sc.home_radius_m;
+  const double t_max = sc.firmware.behaviour.t_max_s;
+  r.declared = t.source_declared;
+  if (r.declared) {
+    r.source_m = t.source_m;
+    r.error_m = hal::norm(t.source_m - true_source(sc));
+    r.identification_time_s = seconds(t.declared_at_us - t.mission_start_us);
+  }
+  if (t.behaviour == Behaviour::kAbort || !r.home_reached) {
+    r.outcome = Outcome::kAborted;
+  } else if (r.declared && r.identification_time_s <= t_max) {
+    r.outcome = r.error_m <= sc.success_radius_m ? Outcome::kSuccess : Outcome::kDeclaredWrong;
+  } else {
+    r.outcome = Outcome::kOverTime;
+  }
+  return r;
+}
+
+}  // namespace
+
+MissionResult run_mission(const Scenario& scenario, std::uint64_t seed,
+                          const MissionOptions& options) {
+  scenario.validate();
+  auto plume = std::make_unique<PlumeModel>(scenario.plume, seed);
+  const PlumeModel& plume_view = *plume;
+  const double dt = scenario.world.dt_s;
+  const auto warmup_steps = static_cast<long>(std::llround(scenario.plume_warmup_s / dt));
+  for (long i = 0; i < warmup_steps; ++i) plume->advance(dt);
+
+  WorldConfig config = scenario.world;
+  config.seed = seed;
+  World world(std::move(plume), config);
+  auto app = std::make_unique<app::PayloadApp>(payload_hal(world.hal()));
+  if (!hal::ok(app->configure(scenario.firmware))) {
+    throw std::invalid_argument("scenario.firmware: the payload application refused it");
+  }
+  FunctionTick tick([&](std::uint64_t now_us) {
+    if (options.run_firmware) {
+      options.run_firmware(*app, now_us);
+    } else {
+      app->run_once(now_us);
+    }
+  });
+  world.set_firmware(&tick);
+
+  MissionObserver observer(world, *app, options.trace);
+  const double limit_s = scenario.firmware.behaviour.t_max_s + scenario.return_limit_s;
+  // Trace rows are taken right after each run of the control task.
+  const auto& control = app->scheduler().task(app::PayloadApp::kControlTask);
+  while (!terminal(app->telemetry().behaviour) && seconds(world.now_us()) < limit_s) {
+    world.step();
+    observer.after_step(world.now_us() % control.period_us == control.phase_us);
+  }
+  const MissionResult result =
+      outcome_of(scenario, app->telemetry(), world, observer.distance_m(), seed);
+  if (options.at_end) options.at_end(plume_view, result);
+  return result;
+}
+
+}  // namespace cpt::sim

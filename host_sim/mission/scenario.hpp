@@ -1,0 +1,39 @@
+#pragma once
+// A scenario: everything a simulated mission needs except its seed. The built-in default is
+// the paper scenario (design.md section 5): operation area [0,100] x [-50,50] m, source
+// (10, 0), home (110, 40), mean flow 1 m/s toward +x, 5 filaments per second, dt 0.01 s,
+// T_max 1000 s, a run starting and ending at home.
+#include "firmware/app/payload_params.hpp"
+#include "host_sim/plume/plume_params.hpp"
+#include "host_sim/sim_hal/world.hpp"
+
+namespace cpt::sim {
+
+struct Scenario {
+  PlumeParams plume = default_plume();
+  // Physics step, vehicle and sensor models (its seed is replaced by each run's).
+  WorldConfig world = default_world_config();
+  app::PayloadParams firmware{};
+  // The plume runs alone this long before the vehicle leaves home, so that the mission starts
+  // in a developed plume (filaments need ~90 s to cross the 100 m area at 1 m/s).
+  double plume_warmup_s = 120.0;
+  // A declaration within this distance of the true source is a success.
+  double success_radius_m = 5.0;
+  // After T_max the vehicle has this long to get home before the run is cut (and aborted).
+  double return_limit_s = 600.0;
+  // The vehicle counts as home (truth) within this distance of home.
+  double home_radius_m = 10.0;
+
+  // Throws std::invalid_argument naming the bad field.
+  void validate() const;
+
+  static WorldConfig default_world_config();
+  // The paper scenario's plume, its source at the survey depth of the firmware's default
+  // mission: the paper's plume is two-dimensional, so the vehicle must fly in its plane.
+  static PlumeParams default_plume();
+};
+
+// The true source position of a scenario.
+inline hal::Vec2 true_source(const Scenario& s) { return s.plume.source_m; }
+
+}  // namespace cpt::sim

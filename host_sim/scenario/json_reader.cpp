@@ -1,0 +1,133 @@
+#include "host_sim/scenario/json_reader.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace cpt::sim {
+namespace {
+
+std::string format(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+JsonReader::JsonReader(const nlohmann::json& object, std::string path)
+    : object_(object), path_(std::move(path)) {
+  if (!object_.is_object()) {
+    throw ScenarioError((path_.empty() ? std::string("scenario") : path_) +
+                        ": must be a JSON object");
+  }
+}
+
+const nlohmann::json& JsonReader::empty_object() {
+  static const nlohmann::json empty = nlohmann::json::object();
+  return empty;
+}
+
+std::string JsonReader::path_of(const std::string& key) const {
+  if (key.empty()) return path_.empty() ? "scenario" : path_;
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+void JsonReader::fail(const std::string& key, const std::string& what) const {
+  throw ScenarioError(path_of(key) + ": " + what);
+}
+
+bool JsonReader::has(const char* key) const { return object_.contains(key); }
+
+const nlohmann::json& JsonReader::at(const char* key) {
+  read_.insert(key);
+  return object_.at(key);
+}
+
+void JsonReader::number(const char* key, double& out, double lo, double hi, Bound lo_bound) {
+  if (!has(key)) return;
+  const auto& v = at(key);
+  if (!v.is_number()) fail(key, "must be a number");
+  const double x = v.get<double>();
+  const bool low_ok = lo_bound == Bound::kInclusive ? x >= lo : x > lo;
+  if (!std::isfinite(x) || !low_ok || x > hi) {
+    fail(key, "must be in " + std::string(lo_bound == Bound::kInclusive ? "[" : "(") +
+                  format(lo) + ", " + format(hi) + "], got " + format(x));
+  }
+  out = x;
+}
+
+void JsonReader::degrees(const char* key, double& out_rad, double lo_deg, double hi_deg) {
+  double deg = out_rad * 180.0 / std::numbers::pi;
+  if (!has(key)) return;
+  number(key, deg, lo_deg, hi_deg);
+  out_rad = deg * std::numbers::pi / 180.0;
+}
+
+void JsonReader::seconds_as_us(const char* key, std::uint64_t& out_us, double lo_s, double hi_s) {
+  double s = static_cast<double>(out_us) * 1e-6;
+  if (!has(key)) return;
+  number(key, s, lo_s, hi_s);
+  out_us = static_cast<std::uint64_t>(std::llround(s * 1e6));
+}
+
+void JsonReader::boolean(const char* key, bool& out) {
+  if (!has(key)) return;
+  const auto& v = at(key);
+  if (!v.is_boolean()) fail(key, "must be true or false");
+  out = v.get<bool>();
+}
+
+void JsonReader::integer_impl(const char* key, long long& out, long long lo, long long hi) {
+  if (!has(key)) return;
+  const auto& v = at(key);
+  if (!v.is_number_integer()) fail(key, "must be an integer");
+  const long long x = v.get<long long>();
+  if (x < lo || x > hi) {
+    fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                  std::to_string(x));
+  }
+  out = x;
+}
+
+void JsonReader::point(const char* key, double& x, double& y) {
+  if (!has(key)) return;
+  const auto& v = at(key);
+  if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
+    fail(key, "must be [x, y]");
+  }
+  const double a = v[0].get<double>();
+  const double b = v[1].get<double>();
+  if (!std::isfinite(a) || !std::isfinite(b)) fail(key, "must be finite");
+  x = a;
+  y = b;
+}
+
+std::string JsonReader::choice(const char* key, const std::string& current,
+                               std::initializer_list<const char*> choices) {
+  if (!has(key)) return current;
+  const auto& v = at(key);
+  std::string list;
+  for (const char* c : choices) list += (list.empty() ? "" : ", ") + std::string(c);
+  if (!v.is_string()) fail(key, "must be one of: " + list);
+  const std::string s = v.get<std::string>();
+  for (const char* c : choices) {
+    if (s == c) return s;
+  }
+  fail(key, "must be one of: " + list + "; got '" + s + "'");
+}
+
+JsonReader JsonReader::child(const char* key) {
+  if (!has(key)) return JsonReader(empty_object(), path_of(key));
+  const auto& v = at(key);
+  if (!v.is_object()) fail(key, "must be a JSON object");
+  return JsonReader(v, path_of(key));
+}
+
+void JsonReader::finish() const {
+  for (const auto& [key, value] : object_.items()) {
+    if (read_.count(key) == 0) fail(key, "unknown key");
+  }
+}
+
+}  // namespace cpt::sim

@@ -1,0 +1,137 @@
+// `cpt-sim campaign` as a user meets it, through the test driver (the real subcommand over
+// the synthetic mission; cpt-sim itself gets it once the closed-loop mission is wired).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "../cli/run_command.hpp"
+
+namespace {
+
+using cpt::test::run_cpt_sim;
+using cpt::test::write_temp_file;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::string> campaign(std::vector<std::string> extra) {
+  std::vector<std::string> args = {"campaign", "--progress", "none"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+void expect_rejected(const cpt::test::CommandResult& r, const std::string& must_mention) {
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find(must_mention), std::string::npos) << r.err;
+}
+
+TEST(CampaignCli, JsonOnStdoutIsTheSameForEveryJobCount) {
+  const auto one = run_cpt_sim(campaign({"--runs", "40", "--seed", "17", "--jobs", "1", "--json", "-"}));
+  ASSERT_EQ(one.status, 0) << one.err;
+  const auto j = nlohmann::json::parse(one.out);
+  EXPECT_EQ(j["seed"], 17);
+  EXPECT_EQ(j["runs"], 40);
+  EXPECT_EQ(j["requested"], 40);
+  EXPECT_EQ(j["interrupted"], false);
+  EXPECT_EQ(j["success_ci95"].size(), 2u);
+  EXPECT_NE(one.err.find("success"), std::string::npos);  // the text summary went to stderr
+  for (const char* jobs : {"2", "4"}) {
+    const auto r = run_cpt_sim(campaign({"--runs", "40", "--seed", "17", "--jobs", jobs, "--json", "-",
+                                         "--scenario", write_temp_file("sleepy.json", R"({"max_sleep_us": 300})")}));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, one.out) << "jobs " << jobs;
+  }
+}
+
+TEST(CampaignCli, TextOnStdoutAndFilesOnRequest) {
+  const std::string csv = write_temp_file("runs.csv", "");
+  const std::string json = write_temp_file("summary.json", "");
+  const auto r = run_cpt_sim(campaign({"--runs", "25", "--csv", csv, "--json", json}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("campaign seed 1\n", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("runs              25\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("95 % Wilson CI"), std::string::npos);
+  const std::string rows = slurp(csv);
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 26);
+  EXPECT_EQ(rows.rfind("index,seed,outcome,", 0), 0u);
+  EXPECT_EQ(nlohmann::json::parse(slurp(json))["runs"], 25);
+}
+
+TEST(CampaignCli, ProgressLinesWhenStderrIsNotATerminal) {
+  const auto r = run_cpt_sim({"campaign", "--runs", "20", "--jobs", "2", "--seed", "3"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("campaign: seed 3, 20 runs, 2 threads, single process\n"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("campaign: 20/20 runs (100.0 %)"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos);
+  const auto none = run_cpt_sim(campaign({"--runs", "20"}));
+  EXPECT_TRUE(none.err.empty()) << none.err;
+}
+
+TEST(CampaignCli, SigintSummarisesTheCompletedRuns) {
+  const std::string scenario = write_temp_file("sigint.json", R"({"sigint_at": 3})");
+  const auto r = run_cpt_sim(campaign({"--runs", "30", "--jobs", "1", "--scenario", scenario, "--json", "-"}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["interrupted"], true);
+  EXPECT_EQ(j["runs"], 4);
+  EXPECT_EQ(j["requested"], 30);
+  EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("INTERRUPTED: 4 of 30 runs completed"), std::string::npos) << r.err;
+}
+
+TEST(CampaignCli, AFailingMissionNamesItsRunAndSeed) {
+  const std::string scenario = write_temp_file("throw.json", R"({"throw_at": 5})");
+  const auto r = run_cpt_sim(campaign({"--runs", "10", "--scenario", scenario}));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("run 5 (seed "), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST(CampaignCli, BadArgumentsAreRejected) {
+  expect_rejected(run_cpt_sim({"campaign"}), "--runs");
+  expect_rejected(run_cpt_sim(campaign({"--runs", "0"})), "--runs");
+  expect_rejected(run_cpt_sim(campaign({"--runs", "-3"})), "--runs");
+  expect_rejected(run_cpt_sim(campaign({"--runs", "many"})), "--runs");
+  expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--jobs", "-1"})), "--jobs");
+  expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--jobs", "100000"})), "--jobs");
+  expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--seed", "abc"})), "--seed");
+  expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--seed", "-1"})), "--seed");
+  expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--seed", "18446744073709551616"})), "--seed");
+  expect_rejected(run_cpt_sim({"campaign", "--runs", "5", "--progress", "fancy"}), "--progress");
+  expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--csv", "/nonexistent/dir/runs.csv"})),
+                  "/nonexistent/dir/runs.csv");
+  expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--json", "/nonexistent/dir/s.json"})),
+                  "/nonexistent/dir/s.json");
+  expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--csv", "same", "--json", "same"})), "same file");
+  expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--scenario", "/nonexistent/scenario.json"})),
+                  "/nonexistent/scenario.json");
+  expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--params", "/nonexistent/params.json"})),
+                  "/nonexistent/params.json");
+  expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--bogus"})), "--bogus");
+}
+
+TEST(CampaignCli, TheLargestSeedIsAccepted) {
+  const auto r = run_cpt_sim(campaign({"--runs", "3", "--seed", "18446744073709551615", "--json", "-"}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["seed"].get<std::uint64_t>(), 18446744073709551615ull);
+}
+
+TEST(CampaignCli, HelpDocumentsEveryOption) {
+  const auto r = run_cpt_sim({"campaign", "--help"});
+  EXPECT_EQ(r.status, 0);
+  for (const char* word : {"--runs", "--jobs", "--seed", "--scenario", "--params", "--csv", "--json",
+                           "--progress", "Wilson", "mpirun", "Ctrl-C"}) {
+    EXPECT_NE(r.out.find(word), std::string::npos) << word;
+  }
+}
+
+}  // namespace

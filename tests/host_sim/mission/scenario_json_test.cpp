@@ -1,0 +1,114 @@
+// Scenario files: every key optional, unknown keys / wrong types / out-of-range values are
+// errors naming the key, and what is written reads back to the same scenario.
+#include "host_sim/mission/scenario_json.hpp"
+#include "host_sim/scenario/firmware_params_json.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <string>
+
+namespace {
+
+using cpt::sim::Scenario;
+using cpt::sim::ScenarioError;
+using nlohmann::json;
+
+std::string error_of(const json& j) {
+  try {
+    (void)cpt::sim::scenario_from_json(j);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioJson, AnEmptyObjectIsThePaperScenario) {
+  const Scenario s = cpt::sim::scenario_from_json(json::object());
+  const Scenario d;
+  EXPECT_EQ(s.plume.source_m, d.plume.source_m);
+  EXPECT_EQ(s.plume.source_m, (cpt::hal::Vec2{10, 0}));
+  EXPECT_EQ(s.firmware.mission.home_m, (cpt::hal::Vec2{110, 40}));
+  EXPECT_DOUBLE_EQ(s.world.dt_s, 0.01);
+  EXPECT_DOUBLE_EQ(s.firmware.behaviour.t_max_s, 1000.0);
+  EXPECT_DOUBLE_EQ(s.plume.release_rate_hz, 5.0);
+  EXPECT_DOUBLE_EQ(s.success_radius_m, 5.0);
+}
+
+TEST(ScenarioJson, KeysOverrideTheDefaultsInTheirUnits) {
+  const Scenario s = cpt::sim::scenario_from_json(json::parse(R"({
+      "dt_s": 0.005,
+      "plume": {"release_mode": "poisson", "mean_flow_dir_deg": 90},
+      "dvl": {"dropout_probability": 0.1},
+      "firmware": {"siz": {"eps_f_m": 3.5, "n_min": 4, "n_ini": 7},
+                   "behaviour": {"beta_deg": 30},
+                   "mission": {"home_m": [105, 45]}}})"));
+  EXPECT_DOUBLE_EQ(s.world.dt_s, 0.005);
+  EXPECT_EQ(s.plume.release_mode, cpt::sim::ReleaseMode::kPoisson);
+  EXPECT_NEAR(s.plume.mean_flow_dir_rad, std::numbers::pi / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(s.world.dvl.dropout_probability, 0.1);
+  EXPECT_DOUBLE_EQ(s.firmware.siz.eps_f_m, 3.5);
+  EXPECT_EQ(s.firmware.siz.n_min, 4);
+  EXPECT_NEAR(s.firmware.behaviour.beta_rad, 30 * std::numbers::pi / 180, 1e-12);
+  // The vehicle starts at the firmware's home.
+  EXPECT_EQ(s.world.initial_pose.position_m, (cpt::hal::Vec2{105, 45}));
+}
+
+TEST(ScenarioJson, UnknownKeysAreErrorsNamingThem) {
+  EXPECT_EQ(error_of(json::parse(R"({"dtt_s": 0.01})")), "dtt_s: unknown key");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"siz": {"epsf": 1}}})")),
+            "firmware.siz.epsf: unknown key");
+  EXPECT_EQ(error_of(json::parse(R"({"vehicle": {"mass": 1}})")), "vehicle.mass: unknown key");
+}
+
+TEST(ScenarioJson, WrongTypesAreErrorsNamingTheKey) {
+  EXPECT_EQ(error_of(json::parse(R"({"dt_s": "fast"})")), "dt_s: must be a number");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"siz": {"n_min": 2.5}}})")),
+            "firmware.siz.n_min: must be an integer");
+  EXPECT_EQ(error_of(json::parse(R"({"plume": 3})")), "plume: must be a JSON object");
+  EXPECT_EQ(error_of(json::parse(R"({"plume": {"source_m": [1]}})")),
+            "plume.source_m: must be [x, y]");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"mission": {"auto_start": 1}}})")),
+            "firmware.mission.auto_start: must be true or false");
+  EXPECT_NE(error_of(json::parse(R"({"plume": {"release_mode": "bursty"}})"))
+                .find("plume.release_mode: must be one of"),
+            std::string::npos);
+}
+
+TEST(ScenarioJson, OutOfRangeValuesAreErrorsNamingTheKey) {
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"siz": {"eps_f_m": -1}}})")),
+            "firmware.siz.eps_f_m: must be in (0, 1000], got -1");
+  EXPECT_EQ(error_of(json::parse(R"({"dvl": {"dropout_probability": 1.5}})")).substr(0, 24),
+            "dvl.dropout_probability:");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"siz": {"n_min": 9, "n_ini": 4}}})")),
+            "firmware.siz.n_min: must be <= siz.n_ini");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"cloverleaf": {"leaf_length_m": 5}}})"))
+                .substr(0, 20),
+            "firmware.cloverleaf:");
+  // A range only the struct's own validate() knows still names the section and field.
+  EXPECT_NE(error_of(json::parse(R"({"vehicle": {"max_speed_mps": -3}})")).find("vehicle"),
+            std::string::npos);
+}
+
+TEST(ScenarioJson, WhatIsWrittenReadsBackTheSame) {
+  Scenario s;
+  s.firmware.siz.eps_f_m = 2.25;
+  s.firmware.behaviour.lambda_s = 6.5;
+  s.world.navigation.dropout_probability = 0.01;
+  s.plume.tide_rotation_rad_s = 0.001;
+  const json written = json::parse(cpt::sim::scenario_to_json(s).dump());
+  const Scenario back = cpt::sim::scenario_from_json(written);
+  EXPECT_EQ(cpt::sim::scenario_to_json(back).dump(), cpt::sim::scenario_to_json(s).dump());
+  EXPECT_DOUBLE_EQ(back.firmware.siz.eps_f_m, 2.25);
+}
+
+TEST(ParamsFile, AMissingOrBrokenFileIsAnErrorNamingIt) {
+  try {
+    (void)cpt::sim::load_params_file("/nonexistent/params.json", {});
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/params.json"), std::string::npos);
+  }
+}
+
+}  // namespace
