@@ -243,6 +243,10 @@ void PayloadApp::steer(std::uint64_t now_us) {
   follower_.set_goal(goal);
   bool reached = false;
   double heading = follower_.heading(p, reached);
+  if (b == Behaviour::kReturnHome) {
+    // Home counts only inside its own radius; a wide pass turns back for another approach.
+    reached = hal::norm(goal - p) <= params_.mission.home_arrival_radius_m;
+  }
   if (waypoint_goal && reached) {
     if (b == Behaviour::kFindPlume || b == Behaviour::kReacquire) {
       if (b == Behaviour::kFindPlume) find_plume_.advance();

@@ -26,6 +26,10 @@ struct MissionParams {
   double depth_m = 2.0;             // the survey depth (positive down)
   double lookahead_m = 20.0;        // heading-only behaviours steer at a point this far ahead
   double navigation_max_age_s = 1.0;  // a navigation sample older than this is not used
+  // ReturnHome ends only this close to home. The waypoint follower's passing rule (accept a
+  // goal once the vehicle recedes from within passing_radius_m) suits search waypoints, but
+  // home is where the vehicle is recovered: passing it at 11 m is not arriving.
+  double home_arrival_radius_m = 6.0;
   bool auto_start = true;           // start at the first tick (the simulator; a board waits)
 
   hal::Status validate() const {
@@ -33,7 +37,7 @@ struct MissionParams {
                         hal::is_finite(operation_area.max_m) && hal::is_finite(home_m) &&
                         std::isfinite(geofence_margin_m) && std::isfinite(cruise_speed_mps) &&
                         std::isfinite(depth_m) && std::isfinite(lookahead_m) &&
-                        std::isfinite(navigation_max_age_s);
+                        std::isfinite(navigation_max_age_s) && std::isfinite(home_arrival_radius_m);
     if (!finite) return hal::Status::kInvalidArgument;
     if (operation_area.min_m.x >= operation_area.max_m.x ||
         operation_area.min_m.y >= operation_area.max_m.y) {
@@ -41,7 +45,7 @@ struct MissionParams {
     }
     if (geofence_margin_m < 0.0 || cruise_speed_mps <= 0.0 || cruise_speed_mps > 5.0 ||
         depth_m < 0.0 || depth_m > 1000.0 || lookahead_m <= 0.0 || navigation_max_age_s <= 0.0 ||
-        navigation_max_age_s > 60.0) {
+        navigation_max_age_s > 60.0 || home_arrival_radius_m <= 0.0) {
       return hal::Status::kInvalidArgument;
     }
     return hal::Status::kOk;

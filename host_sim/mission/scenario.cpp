@@ -34,6 +34,44 @@ PlumeParams Scenario::default_plume() {
   return p;
 }
 
+app::PayloadParams Scenario::default_firmware() {
+  app::PayloadParams f;
+  // Detector threshold, calibrated to the filament model (the firmware's 100 is a placeholder
+  // "of the right kind"). A filament's peak is Q/((2 pi)^1.5 R^3), R^2 = 0.001 + 0.001 t m^2;
+  // the fluorometer's 0.5 s lag, crossing it at ~2.5 m/s relative to the water, sees about
+  // Q/(2 pi R^2 v tau) ~ 1e8/R^2: ~2e10 at 5 s of age, ~4e9 at 30 s, ~1.5e9 at 90 s. At 6e9
+  // only the young plume (its first ~20-30 m) is a detection: the LCDPs, and so SIZ_F's
+  // clusters, form near the source instead of at bends of the old plume 50-90 m down-flow.
+  f.detector.threshold = 6.0e9;
+  // The vehicle's top speed (REMUS 100: 2.5 m/s). Against the 1-1.7 m/s current it makes
+  // 0.8-1.5 m/s over ground up-flow instead of 0.3-1.0 m/s: the approach is what takes time.
+  f.mission.cruise_speed_mps = 2.5;
+  // The vehicle turns at ~0.2 rad/s: after 1 s of Track-In it has not even come round to the
+  // up-flow heading. 4 s of Track-In, and lambda = 10 s so that the Track-Out counter-turn
+  // (45 deg off up-flow) can re-cross the plume before the contact counts as lost.
+  f.behaviour.track_in_s = 4.0;
+  f.behaviour.lambda_s = 10.0;
+  // Track-In straight up-flow (beta = 0) and a 45 deg cast: with a 12.5 m turning radius, a
+  // wide offset carries the vehicle out of the narrow young plume before it can turn back.
+  f.behaviour.beta_rad = 0.0;
+  f.behaviour.cast_rad = 45.0 * std::numbers::pi / 180.0;
+  // Shorter leaves (still longer than the 12.5 m turning radius at 2.5 m/s): in the current,
+  // the ground track of each end turn is far wider than the leaf already, and 20 m leaves
+  // made one Reacquire take 2-4 minutes.
+  f.cloverleaf.leaf_length_m = 14.0;
+  f.cloverleaf.turning_radius_m = 12.5;
+  // Lanes closer than the ~25 m of detectable young plume, so one lane crosses it.
+  f.find_plume.lane_spacing_m = 25.0;
+  // SIZ_F: with only the young plume detectable, every LCDP lies within ~25 m of the source,
+  // so eps_F = 20 m keeps the near-source LCDPs together; N_min = 5 of N_ini = 7 (3 of 5
+  // declared on chance clusters 6-20 m down-flow). The paper notes a failure with eps_F "too
+  // small".
+  f.siz.eps_f_m = 20.0;
+  f.siz.n_min = 5;
+  f.siz.n_ini = 7;
+  return f;
+}
+
 void Scenario::validate() const {
   plume.validate();
   world.validate();

@@ -13,7 +13,9 @@ struct Scenario {
   PlumeParams plume = default_plume();
   // Physics step, vehicle and sensor models (its seed is replaced by each run's).
   WorldConfig world = default_world_config();
-  app::PayloadParams firmware{};
+  // The firmware's parameters for this scenario: its calibrated detector threshold and the
+  // strategy parameters tuned in it (see default_firmware()).
+  app::PayloadParams firmware = default_firmware();
   // The plume runs alone this long before the vehicle leaves home, so that the mission starts
   // in a developed plume (filaments need ~90 s to cross the 100 m area at 1 m/s).
   double plume_warmup_s = 120.0;
@@ -31,6 +33,7 @@ struct Scenario {
   // The paper scenario's plume, its source at the survey depth of the firmware's default
   // mission: the paper's plume is two-dimensional, so the vehicle must fly in its plane.
   static PlumeParams default_plume();
+  static app::PayloadParams default_firmware();
 };
 
 // The true source position of a scenario.

@@ -23,6 +23,7 @@ void visit(V& v, app::MissionParams& m) {
   v.number("depth_m", m.depth_m, 0, 1000);
   v.number("lookahead_m", m.lookahead_m, 0, 1000, Bound::kExclusive);
   v.number("navigation_max_age_s", m.navigation_max_age_s, 0, 60, Bound::kExclusive);
+  v.number("home_arrival_radius_m", m.home_arrival_radius_m, 0, 1000, Bound::kExclusive);
   v.boolean("auto_start", m.auto_start);
 }
 
