@@ -6,6 +6,7 @@
 
 #include "firmware/guidance/angles.hpp"
 #include "firmware/guidance/current_compensation.hpp"
+#include "firmware/sensing/counter.hpp"
 
 namespace cpt::app {
 namespace {
@@ -22,8 +23,6 @@ sensing::ContentCheck check_navigation(const hal::NavigationSample& s) {
   }
   return sensing::ContentCheck::kOk;
 }
-
-std::uint32_t saturating_increment(std::uint32_t v) { return v == UINT32_MAX ? v : v + 1; }
 
 }  // namespace
 
@@ -129,8 +128,7 @@ void PayloadApp::control_task(PayloadApp& app, std::uint64_t now_us) {
   app.handle_actions(r.actions, now_us);
   app.steer(now_us);
   if (!nav_ok) {
-    app.telemetry_.control_steps_without_navigation =
-        saturating_increment(app.telemetry_.control_steps_without_navigation);
+    sensing::saturating_increment(app.telemetry_.control_steps_without_navigation);
   }
   app.hal_.watchdog.kick();
 }
@@ -142,8 +140,7 @@ double PayloadApp::current_upflow(std::uint64_t now_us) {
     upflow_rad_ = f.upflow_rad;
     has_upflow_ = true;
   } else {
-    telemetry_.control_steps_without_flow =
-        saturating_increment(telemetry_.control_steps_without_flow);
+    sensing::saturating_increment(telemetry_.control_steps_without_flow);
   }
   // Never a valid flow yet: assume the vehicle points up-flow (it keeps its heading).
   return has_upflow_ ? upflow_rad_ : navigation_.heading_rad;
@@ -168,7 +165,7 @@ void PayloadApp::handle_actions(std::uint8_t actions, std::uint64_t now_us) {
 void PayloadApp::record_lcdp(std::uint64_t now_us) {
   const sensing::Detection& d = detector_.last_located_detection();
   if (!d.has_position) {
-    telemetry_.lcdps_without_position = saturating_increment(telemetry_.lcdps_without_position);
+    sensing::saturating_increment(telemetry_.lcdps_without_position);
     return;
   }
   const double upflow = current_upflow(now_us);
@@ -272,7 +269,7 @@ void PayloadApp::steer(std::uint64_t now_us) {
 
 void PayloadApp::send_command(const hal::VehicleCommand& command) {
   if (!hal::ok(hal_.commands.send(command))) {
-    telemetry_.commands_rejected = saturating_increment(telemetry_.commands_rejected);
+    sensing::saturating_increment(telemetry_.commands_rejected);
   }
   telemetry_.command = command;
   telemetry_.behaviour = machine_.behaviour;
@@ -299,7 +296,7 @@ void PayloadApp::log(hal::LogEvent event, double a, double b, double c, double d
   r.event = event;
   r.values = {a, b, c, d};
   if (!hal::ok(hal_.log.write(r))) {
-    telemetry_.log_records_dropped = saturating_increment(telemetry_.log_records_dropped);
+    sensing::saturating_increment(telemetry_.log_records_dropped);
   }
 }
 

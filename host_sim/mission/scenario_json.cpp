@@ -1,6 +1,5 @@
 #include "host_sim/mission/scenario_json.hpp"
 
-#include <fstream>
 #include <limits>
 #include <stdexcept>
 
@@ -157,14 +156,7 @@ nlohmann::ordered_json scenario_to_json(const Scenario& s) {
 }
 
 Scenario load_scenario_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": cannot open file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ScenarioError(path + ": not valid JSON: " + e.what());
-  }
+  const nlohmann::json j = parse_json_file(path);
   try {
     return scenario_from_json(j);
   } catch (const ScenarioError& e) {

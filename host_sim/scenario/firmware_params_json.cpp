@@ -1,6 +1,5 @@
 #include "host_sim/scenario/firmware_params_json.hpp"
 
-#include <fstream>
 
 #include "firmware/app/payload_app.hpp"
 
@@ -148,14 +147,7 @@ nlohmann::ordered_json firmware_params_to_json(const app::PayloadParams& params)
 }
 
 app::PayloadParams load_params_file(const std::string& path, const app::PayloadParams& base) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": cannot open file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ScenarioError(path + ": not valid JSON: " + e.what());
-  }
+  const nlohmann::json j = parse_json_file(path);
   try {
     JsonReader r(j, "");
     app::PayloadParams p = base;

@@ -19,6 +19,9 @@ struct ScenarioError : std::runtime_error {
 
 enum class Bound { kInclusive, kExclusive };
 
+// The JSON in file `path`; ScenarioError "PATH: cannot open file" / "PATH: not valid JSON: ...".
+nlohmann::json parse_json_file(const std::string& path);
+
 class JsonReader {
  public:
   // `object` must be a JSON object; `path` is its key path ("" for the root).
