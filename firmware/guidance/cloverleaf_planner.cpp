@@ -8,7 +8,7 @@
 namespace cpt::guidance {
 
 hal::Status CloverleafParams::validate() const {
-  if (leaves < 2 || leaves > 8 || repetitions < 1 || repetitions > 10) {
+  if (leaves < 2 || leaves > 8 || repetitions < 1 || repetitions > 10 || first_leaf >= leaves) {
     return hal::Status::kInvalidArgument;
   }
   if (!std::isfinite(leaf_length_m) || !std::isfinite(turning_radius_m) ||
@@ -42,7 +42,7 @@ hal::Status CloverleafPlanner::current(hal::Vec2& waypoint_m) const {
     waypoint_m = centre_m_;
     return hal::Status::kOk;
   }
-  const unsigned leaf = (index_ / kWaypointsPerLeaf) % params_.leaves;
+  const unsigned leaf = (index_ / kWaypointsPerLeaf + params_.first_leaf) % params_.leaves;
   const double axis = downflow_rad_ + 2.0 * std::numbers::pi * leaf / params_.leaves;
   waypoint_m = centre_m_ + params_.leaf_length_m * unit(axis);
   return hal::Status::kOk;

@@ -7,7 +7,7 @@
 // re-crosses the plume behind it. The whole pattern is repeated N_re times.
 //
 // Leaf k (k = 0 .. leaves-1) has axis a_k = down-flow + k * 2 pi / leaves and two waypoints:
-// centre + L * u(a_k), then centre.
+// centre + L * u(a_k), then centre. They are flown from k = first_leaf on, wrapping round.
 #include <cstdint>
 
 #include "hal/status.hpp"
@@ -19,10 +19,15 @@ struct CloverleafParams {
   double leaf_length_m = 20.0;  // > turning radius (10-15 m for a REMUS, per the paper)
   std::uint8_t leaves = 4;
   std::uint8_t repetitions = 2;  // N_re: 2 or 3 in the paper's in-water tests
+  // The leaf flown first, counted from the down-flow one (0 .. leaves-1). 0 flies the
+  // down-flow leaf first (the vehicle that overshot the source re-crosses the plume at once);
+  // 1 with 3 leaves starts with the two up-flow diagonals and flies the down-flow leaf last,
+  // which loses less ground to the current when the plume was lost to one side.
+  std::uint8_t first_leaf = 0;
   double turning_radius_m = 10.0;  // the vehicle's, for validation
 
-  // leaves in [2, 8], repetitions in [1, 10], turning radius > 0, leaf length > turning
-  // radius and at most 1000 m.
+  // leaves in [2, 8], repetitions in [1, 10], first_leaf < leaves, turning radius > 0, leaf
+  // length > turning radius and at most 1000 m.
   hal::Status validate() const;
 };
 

@@ -66,6 +66,7 @@ void visit(V& v, guidance::CloverleafParams& p) {
   v.number("leaf_length_m", p.leaf_length_m, 0, 1000, Bound::kExclusive);
   v.integer("leaves", p.leaves, 2, 8);
   v.integer("repetitions", p.repetitions, 1, 10);
+  v.integer("first_leaf", p.first_leaf, 0, 7);
   v.number("turning_radius_m", p.turning_radius_m, 0, 1000, Bound::kExclusive);
 }
 

@@ -69,6 +69,28 @@ TEST(Cloverleaf, LeavesAreEvenlySpacedAndThePatternRepeatsNRe) {
   EXPECT_EQ(p.current(none), Status::kNoData);
 }
 
+TEST(Cloverleaf, FirstLeafChoosesWhereTheCastStartsAndTheDownFlowLeafComesLast) {
+  CloverleafPlanner p;
+  CloverleafParams params;
+  params.leaves = 3;
+  params.repetitions = 1;
+  params.first_leaf = 1;
+  ASSERT_EQ(p.configure(params), Status::kOk);
+  p.start({0, 0}, 0.0);  // down-flow is +x
+  std::vector<double> axes;
+  while (!p.done()) {
+    Vec2 far;
+    ASSERT_EQ(p.current(far), Status::kOk);
+    axes.push_back(std::atan2(far.y, far.x));
+    p.advance();
+    p.advance();  // back to the centre
+  }
+  ASSERT_EQ(axes.size(), 3u);
+  EXPECT_NEAR(wrap_pi(axes[0] - 2 * kPi / 3), 0.0, 1e-9);  // up-flow diagonal, left
+  EXPECT_NEAR(wrap_pi(axes[1] + 2 * kPi / 3), 0.0, 1e-9);  // up-flow diagonal, right
+  EXPECT_NEAR(axes[2], 0.0, 1e-9);                         // down-flow, last
+}
+
 TEST(Cloverleaf, ParametersThatTheVehicleCannotFlyAreRejected) {
   CloverleafParams p;
   p.leaf_length_m = p.turning_radius_m;  // not longer than the turning radius
@@ -81,6 +103,9 @@ TEST(Cloverleaf, ParametersThatTheVehicleCannotFlyAreRejected) {
   EXPECT_EQ(p.validate(), Status::kInvalidArgument);
   p = {};
   p.leaf_length_m = std::nan("");
+  EXPECT_EQ(p.validate(), Status::kInvalidArgument);
+  p = {};
+  p.first_leaf = p.leaves;  // there is no such leaf
   EXPECT_EQ(p.validate(), Status::kInvalidArgument);
   CloverleafPlanner planner;
   Vec2 w;
