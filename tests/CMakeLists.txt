@@ -13,6 +13,32 @@ function(cpt_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# cpt_mpi_launcher(<launch_var> <env_var>) (with CPT_WITH_MPI): the command that starts two
+# ranks, as one argument with '|' between its words (for a -P script to split), and the
+# environment it needs. OpenMPI refuses to start as root without these, wants
+# --oversubscribe for more ranks than cores, and in containers its shared-memory transport's
+# single-copy (CMA) mode may lack ptrace rights: turn that off. One machine: shared memory
+# only, no TCP probing.
+function(cpt_mpi_launcher launch_var env_var)
+  set(mpi_launch ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS})
+  set(mpi_env "")
+  execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE mpi_version
+                  ERROR_QUIET TIMEOUT 20)
+  if(mpi_version MATCHES "Open MPI|OpenRTE")
+    list(APPEND mpi_launch --oversubscribe)
+    list(APPEND mpi_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+         OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none)
+  endif()
+  if(CPT_SANITIZE)
+    # OpenMPI's own allocations at MPI_Init are never freed: LeakSanitizer would fail every
+    # MPI process at exit. Address and UB checks stay on.
+    list(APPEND mpi_env ASAN_OPTIONS=detect_leaks=0)
+  endif()
+  string(REPLACE ";" "|" mpi_launch_arg "${mpi_launch}")
+  set(${launch_var} "${mpi_launch_arg}" PARENT_SCOPE)
+  set(${env_var} "${mpi_env}" PARENT_SCOPE)
+endfunction()
+
 add_subdirectory(firmware)
 if(CPT_BUILD_HOST_SIM)
   add_subdirectory(host_sim)

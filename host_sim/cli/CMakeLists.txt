@@ -7,8 +7,10 @@ add_executable(cpt-sim
   mission_campaign.cpp
   plume_command.cpp
   vehicle_command.cpp
+  tune_command.cpp
 )
 target_link_libraries(cpt-sim PRIVATE cpt::firmware cpt::mission CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_link_libraries(cpt-sim PRIVATE cpt::plume cpt::campaign_cli)
 target_link_libraries(cpt-sim PRIVATE cpt::vehicle)
+target_link_libraries(cpt-sim PRIVATE cpt::tuning)
 cpt_host_rules(cpt-sim)

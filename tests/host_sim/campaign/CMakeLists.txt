@@ -13,24 +13,7 @@ target_compile_definitions(campaign_cli_test PRIVATE
 add_dependencies(campaign_cli_test campaign_test_driver)
 
 if(CPT_WITH_MPI)
-  # OpenMPI refuses to start as root without these, wants --oversubscribe for more ranks
-  # than cores, and in containers its shared-memory transport's single-copy (CMA) mode may
-  # lack ptrace rights: turn that off. One machine: shared memory only, no TCP probing.
-  set(mpi_launch ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS})
-  set(mpi_env "")
-  execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE mpi_version
-                  ERROR_QUIET TIMEOUT 20)
-  if(mpi_version MATCHES "Open MPI|OpenRTE")
-    list(APPEND mpi_launch --oversubscribe)
-    list(APPEND mpi_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-         OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none)
-  endif()
-  if(CPT_SANITIZE)
-    # OpenMPI's own allocations at MPI_Init are never freed: LeakSanitizer would fail every
-    # MPI process at exit. Address and UB checks stay on.
-    list(APPEND mpi_env ASAN_OPTIONS=detect_leaks=0)
-  endif()
-  string(REPLACE ";" "|" mpi_launch_arg "${mpi_launch}")  # one argument for the script
+  cpt_mpi_launcher(mpi_launch_arg mpi_env)
   add_test(NAME campaign_mpi_two_ranks
     COMMAND ${CMAKE_COMMAND}
       "-DDRIVER=$<TARGET_FILE:campaign_test_driver>"

@@ -1,0 +1,425 @@
+// `cpt-sim tune`: automatic tuning of firmware parameters with an NLopt derivative-free
+// optimiser (host_sim/tuning), each candidate scored on the same K missions.
+//
+// Every evaluation flies runs 0 .. K-1 of seed S (run i seeded campaign_run_seed(S, i)):
+// common random numbers, so two candidates differ by their parameters, not by their luck.
+// The runs of an evaluation go through the campaign engine (threads, and MPI ranks under
+// mpirun: every rank runs the same deterministic NLopt loop and flies its share of each
+// evaluation; rank 0 alone prints and writes files). Nothing depends on --jobs or on P.
+// Afterwards the start and the best parameters are both flown on M fresh runs of another
+// seed V, since the best J on the tuning runs is biased by the very selection that found it.
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "host_sim/campaign/cluster.hpp"
+#include "host_sim/campaign/distributed.hpp"
+#include "host_sim/campaign/mission_fn.hpp"
+#include "host_sim/campaign/sigint.hpp"
+#include "host_sim/campaign/summary.hpp"
+#include "host_sim/cli/command_error.hpp"
+#include "host_sim/cli/commands.hpp"
+#include "host_sim/mission/mission_runner.hpp"
+#include "host_sim/mission/scenario_json.hpp"
+#include "host_sim/scenario/firmware_params_json.hpp"
+#include "host_sim/tuning/objective.hpp"
+#include "host_sim/tuning/tunable_parameter.hpp"
+#include "host_sim/tuning/tune_trace_csv.hpp"
+#include "host_sim/tuning/tuner.hpp"
+
+namespace cpt::sim {
+namespace {
+
+namespace cg = campaign;
+namespace tu = tuning;
+
+constexpr long long kMaxEvals = 100'000;
+constexpr long long kMaxRuns = 1'000'000;
+constexpr long long kMaxJobs = 1024;
+constexpr std::uint64_t kValidateSeedOffset = 1000;
+
+// The options as typed.
+struct TuneArgs {
+  std::string algorithm = "bobyqa";
+  std::vector<std::string> params;
+  long long max_evals = 40;
+  long long runs = 50;
+  std::string seed = "1";
+  long long jobs = 0;
+  double time_weight = 0.25;
+  std::string scenario;
+  std::string params_file;
+  std::string out;
+  std::string trace;
+  long long validate_runs = 100;
+  std::string validate_seed;  // empty: seed + 1000
+};
+
+// The options checked, before anything is loaded or flown.
+struct TunePlan {
+  tu::Algorithm algorithm = tu::Algorithm::kBobyqa;
+  std::vector<tu::TunedParameter> params;
+  std::size_t max_evals = 0;
+  std::size_t runs = 0;
+  std::uint64_t seed = 0;
+  std::size_t jobs = 0;
+  double time_weight = 0.0;
+  std::size_t validate_runs = 0;
+  std::uint64_t validate_seed = 0;
+};
+
+std::uint64_t parse_u64(const std::string& text, const char* option) {
+  std::uint64_t v = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || ec != std::errc() || ptr != end) {
+    throw CommandError(std::string(option) + " must be an unsigned 64-bit integer, not '" + text + "'");
+  }
+  return v;
+}
+
+std::size_t in_range(long long v, long long lo, long long hi, const char* option) {
+  if (v < lo || v > hi) {
+    throw CommandError(std::string(option) + " must be in [" + std::to_string(lo) + ", " +
+                       std::to_string(hi) + "], not " + std::to_string(v));
+  }
+  return static_cast<std::size_t>(v);
+}
+
+TunePlan make_plan(const TuneArgs& a) {
+  TunePlan p;
+  const auto algorithm = tu::parse_algorithm(a.algorithm);
+  if (!algorithm) {
+    throw CommandError("--algorithm: unknown algorithm '" + a.algorithm + "' (one of " +
+                       tu::algorithm_names() + ")");
+  }
+  p.algorithm = *algorithm;
+  try {
+    p.params = tu::parse_parameter_specs(a.params);
+  } catch (const tu::TuningError& e) {
+    throw CommandError(e.what());
+  }
+  p.max_evals = in_range(a.max_evals, 1, kMaxEvals, "--max-evals");
+  p.runs = in_range(a.runs, 1, kMaxRuns, "--runs");
+  p.jobs = in_range(a.jobs, 0, kMaxJobs, "--jobs");
+  p.validate_runs = in_range(a.validate_runs, 0, kMaxRuns, "--validate-runs");
+  p.seed = parse_u64(a.seed, "--seed");
+  p.validate_seed = a.validate_seed.empty() ? p.seed + kValidateSeedOffset
+                                            : parse_u64(a.validate_seed, "--validate-seed");
+  if (p.validate_seed == p.seed) {
+    throw CommandError("--validate-seed " + std::to_string(p.validate_seed) +
+                       " equals --seed: validating on the tuning runs would only repeat their "
+                       "selection bias; choose another seed");
+  }
+  if (!std::isfinite(a.time_weight) || a.time_weight < 0.0) {
+    throw CommandError("--time-weight must be finite and >= 0");
+  }
+  p.time_weight = a.time_weight;
+  if (a.out.empty()) throw CommandError("--out is required");
+  if (!a.trace.empty() && a.trace == a.out) throw CommandError("--out and --trace name the same file");
+  return p;
+}
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string fixed(const std::optional<double>& v, int digits, const char* unit) {
+  return v ? fixed(*v, digits) + unit : std::string("n/a");
+}
+
+std::string short_number(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string assignments(const std::vector<tu::TunedParameter>& params, const std::vector<double>& values) {
+  std::string s;
+  for (std::size_t k = 0; k < params.size(); ++k) {
+    s += (k ? " " : "") + std::string(params[k].name()) + "=" + short_number(values[k]);
+  }
+  return s;
+}
+
+std::string describe(const tu::EvalResult& r) {
+  if (!r.valid) return "invalid (not flown)";
+  return "success " + std::to_string(r.successes) + "/" + std::to_string(r.runs) + " = " +
+         fixed(100.0 * r.success_rate.value_or(0.0), 1) + " %, mean time " +
+         fixed(r.mean_time_s, 1, " s") + ", mean error " + fixed(r.mean_error_m, 2, " m");
+}
+
+std::string progress_line(const tu::TraceRow& row, const TunePlan& plan) {
+  return "eval " + std::to_string(row.eval) + "/" + std::to_string(plan.max_evals) + ": " +
+         assignments(plan.params, row.values) + ": " + describe(row.result) + ", J " +
+         fixed(row.result.objective, 4) + ", best J " + fixed(row.best_so_far, 4) +
+         (row.cached ? " (cache hit)" : "");
+}
+
+std::string bounds_text(const TunePlan& plan) {
+  std::string s;
+  for (const tu::TunedParameter& p : plan.params) {
+    s += (s.empty() ? "" : ", ") + std::string(p.name()) + " in [" + short_number(p.lo()) + ", " +
+         short_number(p.hi()) + "]" + (p.integer() ? " (integer)" : "") +
+         (p.spec().scale == tu::Scale::kLog10 ? " (log10)" : "");
+  }
+  return s;
+}
+
+std::unique_ptr<std::ofstream> open_output(const std::string& path, const char* option) {
+  auto f = std::make_unique<std::ofstream>(path);
+  if (!*f) throw CommandError(std::string(option) + ": cannot open '" + path + "' for writing");
+  return f;
+}
+
+std::vector<std::uint64_t> run_seeds(std::uint64_t seed, std::size_t runs) {
+  std::vector<std::uint64_t> seeds(runs);
+  for (std::size_t i = 0; i < runs; ++i) seeds[i] = cg::campaign_run_seed(seed, i);
+  return seeds;
+}
+
+// Flies one parameter set on `seeds` across the cluster; every rank gets every result.
+class MissionFlier {
+ public:
+  MissionFlier(const Scenario& base, cg::RunnerOptions options, cg::Cluster& cluster)
+      : base_(base), options_(std::move(options)), cluster_(cluster) {}
+
+  std::vector<MissionResult> fly(const app::PayloadParams& firmware,
+                                 const std::vector<std::uint64_t>& seeds) const {
+    auto scenario = std::make_shared<Scenario>(base_);
+    scenario->firmware = firmware;
+    const cg::MissionFn mission = [scenario](std::uint64_t seed, std::size_t) {
+      return run_mission(*scenario, seed);
+    };
+    return cg::run_distributed(mission, seeds, options_, cluster_);
+  }
+
+ private:
+  const Scenario& base_;
+  cg::RunnerOptions options_;
+  cg::Cluster& cluster_;
+};
+
+// Rank 0's output files, opened before the first mission so a bad path costs nothing.
+struct Outputs {
+  std::unique_ptr<std::ofstream> out;
+  std::unique_ptr<std::ofstream> trace;
+};
+
+void write_params(std::ofstream& f, const std::string& path, const app::PayloadParams& p) {
+  f << firmware_params_to_json(p).dump(2) << '\n';
+  f.flush();
+  if (!f) throw CommandError("writing '" + path + "' failed");
+}
+
+std::string summary_line(const cg::CampaignSummary& s) {
+  std::string t = "success " + std::to_string(s.successes) + "/" + std::to_string(s.runs);
+  if (s.success_rate) {
+    t += " = " + fixed(100.0 * *s.success_rate, 1) + " % (95 % Wilson CI " +
+         fixed(100.0 * s.success_ci95->lo, 1) + " .. " + fixed(100.0 * s.success_ci95->hi, 1) + " %)";
+  }
+  return t + ", mean time " + fixed(s.time_s.mean, 1, " s") + ", mean error " +
+         fixed(s.error_m.mean, 2, " m");
+}
+
+void print_result(const tu::TuneResult& r, const TunePlan& plan, const std::string& out_path) {
+  std::cout << "tuning: " << tu::to_string(plan.algorithm) << ", " << r.trace.size()
+            << " evaluations (" << r.evaluated << " flown, " << r.cache_hits << " cache hits, "
+            << r.invalid << " invalid), " << plan.runs << " runs each of seed " << plan.seed
+            << "; stopped: " << r.stop_reason << '\n';
+  std::cout << "start: " << assignments(plan.params, r.start_values) << '\n';
+  if (r.best_row) {
+    const tu::TraceRow& best = r.trace[*r.best_row];
+    std::cout << "best:  " << assignments(plan.params, best.values) << " (eval " << best.eval
+              << "): J " << fixed(best.result.objective, 4) << ", " << describe(best.result) << '\n';
+  } else {
+    std::cout << "best:  nothing was evaluated; the start point is written\n";
+  }
+  std::cout << "wrote " << out_path << '\n';
+}
+
+// Flies the start and the best parameters on fresh runs; every rank takes part.
+void validate(const MissionFlier& flier, const app::PayloadParams& start,
+              const app::PayloadParams& best, const TunePlan& plan, bool root) {
+  const auto seeds = run_seeds(plan.validate_seed, plan.validate_runs);
+  try {
+    const auto start_summary = cg::summarize(flier.fly(start, seeds));
+    const auto best_summary = cg::summarize(flier.fly(best, seeds));
+    if (!root) return;
+    std::cout << "validation: " << plan.validate_runs << " runs of seed " << plan.validate_seed
+              << " (not the tuning seed)\n"
+              << "  start: " << summary_line(start_summary) << '\n'
+              << "  best:  " << summary_line(best_summary) << '\n';
+  } catch (const cg::Interrupted&) {
+    if (root) std::cout << "validation: interrupted\n";
+  }
+}
+
+cg::Cluster& cluster_or_error() {
+  try {
+    return cg::process_cluster();
+  } catch (const cg::ClusterError& e) {
+    throw CommandError(e.what());
+  }
+}
+
+void run_tune(const TuneArgs& args) {
+  const TunePlan plan = make_plan(args);
+  cg::Cluster& cluster = cluster_or_error();
+  const bool root = cluster.rank() == 0;
+
+  // Set up on every rank, then agree: a rank that failed must not leave the others waiting
+  // in the first evaluation.
+  Scenario scenario;
+  Outputs files;
+  std::string setup_error;
+  try {
+    scenario = load_scenario(args.scenario, args.params_file);
+    if (root) files.out = open_output(args.out, "--out");
+    if (root && !args.trace.empty()) files.trace = open_output(args.trace, "--trace");
+  } catch (const std::exception& e) {
+    setup_error = e.what();
+  }
+  if (cluster.any(!setup_error.empty())) {
+    throw CommandError(!setup_error.empty() ? setup_error
+                                            : "another MPI rank could not set up the tuning "
+                                              "(its message is on its stderr)");
+  }
+
+  tu::ObjectiveOptions objective;
+  objective.time_weight = plan.time_weight;
+  objective.t_max_s = scenario.firmware.behaviour.t_max_s;
+
+  cg::SigintCancellation sigint;
+  cg::RunnerOptions runner;
+  runner.jobs = plan.jobs == 0 ? cg::default_jobs_per_rank(cluster) : plan.jobs;
+  runner.cancel = &sigint.flag();
+  const MissionFlier flier(scenario, runner, cluster);
+  const auto seeds = run_seeds(plan.seed, plan.runs);
+
+  std::optional<tu::TraceCsvWriter> trace;
+  if (files.trace) trace.emplace(*files.trace, plan.params);
+  tu::TunerOptions options;
+  options.algorithm = plan.algorithm;
+  options.max_evals = plan.max_evals;
+  options.rng_seed = plan.seed;
+  options.invalid_objective = tu::invalid_objective(objective);
+  options.on_eval = [&](const tu::TraceRow& row) {
+    if (!root) return;
+    if (trace) trace->write(row);
+    std::cerr << progress_line(row, plan) << std::endl;
+  };
+  // The tuner has checked PayloadParams::validate(); the rest of the scenario was valid.
+  const tu::EvalFn evaluate = [&](const app::PayloadParams& candidate) {
+    return tu::score(flier.fly(candidate, seeds), objective);
+  };
+
+  if (root) {
+    std::cerr << "tune: " << tu::to_string(plan.algorithm) << " over " << bounds_text(plan) << "; "
+              << plan.runs << " runs of seed " << plan.seed << " per evaluation, " << runner.jobs
+              << (runner.jobs == 1 ? " thread" : " threads")
+              << (cluster.size() > 1 ? " per rank, " : ", ") << cluster.description() << '\n';
+  }
+  const tu::TuneResult result = tu::tune(scenario.firmware, plan.params, evaluate, options);
+  if (files.trace) {
+    files.trace->flush();
+    if (!*files.trace) throw CommandError("writing '" + args.trace + "' failed");
+  }
+  if (root) {
+    write_params(*files.out, args.out, result.best_params);
+    print_result(result, plan, args.out);
+  }
+  if (result.interrupted) {
+    if (root) std::cout << "interrupted: the best parameters so far are written; no validation\n";
+    return;
+  }
+  if (plan.validate_runs > 0) validate(flier, scenario.firmware, result.best_params, plan, root);
+}
+
+std::string param_help() {
+  std::string h =
+      "a parameter to tune, NAME or NAME=LO:HI (repeat for several; bounds in the parameter's "
+      "units). NAME and default bounds:";
+  for (const tu::TunableParameter& p : tu::catalogue()) {
+    h += std::string("\n  ") + p.name + " [" + short_number(p.default_lo) + ", " +
+         short_number(p.default_hi) + "]" + (*p.unit ? std::string(" ") + p.unit : "") +
+         (p.integer ? ", integer" : "") + (p.scale == tu::Scale::kLog10 ? ", searched in log10" : "");
+  }
+  return h;
+}
+
+}  // namespace
+
+void add_tune_command(CLI::App& app) {
+  auto a = std::make_shared<TuneArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "tune",
+      "Tune firmware parameters with an NLopt derivative-free optimiser.\n"
+      "Objective, minimised:  J = (1 - success_rate) + w_time * T / T_max, where T is the mean\n"
+      "identification time of the successful runs (the time term is 1 when no run succeeds),\n"
+      "T_max the firmware's behaviour.t_max_s and w_time --time-weight. A candidate that fails\n"
+      "the firmware's validate() (e.g. siz.n_min > siz.n_ini, behaviour.lambda_s <=\n"
+      "behaviour.track_in_s) is not flown and scores J = 2 + w_time.\n"
+      "Every evaluation flies the same K runs (run i seeded from (S, i), as in a campaign):\n"
+      "common random numbers. Integer parameters are searched as continuous variables and\n"
+      "rounded to the nearest integer before flying; a candidate whose applied values were\n"
+      "flown before is not flown again (a cache hit in the trace; it still counts as an\n"
+      "evaluation). The detector threshold is searched in log10. The start point is the\n"
+      "scenario's firmware parameters (after --scenario/--params) clamped into the bounds; the\n"
+      "first steps are a quarter of each range. The run stops after --max-evals evaluations or\n"
+      "when the steps become tiny (1e-4 of a range, 0.05 for an integer).\n"
+      "Then the start and the best parameters are flown on --validate-runs fresh runs of\n"
+      "--validate-seed. Results do not depend on --jobs or on the MPI ranks (mpirun -n P\n"
+      "cpt-sim tune ... splits each evaluation's runs; rank 0 prints and writes). Progress: one\n"
+      "line per evaluation on stderr; the result on stdout. Ctrl-C ends the tuning with the\n"
+      "best parameters so far.");
+  cmd->add_option("--algorithm", a->algorithm, "optimiser: " + tu::algorithm_names())
+      ->type_name("NAME")
+      ->capture_default_str();
+  cmd->add_option("--param", a->params, param_help())->required()->type_name("SPEC");
+  cmd->add_option("--max-evals", a->max_evals, "objective evaluations N (>= 1)")
+      ->type_name("N")
+      ->capture_default_str();
+  cmd->add_option("--runs", a->runs, "missions K per evaluation")->type_name("K")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "seed S of the tuning runs")->type_name("S")->capture_default_str();
+  cmd->add_option("--jobs", a->jobs, "worker threads per process; 0 = every core")
+      ->type_name("J")
+      ->capture_default_str();
+  cmd->add_option("--time-weight", a->time_weight, "w_time in J (>= 0)")
+      ->type_name("W")
+      ->capture_default_str();
+  cmd->add_option("--scenario", a->scenario, "scenario file (JSON); default: the paper scenario")
+      ->type_name("FILE");
+  cmd->add_option("--params", a->params_file, "firmware parameter file: the start point")
+      ->type_name("FILE");
+  cmd->add_option("--out", a->out,
+                  "write the best firmware parameters (all of them, a params file for "
+                  "`cpt-sim run/campaign --params`) to FILE (required)")
+      ->required()
+      ->type_name("FILE");
+  cmd->add_option("--trace", a->trace,
+                  "write one CSV row per evaluation to FILE: eval, each parameter's applied "
+                  "value, valid, cached, successes, success_rate, mean_time_s, mean_error_m, "
+                  "objective, best_so_far")
+      ->type_name("FILE");
+  cmd->add_option("--validate-runs", a->validate_runs,
+                  "missions M flown with the start and the best parameters after tuning (0: none)")
+      ->type_name("M")
+      ->capture_default_str();
+  cmd->add_option("--validate-seed", a->validate_seed,
+                  "seed V of the validation runs; must differ from S (default S + 1000)")
+      ->type_name("V");
+  cmd->callback([a] { run_tune(*a); });
+}
+
+}  // namespace cpt::sim

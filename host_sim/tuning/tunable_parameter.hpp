@@ -1,0 +1,98 @@
+#pragma once
+// The firmware parameters `cpt-sim tune` may search, and a chosen parameter with its bounds.
+//
+// Each catalogue entry is named by its params-JSON key ("section.key", as in a params file:
+// see host_sim/scenario/firmware_params_json.cpp), in the JSON's units (degrees for angles),
+// with default search bounds, the range the firmware accepts (user bounds must lie inside
+// it), whether it is an integer, and whether it is searched in log10 space.
+//
+// The optimiser always searches a continuous variable x per parameter:
+//   - linear parameters: x = value;
+//   - log10 parameters (the detector threshold, which spans decades): x = log10(value);
+//   - integer parameters: x is continuous and from_search() rounds it to the nearest integer
+//     (halves away from zero) before the value is applied. Nearby x then give the same
+//     value, which is why the tuner caches evaluations by the applied values.
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "firmware/app/payload_params.hpp"
+
+namespace cpt::sim::tuning {
+
+// Bad tuning input (an unknown parameter, bad bounds, ...); the message names the culprit.
+struct TuningError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+enum class Scale { kLinear, kLog10 };
+
+struct TunableParameter {
+  const char* name;   // the params-JSON key, e.g. "siz.eps_f_m"
+  const char* unit;   // for --help, e.g. "m", "deg", "" for a count
+  double default_lo;  // default search bounds, in the parameter's units
+  double default_hi;
+  double limit_lo;    // what the firmware accepts: user bounds must lie in [limit_lo, limit_hi]
+  double limit_hi;
+  bool integer;
+  Scale scale;
+  double (*get)(const app::PayloadParams&);
+  void (*set)(app::PayloadParams&, double value);  // integers: value is rounded
+};
+
+// Every tunable parameter, in a fixed order.
+const std::vector<TunableParameter>& catalogue();
+// The entry named `name`, or nullptr.
+const TunableParameter* find_parameter(std::string_view name);
+// "siz.eps_f_m, siz.n_min, ..." for messages and --help.
+std::string catalogue_names();
+
+// A parameter chosen for a tuning run, with its search bounds [lo, hi] (parameter units).
+class TunedParameter {
+ public:
+  // Throws TuningError naming the parameter unless limit_lo <= lo < hi <= limit_hi, both
+  // finite, and integers for an integer parameter.
+  TunedParameter(const TunableParameter& spec, double lo, double hi);
+
+  const TunableParameter& spec() const { return *spec_; }
+  const char* name() const { return spec_->name; }
+  bool integer() const { return spec_->integer; }
+  double lo() const { return lo_; }
+  double hi() const { return hi_; }
+
+  // The optimiser's variable and its bounds.
+  double to_search(double value) const;
+  double from_search(double x) const;  // clamped into [lo, hi], rounded for an integer
+  double search_lo() const { return to_search(lo_); }
+  double search_hi() const { return to_search(hi_); }
+  // NLopt's first step: a quarter of the search range (its own default is poor at these
+  // scales, e.g. a step of 1 across [1e8, 1e11]).
+  double initial_step() const { return 0.25 * (search_hi() - search_lo()); }
+
+  double clamp(double value) const;
+
+ private:
+  const TunableParameter* spec_;
+  double lo_;
+  double hi_;
+};
+
+// "NAME" (default bounds) or "NAME=LO:HI"; throws TuningError naming the bad part.
+TunedParameter parse_parameter_spec(std::string_view spec);
+// Every spec of the repeated --param option; at least one, no name twice.
+std::vector<TunedParameter> parse_parameter_specs(const std::vector<std::string>& specs);
+
+// The values (parameter units) of `params` read from `p`.
+std::vector<double> values_of(const app::PayloadParams& p, const std::vector<TunedParameter>& params);
+// `base` with values[k] set for params[k] (integers rounded). No validation: the caller
+// checks PayloadParams::validate().
+app::PayloadParams with_values(const app::PayloadParams& base,
+                               const std::vector<TunedParameter>& params,
+                               const std::vector<double>& values);
+// The tuner's starting point: `p`'s values clamped into each parameter's bounds.
+std::vector<double> clamped_values_of(const app::PayloadParams& p,
+                                      const std::vector<TunedParameter>& params);
+
+}  // namespace cpt::sim::tuning

@@ -1,0 +1,219 @@
+#include "host_sim/tuning/tuner.hpp"
+
+#include <array>
+#include <exception>
+#include <map>
+#include <stdexcept>
+#include <utility>
+
+#include <nlopt.hpp>
+
+#include "host_sim/campaign/distributed.hpp"
+
+namespace cpt::sim::tuning {
+namespace {
+
+struct AlgorithmName {
+  Algorithm algorithm;
+  const char* name;
+  nlopt::algorithm nlopt;
+};
+
+constexpr std::array<AlgorithmName, 5> kAlgorithms = {{
+    {Algorithm::kBobyqa, "bobyqa", nlopt::LN_BOBYQA},
+    {Algorithm::kCobyla, "cobyla", nlopt::LN_COBYLA},
+    {Algorithm::kSbplx, "sbplx", nlopt::LN_SBPLX},
+    {Algorithm::kNelderMead, "neldermead", nlopt::LN_NELDERMEAD},
+    {Algorithm::kCrs2, "crs2", nlopt::GN_CRS2_LM},
+}};
+
+nlopt::algorithm nlopt_algorithm(Algorithm a) {
+  for (const AlgorithmName& n : kAlgorithms) {
+    if (n.algorithm == a) return n.nlopt;
+  }
+  throw std::invalid_argument("unknown tuning algorithm");
+}
+
+const char* describe(nlopt::result r) {
+  switch (r) {
+    case nlopt::MAXEVAL_REACHED: return "max-evals reached";
+    case nlopt::XTOL_REACHED: return "steps below tolerance";
+    case nlopt::FTOL_REACHED: return "objective change below tolerance";
+    default: return "converged";
+  }
+}
+
+// Stop when a step moves every variable by less than this (see tuner.hpp).
+double step_tolerance(const TunedParameter& p) {
+  return p.integer() ? 0.05 : 1e-4 * (p.search_hi() - p.search_lo());
+}
+
+// The state of one tune() call, reached from NLopt's C callback through its data pointer.
+class Loop {
+ public:
+  Loop(const app::PayloadParams& start, const std::vector<TunedParameter>& params,
+       const EvalFn& evaluate, const TunerOptions& options)
+      : start_(start), params_(params), evaluate_(evaluate), options_(options) {}
+
+  TuneResult run();
+
+ private:
+  static double callback(unsigned n, const double* x, double* grad, void* data);
+  double objective(const double* x);
+  EvalResult evaluate_values(const std::vector<double>& values, bool& cached);
+  void record(std::vector<double> values, bool cached, const EvalResult& r);
+  nlopt::opt make_optimiser();
+
+  const app::PayloadParams& start_;
+  const std::vector<TunedParameter>& params_;
+  const EvalFn& evaluate_;
+  const TunerOptions& options_;
+  nlopt::opt* opt_ = nullptr;
+  std::map<std::vector<double>, EvalResult> cache_;
+  std::exception_ptr error_;  // thrown by the evaluation, rethrown once NLopt has returned
+  TuneResult result_;
+};
+
+double Loop::callback(unsigned, const double* x, double* grad, void* data) {
+  (void)grad;  // derivative-free algorithms only: NLopt never asks for a gradient
+  Loop& loop = *static_cast<Loop*>(data);
+  try {
+    return loop.objective(x);
+  } catch (...) {
+    // An exception must not cross NLopt's C code; NLopt's own wrapper would swallow its
+    // type. Keep it and ask NLopt to stop.
+    loop.error_ = std::current_exception();
+    loop.opt_->force_stop();
+    return loop.options_.invalid_objective;
+  }
+}
+
+double Loop::objective(const double* x) {
+  // Once stopped, NLopt may still call back before it notices: evaluate nothing more. The
+  // budget check also holds max_evals should an algorithm overshoot its maxeval.
+  if (error_ || result_.trace.size() >= options_.max_evals) {
+    opt_->force_stop();
+    return options_.invalid_objective;
+  }
+  std::vector<double> values(params_.size());
+  for (std::size_t k = 0; k < params_.size(); ++k) values[k] = params_[k].from_search(x[k]);
+  bool cached = false;
+  const EvalResult r = evaluate_values(values, cached);
+  record(std::move(values), cached, r);
+  return r.objective;
+}
+
+EvalResult Loop::evaluate_values(const std::vector<double>& values, bool& cached) {
+  if (const auto hit = cache_.find(values); hit != cache_.end()) {
+    cached = true;
+    ++result_.cache_hits;
+    return hit->second;
+  }
+  const app::PayloadParams candidate = with_values(start_, params_, values);
+  EvalResult r;
+  if (!hal::ok(candidate.validate())) {
+    r.valid = false;
+    r.objective = options_.invalid_objective;
+    ++result_.invalid;
+  } else {
+    r = evaluate_(candidate);
+    ++result_.evaluated;
+  }
+  cache_.emplace(values, r);
+  return r;
+}
+
+void Loop::record(std::vector<double> values, bool cached, const EvalResult& r) {
+  TraceRow row;
+  row.eval = result_.trace.size() + 1;
+  row.values = std::move(values);
+  row.cached = cached;
+  row.result = r;
+  const bool better = !result_.best_row || r.objective < result_.trace[*result_.best_row].result.objective;
+  if (better) result_.best_row = result_.trace.size();
+  row.best_so_far = better ? r.objective : result_.trace[*result_.best_row].result.objective;
+  result_.trace.push_back(row);
+  if (options_.on_eval) options_.on_eval(result_.trace.back());
+}
+
+nlopt::opt Loop::make_optimiser() {
+  const auto n = static_cast<unsigned>(params_.size());
+  nlopt::opt opt(nlopt_algorithm(options_.algorithm), n);
+  std::vector<double> lo(n), hi(n), step(n), xtol(n);
+  for (unsigned k = 0; k < n; ++k) {
+    lo[k] = params_[k].search_lo();
+    hi[k] = params_[k].search_hi();
+    step[k] = params_[k].initial_step();
+    xtol[k] = step_tolerance(params_[k]);
+  }
+  opt.set_lower_bounds(lo);
+  opt.set_upper_bounds(hi);
+  opt.set_initial_step(step);
+  opt.set_xtol_abs(xtol);
+  opt.set_maxeval(static_cast<int>(options_.max_evals));
+  return opt;
+}
+
+TuneResult Loop::run() {
+  result_.start_values = clamped_values_of(start_, params_);
+  std::vector<double> x(params_.size());
+  for (std::size_t k = 0; k < params_.size(); ++k) x[k] = params_[k].to_search(result_.start_values[k]);
+
+  nlopt::opt opt = make_optimiser();
+  opt_ = &opt;
+  opt.set_min_objective(&Loop::callback, this);
+  nlopt::srand(options_.rng_seed);  // CRS2's draws: the same on every run and every rank
+  double f = 0.0;
+  try {
+    result_.stop_reason = describe(opt.optimize(x, f));
+  } catch (const nlopt::forced_stop&) {
+    result_.stop_reason = "max-evals reached";  // unless an evaluation threw: see below
+  } catch (const nlopt::roundoff_limited&) {
+    result_.stop_reason = "limited by round-off";
+  }
+  opt_ = nullptr;
+  if (error_) {
+    try {
+      std::rethrow_exception(error_);
+    } catch (const campaign::Interrupted&) {
+      result_.interrupted = true;
+      result_.stop_reason = "interrupted";
+    }
+  }
+
+  result_.best_values = result_.best_row ? result_.trace[*result_.best_row].values : result_.start_values;
+  result_.best_params = with_values(start_, params_, result_.best_values);
+  return std::move(result_);
+}
+
+}  // namespace
+
+std::optional<Algorithm> parse_algorithm(std::string_view name) {
+  for (const AlgorithmName& n : kAlgorithms) {
+    if (name == n.name) return n.algorithm;
+  }
+  return std::nullopt;
+}
+
+const char* to_string(Algorithm a) {
+  for (const AlgorithmName& n : kAlgorithms) {
+    if (n.algorithm == a) return n.name;
+  }
+  return "unknown";
+}
+
+std::string algorithm_names() {
+  std::string out;
+  for (const AlgorithmName& n : kAlgorithms) out += (out.empty() ? "" : ", ") + std::string(n.name);
+  return out;
+}
+
+TuneResult tune(const app::PayloadParams& start, const std::vector<TunedParameter>& params,
+                const EvalFn& evaluate, const TunerOptions& options) {
+  if (params.empty()) throw TuningError("tune: no parameter to tune");
+  if (options.max_evals < 1) throw TuningError("tune: max-evals must be at least 1");
+  if (!evaluate) throw std::invalid_argument("tune: no evaluation function");
+  return Loop(start, params, evaluate, options).run();
+}
+
+}  // namespace cpt::sim::tuning

@@ -1,0 +1,91 @@
+#pragma once
+// The tuning loop: an NLopt derivative-free optimiser over the chosen parameters, minimising
+// the J an evaluation function returns (objective.hpp).
+//
+// The loop is generic over that function, so it is tested on synthetic problems; the CLI
+// gives it one that flies the K common-random-number missions of a candidate.
+//
+// What it does with each point x NLopt proposes:
+//  1. the applied values: from_search(x) per parameter (integers rounded to the nearest);
+//  2. if these values were evaluated before, the recorded result is reused (a cache hit: not
+//     evaluated again, but still a row of the trace, marked cached, and it counts against
+//     max_evals as NLopt counts it);
+//  3. otherwise, if start-with-values fails PayloadParams::validate(), J = invalid_objective
+//     without calling the evaluation function (a row marked invalid);
+//  4. otherwise J = evaluate(params).
+// The best point is the first with the lowest J among every row.
+//
+// Stopping: after max_evals rows; or earlier when NLopt's steps move every search variable
+// by less than 1e-4 of its range (0.05 for an integer, whose rounded value such steps can
+// hardly change).
+//
+// Deterministic: the same inputs give the same trace (NLopt's random generator, used by
+// CRS2, is seeded from TunerOptions::rng_seed before every run), so every MPI rank running
+// this loop with the same evaluation results stays in lock-step.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "firmware/app/payload_params.hpp"
+#include "host_sim/tuning/objective.hpp"
+#include "host_sim/tuning/tunable_parameter.hpp"
+
+namespace cpt::sim::tuning {
+
+enum class Algorithm {
+  kBobyqa,      // nlopt::LN_BOBYQA: local, quadratic trust-region models
+  kCobyla,      // nlopt::LN_COBYLA: local, linear approximations
+  kSbplx,       // nlopt::LN_SBPLX: local, Nelder-Mead on subspaces (Subplex)
+  kNelderMead,  // nlopt::LN_NELDERMEAD: local simplex
+  kCrs2,        // nlopt::GN_CRS2_LM: global controlled random search (uses the bounds only)
+};
+
+// "bobyqa", "cobyla", "sbplx", "neldermead", "crs2".
+std::optional<Algorithm> parse_algorithm(std::string_view name);
+const char* to_string(Algorithm a);
+std::string algorithm_names();  // "bobyqa, cobyla, sbplx, neldermead, crs2"
+
+using EvalFn = std::function<EvalResult(const app::PayloadParams&)>;
+
+// One objective call.
+struct TraceRow {
+  std::size_t eval = 0;        // 1-based
+  std::vector<double> values;  // the applied values (integers rounded), parameter units
+  bool cached = false;         // a repeat of an earlier point: not evaluated again
+  EvalResult result;
+  double best_so_far = 0.0;    // the lowest J up to and including this row
+};
+
+struct TunerOptions {
+  Algorithm algorithm = Algorithm::kBobyqa;
+  std::size_t max_evals = 40;        // >= 1
+  std::uint64_t rng_seed = 1;        // NLopt's random generator
+  double invalid_objective = 2.25;   // J of a candidate that fails validate()
+  std::function<void(const TraceRow&)> on_eval;  // after every row (progress, trace file)
+};
+
+struct TuneResult {
+  std::vector<double> start_values;  // the start point, clamped into the bounds
+  std::vector<TraceRow> trace;
+  std::optional<std::size_t> best_row;  // index into trace; empty when nothing was evaluated
+  std::vector<double> best_values;      // start_values when nothing was evaluated
+  app::PayloadParams best_params;
+  std::size_t evaluated = 0;   // rows that called the evaluation function
+  std::size_t cache_hits = 0;
+  std::size_t invalid = 0;     // rows rejected by validate() (cache hits excluded)
+  bool interrupted = false;    // an evaluation threw campaign::Interrupted (Ctrl-C)
+  std::string stop_reason;
+};
+
+// Minimises J over `params` from `start` (its values clamped into the bounds; every other
+// field of `start` is kept in every candidate). Throws TuningError for no parameters or
+// max_evals == 0, and rethrows whatever `evaluate` throws, except campaign::Interrupted,
+// which ends the run with interrupted = true and the best point so far.
+TuneResult tune(const app::PayloadParams& start, const std::vector<TunedParameter>& params,
+                const EvalFn& evaluate, const TunerOptions& options);
+
+}  // namespace cpt::sim::tuning

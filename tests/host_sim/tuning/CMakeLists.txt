@@ -1,0 +1,23 @@
+# The tuner: its parameter catalogue, objective, NLopt loop (on synthetic problems) and trace
+# CSV as unit tests; `cpt-sim tune` itself on a tiny real problem (a handful of missions),
+# and (with CPT_WITH_MPI) the same tune under `mpirun -n 2`.
+cpt_add_test(tuning_test
+  SOURCES tunable_parameter_test.cpp objective_test.cpp tuner_test.cpp tune_trace_csv_test.cpp
+  LIBS cpt::tuning cpt::mission)
+
+cpt_add_test(tuning_cli_test
+  SOURCES tune_cli_test.cpp ${PROJECT_SOURCE_DIR}/tests/host_sim/cli/run_command.cpp)
+target_include_directories(tuning_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/host_sim/cli)
+target_compile_definitions(tuning_cli_test PRIVATE CPT_SIM_PATH="$<TARGET_FILE:cpt-sim>")
+add_dependencies(tuning_cli_test cpt-sim)
+
+if(CPT_WITH_MPI)
+  cpt_mpi_launcher(mpi_launch_arg mpi_env)
+  add_test(NAME tuning_mpi_two_ranks
+    COMMAND ${CMAKE_COMMAND}
+      "-DCPT_SIM=$<TARGET_FILE:cpt-sim>"
+      "-DMPIEXEC=${mpi_launch_arg}"
+      "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/mpi_work"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_tune_compare.cmake)
+  set_tests_properties(tuning_mpi_two_ranks PROPERTIES TIMEOUT 600 ENVIRONMENT "${mpi_env}")
+endif()

@@ -1,0 +1,163 @@
+// `cpt-sim tune` as a user meets it, on tiny real problems (a handful of closed-loop
+// missions each): its params file loads in `cpt-sim run`, its trace has the documented
+// columns, it does not depend on --jobs, and bad input is refused before anything flies.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "run_command.hpp"
+
+namespace {
+
+using cpt::test::run_cpt_sim;
+using cpt::test::write_temp_file;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  return lines;
+}
+
+std::vector<std::string> fields_of(const std::string& line) {
+  std::vector<std::string> f;
+  std::istringstream in(line);
+  for (std::string s; std::getline(in, s, ',');) f.push_back(s);
+  if (!line.empty() && line.back() == ',') f.emplace_back();
+  return f;
+}
+
+std::vector<std::string> tune(std::vector<std::string> extra) {
+  std::vector<std::string> args = {"tune"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+TEST(TuningCli, ATinyTuneWritesALoadableParamsFileAndItsTrace) {
+  const std::string out = write_temp_file("best.json", "");
+  const std::string trace = write_temp_file("trace.csv", "");
+  const auto r = run_cpt_sim(tune({"--param", "siz.eps_f_m=15:25", "--runs", "2", "--max-evals", "3",
+                                   "--validate-runs", "2", "--jobs", "1", "--out", out, "--trace", trace}));
+  ASSERT_EQ(r.status, 0) << r.err;
+
+  const auto rows = lines_of(slurp(trace));
+  ASSERT_EQ(rows.size(), 4u) << slurp(trace);
+  EXPECT_EQ(rows[0],
+            "eval,siz.eps_f_m,valid,cached,successes,success_rate,mean_time_s,mean_error_m,"
+            "objective,best_so_far");
+  double best_j = 1e9, best_eps = 0.0;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    const auto f = fields_of(rows[k]);
+    ASSERT_EQ(f.size(), 10u) << rows[k];
+    EXPECT_EQ(f[0], std::to_string(k));
+    EXPECT_EQ(f[2], "1");  // every eps_F in [15, 25] is valid
+    const double eps = std::stod(f[1]), j = std::stod(f[8]);
+    EXPECT_GE(eps, 15.0);
+    EXPECT_LE(eps, 25.0);
+    if (j < best_j) best_j = j, best_eps = eps;
+    EXPECT_EQ(std::stod(f[9]), best_j) << rows[k];
+  }
+  EXPECT_EQ(fields_of(rows[1])[1], "20");  // the paper scenario's eps_F is the start
+
+  // The params file is complete (not only the tuned key) and `cpt-sim run` flies it.
+  const auto params = nlohmann::json::parse(slurp(out));
+  EXPECT_EQ(params["siz"]["eps_f_m"].get<double>(), best_eps);
+  for (const char* section : {"mission", "detector", "flow", "behaviour", "siz", "cloverleaf",
+                              "find_plume", "waypoint"}) {
+    EXPECT_TRUE(params.contains(section)) << section;
+  }
+  const auto run = run_cpt_sim({"run", "--params", out, "--seed", "3", "--json"});
+  EXPECT_EQ(run.status, 0) << run.err;
+
+  // Progress on stderr, one line per evaluation; the result and the validation on stdout.
+  for (const char* line : {"eval 1/3: siz.eps_f_m=20", "eval 2/3:", "eval 3/3:"}) {
+    EXPECT_NE(r.err.find(line), std::string::npos) << r.err;
+  }
+  for (const char* text : {"tuning: bobyqa, 3 evaluations", "best:  siz.eps_f_m=",
+                           "validation: 2 runs of seed 1001", "  start: success ",
+                           "  best:  success ", "Wilson CI"}) {
+    EXPECT_NE(r.out.find(text), std::string::npos) << text << "\n" << r.out;
+  }
+}
+
+TEST(TuningCli, TheTraceAndTheResultDoNotDependOnJobs) {
+  // Seed 4: runs that succeed, so that times and errors are in the comparison too.
+  std::vector<std::string> outputs;
+  for (const char* jobs : {"1", "2"}) {
+    const std::string out = write_temp_file(std::string("best_j") + jobs + ".json", "");
+    const std::string trace = write_temp_file(std::string("trace_j") + jobs + ".csv", "");
+    const auto r = run_cpt_sim(tune({"--param", "siz.eps_f_m", "--param", "siz.n_min=4:6", "--runs", "2",
+                                     "--seed", "4", "--max-evals", "3", "--validate-runs", "0", "--jobs", jobs,
+                                     "--out", out, "--trace", trace}));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out.find("validation"), std::string::npos) << r.out;  // --validate-runs 0
+    outputs.push_back(slurp(trace) + slurp(out));
+  }
+  EXPECT_EQ(lines_of(outputs[0]).front(),
+            "eval,siz.eps_f_m,siz.n_min,valid,cached,successes,success_rate,mean_time_s,"
+            "mean_error_m,objective,best_so_far");
+  EXPECT_EQ(outputs[0], outputs[1]);
+}
+
+void expect_rejected(const std::vector<std::string>& extra, const std::string& must_mention) {
+  const std::string out = (std::filesystem::temp_directory_path() / "cpt_tune_never_written.json").string();
+  std::filesystem::remove(out);
+  std::vector<std::string> args = {"--runs", "1", "--out", out};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const auto r = run_cpt_sim(tune(args));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find(must_mention), std::string::npos) << must_mention << "\n" << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out)) << "bad input must not create --out";
+}
+
+TEST(TuningCli, BadInputIsRefusedBeforeAnythingFlies) {
+  expect_rejected({"--param", "siz.eps"}, "unknown parameter 'siz.eps'");
+  expect_rejected({"--param", "siz.n_min=8:3"}, "lower bound 8 must be below the upper bound 3");
+  expect_rejected({"--param", "siz.n_min=3:3"}, "siz.n_min");
+  expect_rejected({"--param", "siz.eps_f_m=1:x"}, "'x' is not a number");
+  expect_rejected({"--param", "siz.eps_f_m=0:10"}, "siz.eps_f_m: bounds must lie within");
+  expect_rejected({"--param", "siz.n_min=2.5:8"}, "integer bounds");
+  expect_rejected({"--param", "siz.n_min", "--param", "siz.n_min"}, "given twice");
+  expect_rejected({"--param", "siz.n_min", "--algorithm", "lbfgs"}, "unknown algorithm 'lbfgs'");
+  expect_rejected({"--param", "siz.n_min", "--max-evals", "0"}, "--max-evals");
+  expect_rejected({"--param", "siz.n_min", "--runs", "0"}, "--runs");
+  expect_rejected({"--param", "siz.n_min", "--time-weight", "-1"}, "--time-weight");
+  expect_rejected({"--param", "siz.n_min", "--seed", "7", "--validate-seed", "7"},
+                  "--validate-seed 7 equals --seed");
+  expect_rejected({"--param", "siz.n_min", "--params", "/nonexistent.json"}, "/nonexistent.json");
+  expect_rejected({}, "--param");  // at least one parameter
+}
+
+TEST(TuningCli, OutIsRequired) {
+  const auto r = run_cpt_sim(tune({"--param", "siz.n_min"}));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+}
+
+TEST(TuningCli, HelpDocumentsTheObjectiveAndEveryOption) {
+  const auto r = run_cpt_sim(tune({"--help"}));
+  ASSERT_EQ(r.status, 0);
+  for (const char* text : {"J = (1 - success_rate) + w_time * T / T_max", "2 + w_time", "rounded",
+                           "cache hit", "log10", "--algorithm", "--param", "--max-evals", "--runs",
+                           "--seed", "--jobs", "--time-weight", "--scenario", "--params", "--out",
+                           "--trace", "--validate-runs", "--validate-seed", "mpirun",
+                           "detector.threshold [1e+08, 1e+11]"}) {
+    EXPECT_NE(r.out.find(text), std::string::npos) << text;
+  }
+}
+
+}  // namespace

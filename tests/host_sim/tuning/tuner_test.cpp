@@ -1,0 +1,260 @@
+// The NLopt loop on synthetic problems with a known optimum: it improves a deliberately bad
+// start, rounds integers, never re-evaluates a rounded point (but logs the repeat), never
+// flies a candidate that fails validate(), keeps the running best, and is deterministic.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "host_sim/campaign/distributed.hpp"
+#include "host_sim/tuning/tune_trace_csv.hpp"
+#include "host_sim/tuning/tuner.hpp"
+
+namespace {
+
+using namespace cpt::sim::tuning;
+using cpt::app::PayloadParams;
+
+// The optimum of the synthetic problem: eps_F = 31.7 m, N_min = 4 (of N_ini = 20).
+constexpr double kBestEps = 31.7;
+constexpr double kBestNMin = 4.0;
+
+EvalResult synthetic_result(double objective) {
+  EvalResult r;
+  r.runs = 1;
+  r.objective = objective;
+  return r;
+}
+
+// A smooth bowl over eps_F and N_min, scaled so both matter about equally.
+double bowl(const PayloadParams& p) {
+  const double de = (p.siz.eps_f_m - kBestEps) / 48.0;
+  const double dn = (p.siz.n_min - kBestNMin) / 10.0;
+  return de * de + dn * dn;
+}
+
+// Counts its calls and records what it was asked.
+struct CountingEval {
+  int calls = 0;
+  std::vector<PayloadParams> seen;
+  EvalFn fn(double (*f)(const PayloadParams&)) {
+    return [this, f](const PayloadParams& p) {
+      ++calls;
+      seen.push_back(p);
+      return synthetic_result(f(p));
+    };
+  }
+};
+
+PayloadParams bad_start() {
+  PayloadParams p;
+  p.siz.n_ini = 20;
+  p.siz.eps_f_m = 2.0;  // both at the far corners of their bounds from the optimum
+  p.siz.n_min = 12;
+  return p;
+}
+
+std::vector<TunedParameter> eps_and_n_min() {
+  return {parse_parameter_spec("siz.eps_f_m=2:50"), parse_parameter_spec("siz.n_min=2:12")};
+}
+
+TunerOptions with(Algorithm a, std::size_t max_evals) {
+  TunerOptions o;
+  o.algorithm = a;
+  o.max_evals = max_evals;
+  return o;
+}
+
+std::string csv_of(const TuneResult& r) {
+  std::string s;
+  for (const TraceRow& row : r.trace) s += trace_csv_row(row) + "\n";
+  return s;
+}
+
+std::string name_of(const ::testing::TestParamInfo<Algorithm>& info) { return to_string(info.param); }
+
+// BOBYQA and Subplex find the optimum of the bowl, the integer included, in 60 evaluations.
+class TuningLoopFindsTheOptimum : public ::testing::TestWithParam<Algorithm> {};
+
+TEST_P(TuningLoopFindsTheOptimum, FromABadStartOnABowlWithAnIntegerParameter) {
+  CountingEval eval;
+  const TuneResult r = tune(bad_start(), eps_and_n_min(), eval.fn(bowl), with(GetParam(), 60));
+  ASSERT_TRUE(r.best_row.has_value());
+  const double start_j = bowl(bad_start());
+  EXPECT_EQ(r.trace.front().values, (std::vector<double>{2.0, 12.0}));  // local: x0 comes first
+  EXPECT_DOUBLE_EQ(r.trace.front().result.objective, start_j);
+  EXPECT_LT(r.trace[*r.best_row].result.objective, 0.01 * start_j);
+  EXPECT_EQ(r.best_params.siz.n_min, kBestNMin);
+  EXPECT_NEAR(r.best_params.siz.eps_f_m, kBestEps, 2.0);
+  EXPECT_EQ(r.best_params.siz.n_ini, 20);  // untuned fields keep the start's values
+  EXPECT_LE(r.trace.size(), 60u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Algorithms, TuningLoopFindsTheOptimum,
+                         ::testing::Values(Algorithm::kBobyqa, Algorithm::kSbplx), name_of);
+
+// Every algorithm at least improves the bad start tenfold within the same budget (the
+// simplex methods and COBYLA may settle on the neighbouring integer).
+class TuningLoopImproves : public ::testing::TestWithParam<Algorithm> {};
+
+TEST_P(TuningLoopImproves, ABadStartTenfold) {
+  CountingEval eval;
+  const TuneResult r = tune(bad_start(), eps_and_n_min(), eval.fn(bowl), with(GetParam(), 60));
+  ASSERT_TRUE(r.best_row.has_value());
+  EXPECT_LT(r.trace[*r.best_row].result.objective, 0.1 * bowl(bad_start()));
+  EXPECT_LE(r.trace.size(), 60u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Algorithms, TuningLoopImproves,
+                         ::testing::Values(Algorithm::kBobyqa, Algorithm::kCobyla, Algorithm::kSbplx,
+                                           Algorithm::kNelderMead, Algorithm::kCrs2),
+                         name_of);
+
+TEST(TuningLoop, EveryEvaluationSeesRoundedIntegers) {
+  CountingEval eval;
+  (void)tune(bad_start(), eps_and_n_min(), eval.fn(bowl), with(Algorithm::kBobyqa, 30));
+  ASSERT_FALSE(eval.seen.empty());
+  for (const PayloadParams& p : eval.seen) {
+    EXPECT_GE(p.siz.n_min, 2);
+    EXPECT_LE(p.siz.n_min, 12);
+    EXPECT_GE(p.siz.eps_f_m, 2.0);
+    EXPECT_LE(p.siz.eps_f_m, 50.0);
+  }
+}
+
+TEST(TuningLoop, ARepeatedRoundedPointIsACacheHitNotAnotherEvaluation) {
+  // Only an integer parameter: the optimiser's continuous steps keep landing on the integers
+  // it has already tried.
+  CountingEval eval;
+  const std::vector<TunedParameter> params = {parse_parameter_spec("siz.n_min=2:12")};
+  const TuneResult r = tune(bad_start(), params, eval.fn(bowl), with(Algorithm::kBobyqa, 25));
+  ASSERT_GT(r.cache_hits, 0u);
+  EXPECT_EQ(static_cast<std::size_t>(eval.calls), r.evaluated);
+  EXPECT_EQ(r.evaluated + r.cache_hits + r.invalid, r.trace.size());
+  std::map<std::vector<double>, const TraceRow*> first;
+  for (const TraceRow& row : r.trace) {
+    const auto [it, fresh] = first.emplace(row.values, &row);
+    EXPECT_EQ(row.cached, !fresh) << "eval " << row.eval;
+    EXPECT_EQ(row.result, it->second->result) << "eval " << row.eval;  // the recorded result
+  }
+  EXPECT_EQ(static_cast<std::size_t>(eval.calls), first.size());
+  EXPECT_EQ(r.best_params.siz.n_min, kBestNMin);
+}
+
+double prefers_large_n_min(const PayloadParams& p) { return (12.0 - p.siz.n_min) / 10.0; }
+
+TEST(TuningLoop, CandidatesFailingValidateAreScoredWithThePenaltyAndNeverEvaluated) {
+  PayloadParams start = bad_start();
+  start.siz.n_ini = 5;
+  start.siz.n_min = 3;
+  CountingEval eval;
+  TunerOptions o = with(Algorithm::kBobyqa, 20);
+  o.invalid_objective = 7.5;
+  const std::vector<TunedParameter> params = {parse_parameter_spec("siz.n_min=2:12")};
+  const TuneResult r = tune(start, params, eval.fn(prefers_large_n_min), o);
+  for (const PayloadParams& p : eval.seen) EXPECT_LE(p.siz.n_min, p.siz.n_ini);  // never > N_ini
+  ASSERT_GT(r.invalid, 0u);
+  for (const TraceRow& row : r.trace) {
+    EXPECT_EQ(row.result.valid, row.values[0] <= 5.0) << "eval " << row.eval;
+    if (!row.result.valid) {
+      EXPECT_EQ(row.result.objective, 7.5);
+    }
+  }
+  EXPECT_EQ(r.best_params.siz.n_min, 5);  // the best valid value
+}
+
+TEST(TuningLoop, BestSoFarIsTheRunningMinimumAndTheBestRowTheFirstToReachIt) {
+  CountingEval eval;
+  const TuneResult r = tune(bad_start(), eps_and_n_min(), eval.fn(bowl), with(Algorithm::kSbplx, 30));
+  double best = INFINITY;
+  std::size_t best_row = 0;
+  for (std::size_t k = 0; k < r.trace.size(); ++k) {
+    EXPECT_EQ(r.trace[k].eval, k + 1);
+    if (r.trace[k].result.objective < best) {
+      best = r.trace[k].result.objective;
+      best_row = k;
+    }
+    EXPECT_EQ(r.trace[k].best_so_far, best);
+  }
+  EXPECT_EQ(r.best_row, best_row);
+  EXPECT_EQ(r.best_values, r.trace[best_row].values);
+  EXPECT_EQ(r.best_params.siz.eps_f_m, r.best_values[0]);
+}
+
+TEST(TuningLoop, MaxEvalsBoundsTheObjectiveCalls) {
+  CountingEval eval;
+  int rows = 0;
+  TunerOptions o = with(Algorithm::kBobyqa, 7);
+  o.on_eval = [&](const TraceRow&) { ++rows; };
+  const TuneResult r = tune(bad_start(), eps_and_n_min(), eval.fn(bowl), o);
+  EXPECT_EQ(r.trace.size(), 7u);
+  EXPECT_EQ(rows, 7);
+  EXPECT_EQ(r.stop_reason, "max-evals reached");
+  EXPECT_EQ(tune(bad_start(), eps_and_n_min(), eval.fn(bowl), with(Algorithm::kBobyqa, 1)).trace.size(), 1u);
+}
+
+TEST(TuningLoop, TheSameInputsGiveTheSameTrace) {
+  for (Algorithm a : {Algorithm::kBobyqa, Algorithm::kCrs2}) {  // CRS2 draws random numbers
+    CountingEval e1, e2;
+    const TuneResult r1 = tune(bad_start(), eps_and_n_min(), e1.fn(bowl), with(a, 40));
+    const TuneResult r2 = tune(bad_start(), eps_and_n_min(), e2.fn(bowl), with(a, 40));
+    EXPECT_EQ(csv_of(r1), csv_of(r2)) << to_string(a);
+  }
+  // ... and CRS2's draws follow the seed.
+  CountingEval e3, e4;
+  TunerOptions other = with(Algorithm::kCrs2, 40);
+  other.rng_seed = 99;
+  EXPECT_NE(csv_of(tune(bad_start(), eps_and_n_min(), e3.fn(bowl), with(Algorithm::kCrs2, 40))),
+            csv_of(tune(bad_start(), eps_and_n_min(), e4.fn(bowl), other)));
+}
+
+TEST(TuningLoop, AnEvaluationErrorEndsTheRunWithThatError) {
+  int calls = 0;
+  const EvalFn failing = [&](const PayloadParams& p) {
+    if (++calls == 3) throw std::runtime_error("mission 7 exploded");
+    return synthetic_result(bowl(p));
+  };
+  try {
+    (void)tune(bad_start(), eps_and_n_min(), failing, with(Algorithm::kBobyqa, 20));
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "mission 7 exploded");
+  }
+  EXPECT_EQ(calls, 3);  // nothing evaluated after the failure
+}
+
+TEST(TuningLoop, AnInterruptionKeepsTheBestSoFar) {
+  int calls = 0;
+  const EvalFn interrupted = [&](const PayloadParams& p) {
+    if (++calls == 4) throw cpt::sim::campaign::Interrupted("interrupted");
+    return synthetic_result(bowl(p));
+  };
+  const TuneResult r = tune(bad_start(), eps_and_n_min(), interrupted, with(Algorithm::kBobyqa, 20));
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_EQ(r.stop_reason, "interrupted");
+  EXPECT_EQ(r.trace.size(), 3u);
+  ASSERT_TRUE(r.best_row.has_value());
+  EXPECT_EQ(r.best_values, r.trace[*r.best_row].values);
+}
+
+TEST(TuningLoop, RejectsNoParametersAndNoBudget) {
+  CountingEval eval;
+  EXPECT_THROW(tune(bad_start(), {}, eval.fn(bowl), with(Algorithm::kBobyqa, 5)), TuningError);
+  EXPECT_THROW(tune(bad_start(), eps_and_n_min(), eval.fn(bowl), with(Algorithm::kBobyqa, 0)), TuningError);
+  EXPECT_EQ(eval.calls, 0);
+}
+
+TEST(TuningAlgorithm, NamesMapBothWays) {
+  EXPECT_EQ(algorithm_names(), "bobyqa, cobyla, sbplx, neldermead, crs2");
+  for (Algorithm a : {Algorithm::kBobyqa, Algorithm::kCobyla, Algorithm::kSbplx,
+                      Algorithm::kNelderMead, Algorithm::kCrs2}) {
+    EXPECT_EQ(parse_algorithm(to_string(a)), a);
+  }
+  EXPECT_FALSE(parse_algorithm("BOBYQA").has_value());
+  EXPECT_FALSE(parse_algorithm("lbfgs").has_value());
+}
+
+}  // namespace
