@@ -75,6 +75,13 @@ app::PayloadParams Scenario::default_firmware() {
 void Scenario::validate() const {
   plume.validate();
   world.validate();
+  // The physics step must divide the 10 ms grid the firmware's tasks and the sensors run on
+  // (otherwise no control step lands on the trace's clock), and the vehicle and wind
+  // integrators are only stable for short steps: the paper's 0.01 s is the longest.
+  const double steps_per_10ms = 0.01 / world.dt_s;
+  require(world.dt_s > 0 && world.dt_s <= 0.01 + 1e-12 &&
+              std::abs(steps_per_10ms - std::round(steps_per_10ms)) < 1e-6,
+          "dt_s", "must be 0.01 s or a whole fraction of it (0.005, 0.0025, ...)");
   require(hal::ok(firmware.validate()), "firmware", "invalid firmware parameters");
   require(std::isfinite(plume_warmup_s) && plume_warmup_s >= 0 && plume_warmup_s <= 3600,
           "plume_warmup_s", "must be in [0, 3600]");

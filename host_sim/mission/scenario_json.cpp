@@ -121,6 +121,12 @@ void validate_section(const char* section_name, const T& part) {
   }
 }
 
+// The vehicle starts at the firmware's home, at its survey depth: whichever file set them.
+void start_at_home(Scenario& s) {
+  s.world.initial_pose.position_m = s.firmware.mission.home_m;
+  s.world.initial_pose.depth_m = s.firmware.mission.depth_m;
+}
+
 }  // namespace
 
 Scenario scenario_from_json(const nlohmann::json& j) {
@@ -130,9 +136,7 @@ Scenario scenario_from_json(const nlohmann::json& j) {
   JsonReader fw = r.child("firmware");
   read_firmware_params(fw, s.firmware);
   r.finish();
-  // The vehicle starts at the firmware's home, at its survey depth.
-  s.world.initial_pose.position_m = s.firmware.mission.home_m;
-  s.world.initial_pose.depth_m = s.firmware.mission.depth_m;
+  start_at_home(s);
   validate_section("plume", s.plume);
   validate_section("vehicle", s.world.vehicle);
   validate_section("fluorometer", s.world.fluorometer);
@@ -166,7 +170,10 @@ Scenario load_scenario_file(const std::string& path) {
 
 Scenario load_scenario(const std::string& scenario_file, const std::string& params_file) {
   Scenario s = scenario_file.empty() ? Scenario{} : load_scenario_file(scenario_file);
-  if (!params_file.empty()) s.firmware = load_params_file(params_file, s.firmware);
+  if (!params_file.empty()) {
+    s.firmware = load_params_file(params_file, s.firmware);
+    start_at_home(s);
+  }
   return s;
 }
 

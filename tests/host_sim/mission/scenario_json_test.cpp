@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <string>
 
@@ -88,6 +90,11 @@ TEST(ScenarioJson, OutOfRangeValuesAreErrorsNamingTheKey) {
   // A range only the struct's own validate() knows still names the section and field.
   EXPECT_NE(error_of(json::parse(R"({"vehicle": {"max_speed_mps": -3}})")).find("vehicle"),
             std::string::npos);
+  // A physics step the integrators cannot take, or one off the firmware's 10 ms grid, is
+  // refused up front (0.5 s used to blow the vehicle state up to NaN).
+  EXPECT_NE(error_of(json::parse(R"({"dt_s": 0.5})")).find("dt_s"), std::string::npos);
+  EXPECT_NE(error_of(json::parse(R"({"dt_s": 0.003})")).find("dt_s"), std::string::npos);
+  EXPECT_EQ(error_of(json::parse(R"({"dt_s": 0.0025})")), "");
 }
 
 TEST(ScenarioJson, WhatIsWrittenReadsBackTheSame) {
@@ -112,3 +119,17 @@ TEST(ParamsFile, AMissingOrBrokenFileIsAnErrorNamingIt) {
 }
 
 }  // namespace
+
+TEST(ScenarioJson, AParamsFileThatMovesHomeMovesTheVehiclesStartToo) {
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / "cpt_scenario_json_test_home_params.json";
+  {
+    std::ofstream out(file);
+    out << R"({"mission": {"home_m": [105, 30], "depth_m": 3}})";
+  }
+  const cpt::sim::Scenario s = cpt::sim::load_scenario("", file.string());
+  std::filesystem::remove(file);
+  EXPECT_EQ(s.firmware.mission.home_m, (cpt::hal::Vec2{105, 30}));
+  EXPECT_EQ(s.world.initial_pose.position_m, (cpt::hal::Vec2{105, 30}));
+  EXPECT_DOUBLE_EQ(s.world.initial_pose.depth_m, 3.0);
+}
