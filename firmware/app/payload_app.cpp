@@ -153,13 +153,22 @@ void PayloadApp::handle_actions(std::uint8_t actions, std::uint64_t now_us) {
     const hal::Vec2 centre = d.has_position ? d.position_m : navigation_.position_m;
     cloverleaf_.start(centre, current_upflow(now_us) + std::numbers::pi);
   }
-  if (actions & behaviour::kActionStartFindPlume) {
-    find_plume_.start(navigation_.position_m, current_upflow(now_us));
-  }
+  if (actions & behaviour::kActionStartFindPlume) start_find_plume(now_us);
   if (actions & behaviour::kActionReportSource) {
     log(hal::LogEvent::kSourceDeclared, telemetry_.source_m.x, telemetry_.source_m.y,
         telemetry_.last_siz.kept, telemetry_.last_siz.n_all);
   }
+}
+
+void PayloadApp::start_find_plume(std::uint64_t now_us) {
+  const double upflow = current_upflow(now_us);
+  const guidance::FindPlumeParams& fp = params_.find_plume;
+  const sensing::Detection& hit = detector_.last_located_detection();
+  // Only a search after lost contact has a last detection: the first one starts here.
+  const hal::Vec2 from = hit.has_position && fp.restart_at_last_detection
+                             ? hit.position_m - fp.restart_downflow_m * guidance::unit(upflow)
+                             : navigation_.position_m;
+  find_plume_.start(from, upflow);
 }
 
 void PayloadApp::record_lcdp(std::uint64_t now_us) {

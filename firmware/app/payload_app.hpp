@@ -111,6 +111,9 @@ class PayloadApp {
   void acquire_chemistry(std::uint64_t now_us);
   void acquire_flow(std::uint64_t now_us);
   void handle_actions(std::uint8_t actions, std::uint64_t now_us);
+  // Find-Plume from where the vehicle is, or (after lost contact, if so configured) from
+  // below the last detection.
+  void start_find_plume(std::uint64_t now_us);
   void record_lcdp(std::uint64_t now_us);
   void steer(std::uint64_t now_us);
   hal::Vec2 goal_for_behaviour(hal::Vec2 position_m, bool& waypoint_goal) const;

@@ -13,6 +13,10 @@ hal::Status FindPlumeParams::validate() const {
     return hal::Status::kInvalidArgument;
   }
   if (!std::isfinite(edge_margin_m) || edge_margin_m < 0.0) return hal::Status::kInvalidArgument;
+  if (!std::isfinite(restart_downflow_m) || restart_downflow_m < 0.0 ||
+      restart_downflow_m > 1000.0) {
+    return hal::Status::kInvalidArgument;
+  }
   return hal::Status::kOk;
 }
 

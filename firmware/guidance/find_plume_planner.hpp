@@ -14,6 +14,12 @@ namespace cpt::guidance {
 struct FindPlumeParams {
   double lane_spacing_m = 15.0;  // up-flow step between lanes; < the plume's width far down
   double edge_margin_m = 5.0;    // lanes stay this far inside the operation area
+  // A search that follows a failed Reacquire (the plume was lost, not never found) starts
+  // its lanes at the last detection moved this far down-flow, when restart_at_last_detection
+  // is set: the plume passed there, so sweeping up-flow from just below it finds it sooner
+  // than lanes from wherever the cast ended. Otherwise it starts where the vehicle is.
+  bool restart_at_last_detection = false;
+  double restart_downflow_m = 20.0;
 
   hal::Status validate() const;
 };

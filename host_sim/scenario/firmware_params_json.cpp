@@ -74,6 +74,8 @@ template <typename V>
 void visit(V& v, guidance::FindPlumeParams& p) {
   v.number("lane_spacing_m", p.lane_spacing_m, 0, 1000, Bound::kExclusive);
   v.number("edge_margin_m", p.edge_margin_m, 0, 1000);
+  v.boolean("restart_at_last_detection", p.restart_at_last_detection);
+  v.number("restart_downflow_m", p.restart_downflow_m, 0, 1000);
 }
 
 template <typename V>

@@ -97,6 +97,40 @@ TEST_F(AppTest, LosingContactForLambdaRecordsAnLcdpAtTheLastDetection) {
   EXPECT_GT(g.x, 41.0);
 }
 
+// The same application with Find-Plume restarting below the last detection after a failed
+// cast (FindPlumeParams::restart_at_last_detection).
+struct RestartingAppTest : AppTest {
+  void SetUp() override {
+    params.find_plume.restart_at_last_detection = true;
+    AppTest::SetUp();
+  }
+};
+
+// Detections at (40, 3), contact lost, then the whole cloverleaf flown (the vehicle held on
+// each of its goals in turn) without another detection: Find-Plume again.
+void lose_the_plume_at_40_3_and_give_up_the_cast(AppTest& t) {
+  t.run(0.5, t.params.mission.home_m);
+  t.run(0.2, {40, 3}, 1e6);
+  t.run(t.params.behaviour.lambda_s + 0.5, {45, 3}, 0.0);
+  ASSERT_EQ(t.behaviour(), Behaviour::kReacquire);
+  for (int i = 0; i < 200 && t.behaviour() == Behaviour::kReacquire; ++i) {
+    t.run(0.2, t.app->telemetry().goal_m, 0.0);
+  }
+  ASSERT_EQ(t.behaviour(), Behaviour::kFindPlume);
+}
+
+TEST_F(AppTest, AfterAFailedCastFindPlumeStartsItsLanesWhereTheVehicleIs) {
+  lose_the_plume_at_40_3_and_give_up_the_cast(*this);
+  // The cast ends on its centre, the LCDP: the first lane runs across the flow from x = 40.
+  EXPECT_NEAR(app->telemetry().goal_m.x, 40.0, 1e-6);
+}
+
+TEST_F(RestartingAppTest, AfterAFailedCastFindPlumeStartsItsLanesBelowTheLastDetection) {
+  lose_the_plume_at_40_3_and_give_up_the_cast(*this);
+  // Flow toward +x: restart_downflow_m (20 m) below the last detection is x = 60.
+  EXPECT_NEAR(app->telemetry().goal_m.x, 40.0 + params.find_plume.restart_downflow_m, 1e-6);
+}
+
 TEST_F(AppTest, EnoughClusteredLcdpsDeclareTheSourceAndSendTheVehicleHome) {
   run(0.5, params.mission.home_m);
   for (int i = 0; i < params.siz.n_ini; ++i) {
