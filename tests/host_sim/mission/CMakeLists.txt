@@ -12,3 +12,13 @@ cpt_add_test(run_cli_test SOURCES run_cli_test.cpp ${PROJECT_SOURCE_DIR}/tests/h
 target_include_directories(run_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/host_sim/cli)
 target_compile_definitions(run_cli_test PRIVATE CPT_SIM_PATH="$<TARGET_FILE:cpt-sim>")
 add_dependencies(run_cli_test cpt-sim)
+
+# The mission issue's acceptance figures over 50 fixed seeds (about 20 s of CPU in a release
+# build, ten times that under the sanitizers, which the closed-loop tests above already cover).
+# The test is DISABLED_ while the firmware does not meet them (22 of 50 on the built-in
+# scenario, see the README's "Results"): ctest lists it as "Not Run (Disabled)" instead of
+# hiding it; `paper_scenario_success_test --gtest_also_run_disabled_tests` measures it.
+if(NOT CPT_SANITIZE)
+  cpt_add_test(paper_scenario_success_test SOURCES paper_scenario_success_test.cpp
+    LIBS cpt::mission cpt::campaign)
+endif()

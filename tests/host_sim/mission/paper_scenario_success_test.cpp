@@ -1,0 +1,95 @@
+// The closed-loop mission on the paper scenario over 50 fixed seeds (the seeds of
+// `cpt-sim run --seed 1 .. 50`): the acceptance figures of the mission issue. Every run must
+// come back home and never command a set-point outside the geofence; at least 40 of the 50
+// must declare the source within 5 m, and the declared sources must be within 3 m of the
+// true one on average.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <numeric>
+#include <optional>
+#include <vector>
+
+#include "host_sim/campaign/campaign_runner.hpp"
+#include "host_sim/mission/mission_runner.hpp"
+
+namespace {
+
+using cpt::sim::MissionOptions;
+using cpt::sim::MissionResult;
+using cpt::sim::MissionTrace;
+using cpt::sim::Outcome;
+using cpt::sim::Scenario;
+
+constexpr std::uint64_t kSeeds = 50;
+
+struct Fence {
+  double x0, x1, y0, y1;
+  bool contains(cpt::hal::Vec2 p) const { return p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1; }
+};
+
+Fence geofence_of(const Scenario& s) {
+  const auto& m = s.firmware.mission;
+  return {std::min(m.operation_area.min_m.x, m.home_m.x) - m.geofence_margin_m,
+          std::max(m.operation_area.max_m.x, m.home_m.x) + m.geofence_margin_m,
+          std::min(m.operation_area.min_m.y, m.home_m.y) - m.geofence_margin_m,
+          std::max(m.operation_area.max_m.y, m.home_m.y) + m.geofence_margin_m};
+}
+
+// One run, with the number of its control steps whose set-point left the geofence.
+struct SeedRun {
+  MissionResult result;
+  std::size_t outside_fence = 0;
+};
+
+std::vector<SeedRun> fly_the_fifty_seeds(const Scenario& scenario) {
+  const Fence fence = geofence_of(scenario);
+  std::vector<SeedRun> runs(kSeeds);
+  // The campaign engine runs them on every core; each result lands at its seed's position.
+  std::vector<std::size_t> outside(kSeeds, 0);
+  cpt::sim::campaign::CampaignRunner runner(
+      [&](std::uint64_t seed, std::size_t index) {
+        MissionTrace trace;
+        MissionOptions options;
+        options.trace = &trace;
+        const MissionResult r = cpt::sim::run_mission(scenario, seed, options);
+        outside[index] = static_cast<std::size_t>(
+            std::count_if(trace.rows.begin(), trace.rows.end(), [&](const auto& row) {
+              return row.behaviour != cpt::behaviour::Behaviour::kIdle && !fence.contains(row.goal_m);
+            }));
+        return r;
+      });
+  std::vector<cpt::sim::campaign::Job> jobs;
+  for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) jobs.push_back({seed, seed - 1});
+  const std::vector<std::optional<MissionResult>> done = runner.run(jobs);
+  for (std::size_t k = 0; k < kSeeds; ++k) {
+    EXPECT_TRUE(done[k].has_value()) << "seed " << jobs[k].seed;
+    if (done[k]) runs[k] = {*done[k], outside[k]};
+  }
+  return runs;
+}
+
+// DISABLED_: the target is not met yet (see tests/host_sim/mission/CMakeLists.txt).
+TEST(PaperScenario, DISABLED_FiftyFixedSeedsFindTheSourceAndComeHome) {
+  const Scenario scenario;
+  const std::vector<SeedRun> runs = fly_the_fifty_seeds(scenario);
+  std::size_t successes = 0;
+  std::vector<double> errors;
+  for (const SeedRun& run : runs) {
+    const MissionResult& r = run.result;
+    EXPECT_TRUE(r.home_reached) << "seed " << r.seed;
+    EXPECT_NE(r.outcome, Outcome::kAborted) << "seed " << r.seed;
+    EXPECT_EQ(run.outside_fence, 0u) << "seed " << r.seed;
+    if (r.outcome == Outcome::kSuccess) ++successes;
+    if (r.declared) errors.push_back(r.error_m);
+  }
+  EXPECT_GE(successes, 40u);
+  ASSERT_FALSE(errors.empty());
+  const double mean_error = std::accumulate(errors.begin(), errors.end(), 0.0) / errors.size();
+  EXPECT_LE(mean_error, 3.0);
+  RecordProperty("successes", static_cast<int>(successes));
+  RecordProperty("mean_error_mm", static_cast<int>(mean_error * 1000.0));
+}
+
+}  // namespace
