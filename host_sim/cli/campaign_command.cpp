@@ -185,7 +185,9 @@ void add_campaign_command(CLI::App& app, MissionFactory factory) {
   cmd->add_option("--scenario", options->scenario,
                   "scenario file (JSON); default: the built-in paper scenario")
       ->type_name("FILE");
-  cmd->add_option("--params", options->params, "firmware parameter file; default: the defaults")
+  cmd->add_option("--params", options->params,
+                  "firmware params file (the keys of a scenario's \"firmware\" section), applied "
+                  "over the scenario's")
       ->type_name("FILE");
   cmd->add_option("--csv", options->csv,
                   "write one CSV row per completed run to FILE (index, seed, outcome, declared, "

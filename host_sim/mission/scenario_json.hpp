@@ -7,7 +7,7 @@
 //     "plume": {...}, "vehicle": {...}, "fluorometer": {...}, "dvl": {...},
 //     "navigation": {...}, "firmware": {...} }
 //
-// docs/scenario.md lists every key; `cpt-sim scenario` prints the full default scenario.
+// docs/scenario.md lists every key and ends with the whole default scenario as a file.
 #include <string>
 
 #include <nlohmann/json.hpp>
