@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The campaign benchmark: wall time of an N-run campaign of the paper scenario (default 1000
+# runs) with 1 worker thread and with every core, and the speed-up between them. Run it on an
+# otherwise idle machine; the figures go to stdout and the summaries to build/bench/.
+#   RUNS=1000 JOBS="1 2" PARAMS=examples/params/tuned.json bash tools/bench_campaign.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+runs="${RUNS:-1000}"
+jobs_list="${JOBS:-1 $(nproc)}"
+params=()
+if [[ -n "${PARAMS:-}" ]]; then params=(--params "$PARAMS"); fi
+cmake --preset host >/dev/null
+cmake --build --preset host -j "$(nproc)" --target cpt-sim >/dev/null
+mkdir -p build/bench
+declare -A wall
+for j in $jobs_list; do
+  start=$(date +%s.%N)
+  ./build/host/host_sim/cli/cpt-sim campaign --runs "$runs" --jobs "$j" --seed "${SEED:-1}" \
+    "${params[@]}" --json "build/bench/campaign_j$j.json" > "build/bench/campaign_j$j.txt" 2>/dev/null
+  end=$(date +%s.%N)
+  wall[$j]=$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')
+  awk -v r="$runs" -v j="$j" -v w="${wall[$j]}" \
+    'BEGIN { printf "runs %d  jobs %d  wall %.1f s  (%.3f s per run)\n", r, j, w, w / r }'
+done
+first=${jobs_list%% *}
+for j in ${jobs_list#"$first"}; do
+  awk -v a="$first" -v b="$j" -v wa="${wall[$first]}" -v wb="${wall[$j]}" \
+    'BEGIN { printf "speed-up %d -> %d jobs: %.2fx\n", a, b, wa / wb }'
+done
+# Same seed, same summary whatever the thread count: the benchmark checks that as it goes.
+for j in $jobs_list; do
+  cmp -s "build/bench/campaign_j$first.json" "build/bench/campaign_j$j.json" ||
+    { echo "summaries differ between $first and $j jobs" >&2; exit 1; }
+done
+cat "build/bench/campaign_j$first.txt"
