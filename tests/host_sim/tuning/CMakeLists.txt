@@ -10,8 +10,13 @@ cpt_add_test(tuning_cli_test
 target_include_directories(tuning_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/host_sim/cli)
 target_compile_definitions(tuning_cli_test PRIVATE CPT_SIM_PATH="$<TARGET_FILE:cpt-sim>")
 add_dependencies(tuning_cli_test cpt-sim)
+# Under the sanitizers a mission is ten times slower: the tests that fly real tunes skip there
+# (the host preset runs them; the tuner's own code is covered by tuning_test on both).
+if(CPT_SANITIZE)
+  target_compile_definitions(tuning_cli_test PRIVATE CPT_SANITIZED_BUILD=1)
+endif()
 
-if(CPT_WITH_MPI)
+if(CPT_WITH_MPI AND NOT CPT_SANITIZE)
   cpt_mpi_launcher(mpi_launch_arg mpi_env)
   add_test(NAME tuning_mpi_two_ranks
     COMMAND ${CMAKE_COMMAND}

@@ -46,7 +46,14 @@ std::vector<std::string> tune(std::vector<std::string> extra) {
   return args;
 }
 
+#ifdef CPT_SANITIZED_BUILD
+constexpr bool kSanitizedBuild = true;
+#else
+constexpr bool kSanitizedBuild = false;
+#endif
+
 TEST(TuningCli, ATinyTuneWritesALoadableParamsFileAndItsTrace) {
+  if (kSanitizedBuild) GTEST_SKIP() << "flies real missions: run by the host preset";
   const std::string out = write_temp_file("best.json", "");
   const std::string trace = write_temp_file("trace.csv", "");
   const auto r = run_cpt_sim(tune({"--param", "siz.eps_f_m=15:25", "--runs", "2", "--max-evals", "3",
@@ -94,6 +101,7 @@ TEST(TuningCli, ATinyTuneWritesALoadableParamsFileAndItsTrace) {
 }
 
 TEST(TuningCli, TheTraceAndTheResultDoNotDependOnJobs) {
+  if (kSanitizedBuild) GTEST_SKIP() << "flies real missions: run by the host preset";
   // Seed 4: runs that succeed, so that times and errors are in the comparison too.
   std::vector<std::string> outputs;
   for (const char* jobs : {"1", "2"}) {
