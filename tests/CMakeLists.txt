@@ -39,6 +39,7 @@ function(cpt_mpi_launcher launch_var env_var)
   set(${env_var} "${mpi_env}" PARENT_SCOPE)
 endfunction()
 
+add_subdirectory(hal)
 add_subdirectory(firmware)
 if(CPT_BUILD_HOST_SIM)
   add_subdirectory(host_sim)

@@ -7,13 +7,14 @@
 #include "firmware/guidance/angles.hpp"
 #include "firmware/guidance/current_compensation.hpp"
 #include "firmware/sensing/counter.hpp"
+#include "hal/clock.hpp"
 
 namespace cpt::app {
 namespace {
 
 using behaviour::Behaviour;
 
-std::uint64_t seconds_to_us(double s) { return static_cast<std::uint64_t>(s * 1.0e6); }
+using hal::seconds_to_us;
 
 sensing::ContentCheck check_navigation(const hal::NavigationSample& s) {
   if (!s.valid) return sensing::ContentCheck::kInvalid;

@@ -4,11 +4,12 @@
 #include <utility>
 
 #include "firmware/behaviour/transition_table.hpp"
+#include "hal/clock.hpp"
 
 namespace cpt::behaviour {
 namespace {
 
-std::uint64_t seconds_to_us(double s) { return static_cast<std::uint64_t>(s * 1.0e6); }
+using hal::seconds_to_us;
 
 bool elapsed_at_least(std::uint64_t since_us, std::uint64_t now_us, double seconds) {
   return now_us >= since_us && now_us - since_us >= seconds_to_us(seconds);

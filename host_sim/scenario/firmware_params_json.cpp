@@ -119,6 +119,15 @@ void check_cross_field(const JsonReader& r, const app::PayloadParams& p) {
   if (p.flow.min_samples > p.flow.window_samples) {
     r.fail("flow.min_samples", "must be <= flow.window_samples");
   }
+  const double width = a.max_m.x - a.min_m.x;
+  const double height = a.max_m.y - a.min_m.y;
+  if (!(2.0 * p.find_plume.edge_margin_m < width && 2.0 * p.find_plume.edge_margin_m < height)) {
+    r.fail("find_plume.edge_margin_m",
+           "must be less than half the operation area's width and height (the lanes lie inside)");
+  }
+  if (!(p.flow.min_mean_flow_mps <= p.flow.max_flow_speed_mps)) {
+    r.fail("flow.min_mean_flow_mps", "must be <= flow.max_flow_speed_mps");
+  }
   if (p.waypoint.passing_radius_m < p.waypoint.acceptance_radius_m) {
     r.fail("waypoint.passing_radius_m", "must be >= waypoint.acceptance_radius_m");
   }

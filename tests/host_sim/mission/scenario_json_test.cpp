@@ -90,6 +90,14 @@ TEST(ScenarioJson, OutOfRangeValuesAreErrorsNamingTheKey) {
   // A range only the struct's own validate() knows still names the section and field.
   EXPECT_NE(error_of(json::parse(R"({"vehicle": {"max_speed_mps": -3}})")).find("vehicle"),
             std::string::npos);
+  // Keys that only fail together name the key to change (these used to pass loading and
+  // fail at mission start, or say only "inconsistent").
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"find_plume": {"edge_margin_m": 60}}})"))
+                .substr(0, 34),
+            "firmware.find_plume.edge_margin_m:");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"flow": {"min_mean_flow_mps": 9}}})"))
+                .substr(0, 29),
+            "firmware.flow.min_mean_flow_m");
   // A physics step the integrators cannot take, or one off the firmware's 10 ms grid, is
   // refused up front (0.5 s used to blow the vehicle state up to NaN).
   EXPECT_NE(error_of(json::parse(R"({"dt_s": 0.5})")).find("dt_s"), std::string::npos);

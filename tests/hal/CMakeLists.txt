@@ -1,0 +1,1 @@
+cpt_add_test(clock_test SOURCES clock_test.cpp LIBS cpt::hal)
