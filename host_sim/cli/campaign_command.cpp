@@ -4,7 +4,6 @@
 
 #include <unistd.h>
 
-#include <charconv>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -21,6 +20,7 @@
 #include "host_sim/campaign/sigint.hpp"
 #include "host_sim/campaign/summary.hpp"
 #include "host_sim/cli/command_error.hpp"
+#include "host_sim/cli/command_support.hpp"
 
 namespace cpt::sim {
 namespace {
@@ -41,34 +41,12 @@ struct CampaignOptions {
   std::string progress = "auto";
 };
 
-std::uint64_t parse_seed(const std::string& text) {
-  std::uint64_t v = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
-  if (text.empty() || ec != std::errc() || ptr != end) {
-    throw CommandError("--seed must be an unsigned 64-bit integer, not '" + text + "'");
-  }
-  return v;
-}
-
 cg::ProgressStyle parse_style(const std::string& s) {
   if (s == "auto") return cg::ProgressStyle::kAuto;
   if (s == "bar") return cg::ProgressStyle::kBar;
   if (s == "lines") return cg::ProgressStyle::kLines;
   if (s == "none") return cg::ProgressStyle::kNone;
   throw CommandError("--progress must be auto, bar, lines or none, not '" + s + "'");
-}
-
-// An output file, opened (and so checked) before the campaign spends its time.
-std::unique_ptr<std::ofstream> open_output(const std::string& path, const char* option) {
-  auto f = std::make_unique<std::ofstream>(path);
-  if (!*f) throw CommandError(std::string(option) + ": cannot open '" + path + "' for writing");
-  return f;
-}
-
-void finish_output(std::ofstream& f, const std::string& path) {
-  f.flush();
-  if (!f) throw CommandError("writing '" + path + "' failed");
 }
 
 void run_campaign_command(const CampaignOptions& o, const MissionFactory& factory) {
@@ -78,17 +56,12 @@ void run_campaign_command(const CampaignOptions& o, const MissionFactory& factor
   if (o.jobs < 0 || o.jobs > kMaxJobs) {
     throw CommandError("--jobs must be in [0, " + std::to_string(kMaxJobs) + "] (0: every core)");
   }
-  const std::uint64_t seed = parse_seed(o.seed);
+  const std::uint64_t seed = parse_u64(o.seed, "--seed");
   const cg::ProgressStyle style = parse_style(o.progress);
   const bool json_to_stdout = o.json == "-";
   if (!o.csv.empty() && o.csv == o.json) throw CommandError("--csv and --json name the same file");
 
-  cg::Cluster* cluster = nullptr;
-  try {
-    cluster = &cg::process_cluster();
-  } catch (const cg::ClusterError& e) {
-    throw CommandError(e.what());
-  }
+  cg::Cluster* cluster = &process_cluster_or_error();
   const bool root = cluster->rank() == 0;
 
   // Set up on every rank (the mission, then rank 0 opens its outputs, so a bad path fails

@@ -8,7 +8,6 @@
 // evaluation; rank 0 alone prints and writes files). Nothing depends on --jobs or on P.
 // Afterwards the start and the best parameters are both flown on M fresh runs of another
 // seed V, since the best J on the tuning runs is biased by the very selection that found it.
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -26,6 +25,7 @@
 #include "host_sim/campaign/sigint.hpp"
 #include "host_sim/campaign/summary.hpp"
 #include "host_sim/cli/command_error.hpp"
+#include "host_sim/cli/command_support.hpp"
 #include "host_sim/cli/commands.hpp"
 #include "host_sim/mission/mission_runner.hpp"
 #include "host_sim/mission/scenario_json.hpp"
@@ -75,16 +75,6 @@ struct TunePlan {
   std::size_t validate_runs = 0;
   std::uint64_t validate_seed = 0;
 };
-
-std::uint64_t parse_u64(const std::string& text, const char* option) {
-  std::uint64_t v = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
-  if (text.empty() || ec != std::errc() || ptr != end) {
-    throw CommandError(std::string(option) + " must be an unsigned 64-bit integer, not '" + text + "'");
-  }
-  return v;
-}
 
 std::size_t in_range(long long v, long long lo, long long hi, const char* option) {
   if (v < lo || v > hi) {
@@ -176,12 +166,6 @@ std::string bounds_text(const TunePlan& plan) {
   return s;
 }
 
-std::unique_ptr<std::ofstream> open_output(const std::string& path, const char* option) {
-  auto f = std::make_unique<std::ofstream>(path);
-  if (!*f) throw CommandError(std::string(option) + ": cannot open '" + path + "' for writing");
-  return f;
-}
-
 std::vector<std::uint64_t> run_seeds(std::uint64_t seed, std::size_t runs) {
   std::vector<std::uint64_t> seeds(runs);
   for (std::size_t i = 0; i < runs; ++i) seeds[i] = cg::campaign_run_seed(seed, i);
@@ -218,8 +202,7 @@ struct Outputs {
 
 void write_params(std::ofstream& f, const std::string& path, const app::PayloadParams& p) {
   f << firmware_params_to_json(p).dump(2) << '\n';
-  f.flush();
-  if (!f) throw CommandError("writing '" + path + "' failed");
+  finish_output(f, path);
 }
 
 std::string summary_line(const cg::CampaignSummary& s) {
@@ -265,17 +248,9 @@ void validate(const MissionFlier& flier, const app::PayloadParams& start,
   }
 }
 
-cg::Cluster& cluster_or_error() {
-  try {
-    return cg::process_cluster();
-  } catch (const cg::ClusterError& e) {
-    throw CommandError(e.what());
-  }
-}
-
 void run_tune(const TuneArgs& args) {
   const TunePlan plan = make_plan(args);
-  cg::Cluster& cluster = cluster_or_error();
+  cg::Cluster& cluster = process_cluster_or_error();
   const bool root = cluster.rank() == 0;
 
   // Set up on every rank, then agree: a rank that failed must not leave the others waiting
@@ -331,10 +306,7 @@ void run_tune(const TuneArgs& args) {
               << (cluster.size() > 1 ? " per rank, " : ", ") << cluster.description() << '\n';
   }
   const tu::TuneResult result = tu::tune(scenario.firmware, plan.params, evaluate, options);
-  if (files.trace) {
-    files.trace->flush();
-    if (!*files.trace) throw CommandError("writing '" + args.trace + "' failed");
-  }
+  if (files.trace) finish_output(*files.trace, args.trace);
   if (root) {
     write_params(*files.out, args.out, result.best_params);
     print_result(result, plan, args.out);

@@ -1,0 +1,27 @@
+#pragma once
+// The input and output checks that cpt-sim's long-running subcommands (campaign, tune) share:
+// every failure is a CommandError naming the option, raised before any mission is flown
+// where it can be.
+#include <cstdint>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include "host_sim/campaign/cluster.hpp"
+
+namespace cpt::sim {
+
+// `text` as an unsigned 64-bit integer (all of it); otherwise a CommandError naming `option`.
+std::uint64_t parse_u64(const std::string& text, const char* option);
+
+// An output file, opened (and so checked) before the command spends its time.
+std::unique_ptr<std::ofstream> open_output(const std::string& path, const char* option);
+
+// Flushes `f` and checks that everything written to `path` got there.
+void finish_output(std::ofstream& f, const std::string& path);
+
+// This process's cluster (MPI ranks under mpirun, else one rank); a CommandError if MPI could
+// not start.
+campaign::Cluster& process_cluster_or_error();
+
+}  // namespace cpt::sim
