@@ -12,15 +12,9 @@
 
 namespace {
 
+using cpt::test::read_text_file;
 using cpt::test::run_cpt_sim;
 using cpt::test::write_temp_file;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::vector<std::string> campaign(std::vector<std::string> extra) {
   std::vector<std::string> args = {"campaign", "--progress", "none"};
@@ -60,10 +54,10 @@ TEST(CampaignCli, TextOnStdoutAndFilesOnRequest) {
   EXPECT_EQ(r.out.rfind("campaign seed 1\n", 0), 0u) << r.out;
   EXPECT_NE(r.out.find("runs              25\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("95 % Wilson CI"), std::string::npos);
-  const std::string rows = slurp(csv);
+  const std::string rows = read_text_file(csv);
   EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 26);
   EXPECT_EQ(rows.rfind("index,seed,outcome,", 0), 0u);
-  EXPECT_EQ(nlohmann::json::parse(slurp(json))["runs"], 25);
+  EXPECT_EQ(nlohmann::json::parse(read_text_file(json))["runs"], 25);
 }
 
 TEST(CampaignCli, ProgressLinesWhenStderrIsNotATerminal) {

@@ -1,30 +1,8 @@
 # ctest script: the campaign and run_distributed() under `mpirun -n 2` give exactly what one
 # process gives. Inputs: DRIVER, MPIEXEC (the launcher and its flags), WORK (a
 # scratch directory). MPIEXEC comes with '|' between its words.
-string(REPLACE "|" ";" MPIEXEC "${MPIEXEC}")
-file(REMOVE_RECURSE "${WORK}")
-file(MAKE_DIRECTORY "${WORK}")
-
-function(run_checked)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-                  TIMEOUT 100)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "failed (${rc}): ${ARGN}\nstdout:\n${out}\nstderr:\n${err}")
-  endif()
-  set(last_out "${out}" PARENT_SCOPE)
-  set(last_err "${err}" PARENT_SCOPE)
-endfunction()
-
-function(expect_same_file a b)
-  file(READ "${a}" ta)
-  file(READ "${b}" tb)
-  if(ta STREQUAL "")
-    message(FATAL_ERROR "${a} is empty")
-  endif()
-  if(NOT ta STREQUAL tb)
-    message(FATAL_ERROR "${a} and ${b} differ:\n--- ${a}\n${ta}\n--- ${b}\n${tb}")
-  endif()
-endfunction()
+set(run_timeout_s 100)
+include("${CMAKE_CURRENT_LIST_DIR}/../mpi_compare_support.cmake")
 
 set(scenario "${WORK}/scenario.json")
 file(WRITE "${scenario}" "{\"max_sleep_us\": 500}")

@@ -27,14 +27,14 @@ std::string quote(const std::string& s) {
   return q + "'";
 }
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
+}  // namespace
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
-
-}  // namespace
 
 CommandResult run_cpt_sim(const std::vector<std::string>& args) {
   const auto out_path = temp_dir() / "stdout.txt";
@@ -45,8 +45,8 @@ CommandResult run_cpt_sim(const std::vector<std::string>& args) {
   const int raw = std::system(cmd.c_str());
   CommandResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(out_path);
-  r.err = slurp(err_path);
+  r.out = read_text_file(out_path);
+  r.err = read_text_file(err_path);
   return r;
 }
 

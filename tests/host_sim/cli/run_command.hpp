@@ -14,6 +14,9 @@ struct CommandResult {
 // args are passed to the shell single-quoted.
 CommandResult run_cpt_sim(const std::vector<std::string>& args);
 
+// The whole content of a file ("" when it cannot be read: the caller's checks then fail).
+std::string read_text_file(const std::string& path);
+
 // Writes `text` to a fresh file in the test's temporary directory and returns its path.
 std::string write_temp_file(const std::string& name, const std::string& text);
 

@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "firmware/guidance/geofence.hpp"
 #include "host_sim/campaign/campaign_runner.hpp"
 #include "host_sim/mission/mission_runner.hpp"
 
@@ -24,17 +25,13 @@ using cpt::sim::Scenario;
 
 constexpr std::uint64_t kSeeds = 50;
 
-struct Fence {
-  double x0, x1, y0, y1;
-  bool contains(cpt::hal::Vec2 p) const { return p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1; }
-};
-
-Fence geofence_of(const Scenario& s) {
+// The fence the firmware is configured with (its construction has its own tests).
+cpt::guidance::Geofence geofence_of(const Scenario& s) {
   const auto& m = s.firmware.mission;
-  return {std::min(m.operation_area.min_m.x, m.home_m.x) - m.geofence_margin_m,
-          std::max(m.operation_area.max_m.x, m.home_m.x) + m.geofence_margin_m,
-          std::min(m.operation_area.min_m.y, m.home_m.y) - m.geofence_margin_m,
-          std::max(m.operation_area.max_m.y, m.home_m.y) + m.geofence_margin_m};
+  cpt::guidance::Geofence fence;
+  EXPECT_EQ(fence.configure(m.operation_area, m.home_m, m.geofence_margin_m),
+            cpt::hal::Status::kOk);
+  return fence;
 }
 
 // One run, with the number of its control steps whose set-point left the geofence.
@@ -44,7 +41,7 @@ struct SeedRun {
 };
 
 std::vector<SeedRun> fly_the_fifty_seeds(const Scenario& scenario) {
-  const Fence fence = geofence_of(scenario);
+  const cpt::guidance::Geofence fence = geofence_of(scenario);
   std::vector<SeedRun> runs(kSeeds);
   // The campaign engine runs them on every core; each result lands at its seed's position.
   std::vector<std::size_t> outside(kSeeds, 0);

@@ -10,14 +10,8 @@
 
 namespace {
 
+using cpt::test::read_text_file;
 using cpt::test::run_cpt_sim;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string temp_path(const std::string& name) { return cpt::test::write_temp_file(name, ""); }
 
@@ -65,7 +59,7 @@ TEST(PlumeCli, CsvHasOneRowPerStepAndSvgShowsTheState) {
   const auto r = run_cpt_sim({"plume", "--seconds", "2", "--dt", "0.02", "--meander", "small",
                               "--probe", "10.5,0", "--probe", "30,0", "--csv", csv, "--svg", svg});
   ASSERT_EQ(r.status, 0) << r.err;
-  std::istringstream lines(slurp(csv));
+  std::istringstream lines(read_text_file(csv));
   std::string line;
   std::getline(lines, line);
   EXPECT_EQ(line, "t_s,c1,c2");
@@ -78,7 +72,7 @@ TEST(PlumeCli, CsvHasOneRowPerStepAndSvgShowsTheState) {
   }
   EXPECT_EQ(rows, 100);
   EXPECT_GT(max_c1, 0.0);  // half a metre down-flow of the source, filaments pass
-  const std::string picture = slurp(svg);
+  const std::string picture = read_text_file(svg);
   EXPECT_EQ(picture.rfind("<svg", 0), 0u);
   EXPECT_NE(picture.find("</svg>"), std::string::npos);
   EXPECT_NE(picture.find("<circle"), std::string::npos);

@@ -1,30 +1,8 @@
 # ctest script: `mpirun -n 2 cpt-sim tune` gives exactly what one process gives: the same
 # trace, the same params file and the same text on stdout. Inputs: CPT_SIM, MPIEXEC (the
 # launcher and its flags, '|' between its words), WORK (a scratch directory).
-string(REPLACE "|" ";" MPIEXEC "${MPIEXEC}")
-file(REMOVE_RECURSE "${WORK}")
-file(MAKE_DIRECTORY "${WORK}")
-
-function(run_checked)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-                  TIMEOUT 500)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "failed (${rc}): ${ARGN}\nstdout:\n${out}\nstderr:\n${err}")
-  endif()
-  set(last_out "${out}" PARENT_SCOPE)
-  set(last_err "${err}" PARENT_SCOPE)
-endfunction()
-
-function(expect_same_file a b)
-  file(READ "${a}" ta)
-  file(READ "${b}" tb)
-  if(ta STREQUAL "")
-    message(FATAL_ERROR "${a} is empty")
-  endif()
-  if(NOT ta STREQUAL tb)
-    message(FATAL_ERROR "${a} and ${b} differ:\n--- ${a}\n${ta}\n--- ${b}\n${tb}")
-  endif()
-endfunction()
+set(run_timeout_s 500)
+include("${CMAKE_CURRENT_LIST_DIR}/../mpi_compare_support.cmake")
 
 # 3 runs per evaluation: not a multiple of the ranks; seed 4 has successes among them. Both
 # invocations write the same paths (moved aside in between) so that their stdout, which

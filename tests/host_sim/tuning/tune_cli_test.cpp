@@ -15,15 +15,9 @@
 
 namespace {
 
+using cpt::test::read_text_file;
 using cpt::test::run_cpt_sim;
 using cpt::test::write_temp_file;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -60,8 +54,8 @@ TEST(TuningCli, ATinyTuneWritesALoadableParamsFileAndItsTrace) {
                                    "--validate-runs", "2", "--jobs", "1", "--out", out, "--trace", trace}));
   ASSERT_EQ(r.status, 0) << r.err;
 
-  const auto rows = lines_of(slurp(trace));
-  ASSERT_EQ(rows.size(), 4u) << slurp(trace);
+  const auto rows = lines_of(read_text_file(trace));
+  ASSERT_EQ(rows.size(), 4u) << read_text_file(trace);
   EXPECT_EQ(rows[0],
             "eval,siz.eps_f_m,valid,cached,successes,success_rate,mean_time_s,mean_error_m,"
             "objective,best_so_far");
@@ -80,7 +74,7 @@ TEST(TuningCli, ATinyTuneWritesALoadableParamsFileAndItsTrace) {
   EXPECT_EQ(fields_of(rows[1])[1], "20");  // the paper scenario's eps_F is the start
 
   // The params file is complete (not only the tuned key) and `cpt-sim run` flies it.
-  const auto params = nlohmann::json::parse(slurp(out));
+  const auto params = nlohmann::json::parse(read_text_file(out));
   EXPECT_EQ(params["siz"]["eps_f_m"].get<double>(), best_eps);
   for (const char* section : {"mission", "detector", "flow", "behaviour", "siz", "cloverleaf",
                               "find_plume", "waypoint"}) {
@@ -112,7 +106,7 @@ TEST(TuningCli, TheTraceAndTheResultDoNotDependOnJobs) {
                                      "--out", out, "--trace", trace}));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out.find("validation"), std::string::npos) << r.out;  // --validate-runs 0
-    outputs.push_back(slurp(trace) + slurp(out));
+    outputs.push_back(read_text_file(trace) + read_text_file(out));
   }
   EXPECT_EQ(lines_of(outputs[0]).front(),
             "eval,siz.eps_f_m,siz.n_min,valid,cached,successes,success_rate,mean_time_s,"

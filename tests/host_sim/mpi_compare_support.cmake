@@ -1,0 +1,31 @@
+# Shared by the ctest scripts that compare a `mpirun -n 2` run with a single-process one
+# (campaign/mpi_compare.cmake, tuning/mpi_tune_compare.cmake). Including it splits MPIEXEC
+# (given with '|' between its words) into a list and empties the scratch directory WORK; the
+# including script sets run_timeout_s (per command) before calling run_checked.
+string(REPLACE "|" ";" MPIEXEC "${MPIEXEC}")
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+
+# Runs a command; fails the test with its output unless it exits 0. Leaves its stdout and
+# stderr in last_out and last_err.
+function(run_checked)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+                  TIMEOUT ${run_timeout_s})
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\nstdout:\n${out}\nstderr:\n${err}")
+  endif()
+  set(last_out "${out}" PARENT_SCOPE)
+  set(last_err "${err}" PARENT_SCOPE)
+endfunction()
+
+# Fails the test unless file a is non-empty and b has exactly its content.
+function(expect_same_file a b)
+  file(READ "${a}" ta)
+  file(READ "${b}" tb)
+  if(ta STREQUAL "")
+    message(FATAL_ERROR "${a} is empty")
+  endif()
+  if(NOT ta STREQUAL tb)
+    message(FATAL_ERROR "${a} and ${b} differ:\n--- ${a}\n${ta}\n--- ${b}\n${tb}")
+  endif()
+endfunction()
