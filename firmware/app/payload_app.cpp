@@ -91,7 +91,14 @@ void PayloadApp::acquire_chemistry(std::uint64_t now_us) {
       now_us, seconds_to_us(params_.mission.navigation_max_age_s));
   const sensing::SampleVerdict v =
       located ? detector_.update(s, now_us, navigation_.position_m) : detector_.update(s, now_us);
-  if (sensing::accepted(v) && detector_.newest_is_detection()) pending_detection_ = true;
+  if (!sensing::accepted(v)) return;
+  if (detector_.newest_is_detection()) pending_detection_ = true;
+  // A faint trace (too weak for a detection) focuses the search for the plume.
+  const double trace = params_.find_plume.trace_threshold;
+  if (machine_.behaviour == Behaviour::kFindPlume && located && trace > 0.0 &&
+      detector_.newest_concentration() > trace) {
+    find_plume_.focus(navigation_.position_m);
+  }
 }
 
 void PayloadApp::acquire_flow(std::uint64_t now_us) {
@@ -186,7 +193,14 @@ void PayloadApp::record_lcdp(std::uint64_t now_us) {
   log(hal::LogEvent::kLcdp, d.position_m.x, d.position_m.y, upflow,
       static_cast<double>(lcdps_.recorded()));
 
-  const siz::SizResult result = siz_.evaluate(lcdps_, upflow - std::numbers::pi);
+  // The ranking frame (SizParams::mean_flow_frame); directions that cancel out give no mean
+  // axis, and the current up-flow direction ranks instead.
+  double frame_upflow = upflow;
+  if (params_.siz.mean_flow_frame) {
+    double mean = 0.0;
+    if (hal::ok(lcdps_.mean_upflow_rad(mean))) frame_upflow = mean;
+  }
+  const siz::SizResult result = siz_.evaluate(lcdps_, frame_upflow - std::numbers::pi);
   telemetry_.last_siz = result;
   if (result.declared && !telemetry_.source_declared) {
     telemetry_.source_declared = true;

@@ -70,6 +70,11 @@ struct PayloadParams {
     for (const hal::Status s : parts) {
       if (!hal::ok(s)) return s;
     }
+    // A trace is fainter than a detection: at or above the detector's threshold every trace
+    // would already be a detection.
+    if (find_plume.trace_threshold > 0.0 && !(find_plume.trace_threshold < detector.threshold)) {
+      return hal::Status::kInvalidArgument;
+    }
     return hal::Status::kOk;
   }
 };

@@ -17,6 +17,14 @@ hal::Status FindPlumeParams::validate() const {
       restart_downflow_m > 1000.0) {
     return hal::Status::kInvalidArgument;
   }
+  if (!std::isfinite(trace_threshold) || trace_threshold < 0.0) {
+    return hal::Status::kInvalidArgument;
+  }
+  if (!std::isfinite(focus_half_width_m) || focus_half_width_m <= 0.0 ||
+      focus_half_width_m > 1000.0 || !std::isfinite(focus_widen_m) || focus_widen_m < 0.0 ||
+      focus_widen_m > 1000.0) {
+    return hal::Status::kInvalidArgument;
+  }
   return hal::Status::kOk;
 }
 
@@ -36,8 +44,11 @@ hal::Status FindPlumePlanner::configure(const FindPlumeParams& params, Rect oper
 }
 
 void FindPlumePlanner::start(hal::Vec2 from_m, double upflow_rad) {
-  up_ = unit(upflow_rad);
-  across_ = unit(upflow_rad + std::numbers::pi / 2.0);
+  constexpr double kQuarterTurn = std::numbers::pi / 2.0;
+  const double lanes_rad =
+      params_.square_to_area ? kQuarterTurn * std::round(upflow_rad / kQuarterTurn) : upflow_rad;
+  up_ = unit(lanes_rad);
+  across_ = unit(lanes_rad + kQuarterTurn);
   // The area's extent along both axes: project its four corners.
   const hal::Vec2 corners[4] = {area_.min_m, {area_.max_m.x, area_.min_m.y}, area_.max_m,
                                 {area_.min_m.x, area_.max_m.y}};
@@ -54,7 +65,31 @@ void FindPlumePlanner::start(hal::Vec2 from_m, double upflow_rad) {
   at_far_end_ = false;
   // First run toward the side of the area farther from where we are.
   to_max_side_ = hal::dot(from_m, across_) < 0.5 * (across_min_ + across_max_);
+  focused_ = false;
   legs_ = 0;
+  traces_ = 0;
+}
+
+void FindPlumePlanner::focus(hal::Vec2 trace_m) {
+  if (!hal::is_finite(trace_m)) return;
+  ++traces_;
+  focused_ = true;
+  focus_centre_ = std::clamp(hal::dot(trace_m, across_), across_min_, across_max_);
+  focus_half_width_ = params_.focus_half_width_m;
+  // The source is up-flow of the trace: the next lane is one step up-flow of it.
+  along_ = std::clamp(hal::dot(trace_m, up_), along_min_, along_max_);
+  direction_ = 1.0;
+  if (at_far_end_) {
+    // The trace came while stepping along an edge: the lane from here runs back across.
+    at_far_end_ = false;
+    to_max_side_ = !to_max_side_;
+  }
+}
+
+double FindPlumePlanner::lane_end(bool max_side) const {
+  if (!focused_) return max_side ? across_max_ : across_min_;
+  return max_side ? std::min(across_max_, focus_centre_ + focus_half_width_)
+                  : std::max(across_min_, focus_centre_ - focus_half_width_);
 }
 
 hal::Vec2 FindPlumePlanner::point(double along_m, double across_m) const {
@@ -64,7 +99,7 @@ hal::Vec2 FindPlumePlanner::point(double along_m, double across_m) const {
 }
 
 hal::Vec2 FindPlumePlanner::current() const {
-  const double across = to_max_side_ ? across_max_ : across_min_;
+  const double across = lane_end(to_max_side_);
   if (!at_far_end_) return point(along_, across);
   // Stepping to the next lane along the edge we are on.
   double next = along_ + direction_ * params_.lane_spacing_m;
@@ -89,6 +124,14 @@ void FindPlumePlanner::advance() {
   }
   at_far_end_ = false;
   to_max_side_ = !to_max_side_;
+  if (focused_) {
+    // A lane without a trace: widen the band; once it spans the area the focus is gone.
+    focus_half_width_ += params_.focus_widen_m;
+    if (focus_centre_ - focus_half_width_ <= across_min_ &&
+        focus_centre_ + focus_half_width_ >= across_max_) {
+      focused_ = false;
+    }
+  }
 }
 
 }  // namespace cpt::guidance

@@ -1,8 +1,16 @@
 #pragma once
 // Find-Plume: a lawn-mower search across the flow that works its way up-flow through the
 // operation area, bouncing back down-flow when it reaches the up-flow edge. The lanes are
-// perpendicular to the up-flow direction at the time the search starts, so every lane
-// crosses a plume that lies along the flow.
+// perpendicular to the up-flow direction at the time the search starts (or to the area's
+// axis nearest to it), so every lane crosses a plume that lies along the flow.
+//
+// Faint traces focus the search. Far down-flow the plume is old and diluted: too faint for
+// a detection (the detector's threshold keeps detections, and so LCDPs, to the young plume
+// near the source) but still a sign that the source lies up-flow. A trace narrows the lanes
+// to a band across the flow centred on it and restarts the climb up-flow from it; each lane
+// flown without a new trace widens the band again, as a moth's cast widens when it loses
+// the odour. The search then follows the old plume up to the young one instead of sweeping
+// the whole width of the area lane after lane.
 #include <cstdint>
 
 #include "firmware/guidance/geofence.hpp"
@@ -20,6 +28,17 @@ struct FindPlumeParams {
   // than lanes from wherever the cast ended. Otherwise it starts where the vehicle is.
   bool restart_at_last_detection = false;
   double restart_downflow_m = 20.0;
+  // Lanes square to the operation area: the up-flow direction at the start is rounded to the
+  // nearest of the area's four axis directions, so the lanes are the rectangle's own and
+  // sweep it edge to edge. Lanes at 40 deg to a rectangle leave two of its corners unswept,
+  // and in a meandering flow the up-flow direction at the start is often that far off.
+  bool square_to_area = false;
+  // A sample above trace_threshold (in the detector's units; below its threshold) is a
+  // trace; 0 turns the focus off. The band is +-focus_half_width_m across the flow around
+  // the newest trace and widens by focus_widen_m on each side per lane without one.
+  double trace_threshold = 0.0;
+  double focus_half_width_m = 20.0;
+  double focus_widen_m = 10.0;
 
   hal::Status validate() const;
 };
@@ -35,10 +54,16 @@ class FindPlumePlanner {
   hal::Vec2 current() const;
   // The current waypoint is reached: on to the next.
   void advance();
+  // A trace at `trace_m`: narrow the lanes around it and climb up-flow from there.
+  void focus(hal::Vec2 trace_m);
   std::uint32_t legs() const { return legs_; }
+  std::uint32_t traces() const { return traces_; }
+  bool focused() const { return focused_; }
 
  private:
   hal::Vec2 point(double along_m, double across_m) const;
+  // Where the current lane ends on that side: the band's edge while focused, else the area's.
+  double lane_end(bool max_side) const;
 
   FindPlumeParams params_{};
   Rect area_{};
@@ -49,7 +74,11 @@ class FindPlumePlanner {
   double direction_ = 1.0;      // +1 moving up-flow, -1 moving back down-flow
   bool at_far_end_ = false;     // false: heading across; true: stepping to the next lane
   bool to_max_side_ = true;     // which side of the area the current lane runs toward
+  bool focused_ = false;        // lanes limited to the band around the newest trace
+  double focus_centre_ = 0.0;   // the band's centre (across coordinate)
+  double focus_half_width_ = 0.0;
   std::uint32_t legs_ = 0;
+  std::uint32_t traces_ = 0;
 };
 
 }  // namespace cpt::guidance

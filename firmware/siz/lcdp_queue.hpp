@@ -13,6 +13,7 @@
 #include <cstdint>
 
 #include "firmware/siz/lcdp.hpp"
+#include "hal/status.hpp"
 
 namespace cpt::siz {
 
@@ -60,6 +61,25 @@ class LcdpQueue {
   std::uint32_t recorded() const { return next_sequence_; }  // ever stored, since clear()
   std::uint32_t overwritten() const { return overwritten_; }
   std::uint32_t rejected_non_finite() const { return rejected_non_finite_; }
+
+  // The circular mean of the up-flow directions recorded with the held LCDPs, in (-pi, pi]:
+  // the flow's axis over the time they span. kNoData when the queue is empty or when the
+  // directions nearly cancel (their mean resultant shorter than kMinMeanResultant), where no
+  // axis is meaningful; `out` is then untouched.
+  static constexpr double kMinMeanResultant = 0.1;
+  hal::Status mean_upflow_rad(double& out) const {
+    double sx = 0.0;
+    double sy = 0.0;
+    for (std::size_t i = 0; i < count_; ++i) {
+      const double a = at(i).upflow_rad;
+      sx += std::cos(a);
+      sy += std::sin(a);
+    }
+    const double n = static_cast<double>(count_);
+    if (count_ == 0 || std::hypot(sx, sy) < kMinMeanResultant * n) return hal::Status::kNoData;
+    out = std::atan2(sy, sx);
+    return hal::Status::kOk;
+  }
 
   // A new mission: forgets every LCDP and resets the counters.
   void clear() { *this = LcdpQueue{}; }

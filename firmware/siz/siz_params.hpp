@@ -16,6 +16,14 @@ struct SizParams {
   std::uint16_t n_ini = 5;
   // N_min: the cluster must keep at least this many LCDPs to declare a source.
   std::uint16_t n_min = 3;
+  // The frame the LCDPs are ranked in to pick the most up-flow one. The paper ranks along the
+  // current up-flow direction; in a meandering current that direction swings by tens of
+  // degrees from one minute to the next, and a cluster a few metres across then yields
+  // whichever LCDP lies on the side the flow happens to come from (5-8 m off the source in
+  // simulation). With mean_flow_frame the application ranks along the circular mean of the
+  // up-flow directions recorded with the LCDPs instead: the flow's axis over the time the
+  // LCDPs span. false is the paper's current frame.
+  bool mean_flow_frame = true;
 
   static constexpr double kMaxEpsF_m = 1000.0;  // larger than any operation area we fly
 

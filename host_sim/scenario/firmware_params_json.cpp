@@ -59,6 +59,7 @@ void visit(V& v, siz::SizParams& p) {
   v.number("eps_f_m", p.eps_f_m, 0, siz::SizParams::kMaxEpsF_m, Bound::kExclusive);
   v.integer("n_ini", p.n_ini, 1, kLcdpCapacity);
   v.integer("n_min", p.n_min, 1, kLcdpCapacity);
+  v.boolean("mean_flow_frame", p.mean_flow_frame);
 }
 
 template <typename V>
@@ -76,6 +77,10 @@ void visit(V& v, guidance::FindPlumeParams& p) {
   v.number("edge_margin_m", p.edge_margin_m, 0, 1000);
   v.boolean("restart_at_last_detection", p.restart_at_last_detection);
   v.number("restart_downflow_m", p.restart_downflow_m, 0, 1000);
+  v.boolean("square_to_area", p.square_to_area);
+  v.number("trace_threshold", p.trace_threshold, 0, 1e30);
+  v.number("focus_half_width_m", p.focus_half_width_m, 0, 1000, Bound::kExclusive);
+  v.number("focus_widen_m", p.focus_widen_m, 0, 1000);
 }
 
 template <typename V>
@@ -127,6 +132,10 @@ void check_cross_field(const JsonReader& r, const app::PayloadParams& p) {
   }
   if (!(p.flow.min_mean_flow_mps <= p.flow.max_flow_speed_mps)) {
     r.fail("flow.min_mean_flow_mps", "must be <= flow.max_flow_speed_mps");
+  }
+  if (p.find_plume.trace_threshold > 0.0 &&
+      !(p.find_plume.trace_threshold < p.detector.threshold)) {
+    r.fail("find_plume.trace_threshold", "must be below detector.threshold (or 0: no focus)");
   }
   if (p.waypoint.passing_radius_m < p.waypoint.acceptance_radius_m) {
     r.fail("waypoint.passing_radius_m", "must be >= waypoint.acceptance_radius_m");

@@ -52,12 +52,13 @@ struct FakeHal final : hal::Clock,
 
   app::PayloadHal payload_hal() { return {*this, *this, *this, *this, *this, *this, *this}; }
 
-  // Fresh samples at `now`: the vehicle at `p` heading `heading`, a flow toward +x at 1 m/s,
-  // and a concentration.
+  // Fresh samples at `now`: the vehicle at `p` heading `heading`, the flow `flow_mps` (toward
+  // +x at 1 m/s unless a test changes it), and a concentration.
+  hal::Vec2 flow_mps{1.0, 0.0};  // the current the DVL reports (ground minus water velocity)
   void sense(hal::Vec2 p, double heading, double concentration) {
     nav = {now, p, heading, 2.0, true};
     have_nav = true;
-    dvl = {now, {2.0, 0.0}, {1.0, 0.0}, true, true};  // over ground - through water = +1 x
+    dvl = {now, {2.0, 0.0}, {2.0 - flow_mps.x, -flow_mps.y}, true, true};  // ground - water
     have_dvl = true;
     chemical = {now, concentration, true};
     have_chemical = true;

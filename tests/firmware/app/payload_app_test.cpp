@@ -131,6 +131,52 @@ TEST_F(RestartingAppTest, AfterAFailedCastFindPlumeStartsItsLanesBelowTheLastDet
   EXPECT_NEAR(app->telemetry().goal_m.x, 40.0 + params.find_plume.restart_downflow_m, 1e-6);
 }
 
+// The same application with Find-Plume focusing on traces fainter than a detection
+// (FindPlumeParams::trace_threshold).
+struct TraceFocusAppTest : AppTest {
+  void SetUp() override {
+    params.find_plume.trace_threshold = 0.2 * params.detector.threshold;
+    AppTest::SetUp();
+  }
+  // Transit from home ends at the entry point (95, 40): Find-Plume's first lane runs from
+  // there toward y = -45.
+  void start_searching() {
+    run(0.5, params.mission.home_m);
+    run(0.5, {95, 40});
+    ASSERT_EQ(behaviour(), Behaviour::kFindPlume);
+    ASSERT_NEAR(app->telemetry().goal_m.y, -45.0, 1e-6);
+  }
+};
+
+TEST_F(TraceFocusAppTest, AFaintTraceInFindPlumeNarrowsTheLaneAroundIt) {
+  start_searching();
+  run(0.3, {70, 10}, 0.5 * params.detector.threshold);  // a trace, not a detection
+  EXPECT_EQ(behaviour(), Behaviour::kFindPlume);
+  EXPECT_EQ(app->lcdps().size(), 0u);
+  // The lane now ends focus_half_width_m past the trace.
+  EXPECT_NEAR(app->telemetry().goal_m.x, 70.0, 1e-6);
+  EXPECT_NEAR(app->telemetry().goal_m.y, 10.0 - params.find_plume.focus_half_width_m, 1e-6);
+}
+
+TEST_F(TraceFocusAppTest, ClearWaterAndTracesOutsideFindPlumeChangeNothing) {
+  run(0.5, params.mission.home_m, 0.5 * params.detector.threshold);  // in Transit
+  EXPECT_EQ(behaviour(), Behaviour::kTransit);
+  run(0.5, {95, 40});
+  ASSERT_EQ(behaviour(), Behaviour::kFindPlume);
+  run(0.3, {70, 10}, 0.1 * params.detector.threshold);  // below the trace threshold
+  EXPECT_NEAR(app->telemetry().goal_m.y, -45.0, 1e-6);
+}
+
+TEST_F(AppTest, ATraceThresholdAtOrAboveTheDetectorsIsRejected) {
+  cpt::test::FakeHal other;
+  PayloadApp bad(other.payload_hal());
+  PayloadParams p;
+  p.find_plume.trace_threshold = p.detector.threshold;
+  EXPECT_EQ(bad.configure(p), cpt::hal::Status::kInvalidArgument);
+  p.find_plume.trace_threshold = 0.99 * p.detector.threshold;
+  EXPECT_EQ(bad.configure(p), cpt::hal::Status::kOk);
+}
+
 TEST_F(AppTest, EnoughClusteredLcdpsDeclareTheSourceAndSendTheVehicleHome) {
   run(0.5, params.mission.home_m);
   for (int i = 0; i < params.siz.n_ini; ++i) {
@@ -147,6 +193,40 @@ TEST_F(AppTest, EnoughClusteredLcdpsDeclareTheSourceAndSendTheVehicleHome) {
   run(0.3, params.mission.home_m);
   EXPECT_EQ(behaviour(), Behaviour::kAtHome);
   EXPECT_DOUBLE_EQ(hal.commands.back().speed_mps, 0.0);
+}
+
+// Four LCDPs recorded in a flow toward +x, the fifth after the flow has turned toward +y.
+// Along the mean of the five recorded up-flow directions (mostly -x) the most up-flow LCDP is
+// (12, 0); along the current up-flow direction (-y) it would be (13, -2).
+void record_five_lcdps_as_the_flow_turns(AppTest& t) {
+  t.run(0.5, t.params.mission.home_m);
+  const Vec2 points[] = {{12, 0}, {13, -2}, {14, 1}, {15, 0}, {13.5, 0.5}};
+  for (int i = 0; i < 5; ++i) {
+    if (i == 4) t.hal.flow_mps = {0.0, 1.0};
+    t.run(i == 4 ? 12.0 : 0.2, points[i], 1e6);  // long enough for the estimate to turn
+    t.run(t.params.behaviour.lambda_s + 0.3, {20, 20}, 0.0);
+  }
+  ASSERT_EQ(t.app->lcdps().size(), 5u);
+  ASSERT_NEAR(t.app->lcdps().at(4).upflow_rad, -std::numbers::pi / 2, 0.05);
+  ASSERT_TRUE(t.app->telemetry().source_declared);
+}
+
+TEST_F(AppTest, SizRanksAlongTheMeanOfTheRecordedUpFlowDirections) {
+  ASSERT_TRUE(params.siz.mean_flow_frame);  // the default
+  record_five_lcdps_as_the_flow_turns(*this);
+  EXPECT_EQ(app->telemetry().source_m, (Vec2{12, 0}));
+}
+
+struct CurrentFrameAppTest : AppTest {
+  void SetUp() override {
+    params.siz.mean_flow_frame = false;
+    AppTest::SetUp();
+  }
+};
+
+TEST_F(CurrentFrameAppTest, ThePapersFrameRanksAlongTheCurrentUpFlowDirection) {
+  record_five_lcdps_as_the_flow_turns(*this);
+  EXPECT_EQ(app->telemetry().source_m, (Vec2{13, -2}));
 }
 
 TEST_F(AppTest, StaleNavigationHoldsTheLastSetPointThenAborts) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "firmware/guidance/angles.hpp"
@@ -152,12 +153,111 @@ TEST(FindPlume, TurnsBackDownFlowAtTheUpFlowEdge) {
   EXPECT_GT(x_after, 20.0);
 }
 
+TEST(FindPlume, SquareToAreaRunsTheLanesAlongTheAreasOwnAxes) {
+  FindPlumeParams params;
+  params.square_to_area = true;
+  FindPlumePlanner p;
+  ASSERT_EQ(p.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
+  p.start({95, 35}, kPi - 0.6);  // up-flow 34 deg off -x: the nearest axis is -x
+  // Lanes across the flow are then lines of constant x, stepping toward -x.
+  const Vec2 lane_end = p.current();
+  p.advance();
+  const Vec2 next_lane = p.current();
+  EXPECT_NEAR(lane_end.x, 95.0, 1e-9);
+  EXPECT_NEAR(lane_end.y, -45.0, 1e-9);
+  EXPECT_NEAR(next_lane.x, 95.0 - params.lane_spacing_m, 1e-9);
+  EXPECT_NEAR(next_lane.y, -45.0, 1e-9);
+
+  // Without it the lanes lie across the up-flow direction itself: x changes along a lane.
+  FindPlumePlanner skewed;
+  ASSERT_EQ(skewed.configure(FindPlumeParams{}, {{0, -50}, {100, 50}}), Status::kOk);
+  skewed.start({95, 35}, kPi - 0.6);
+  const Vec2 a = skewed.current();
+  skewed.advance();
+  skewed.advance();
+  const Vec2 b = skewed.current();
+  EXPECT_GT(std::abs(a.x - b.x), 10.0);
+}
+
+// Flow toward +x, the search started at (95, 35): the first lane runs toward y = -45.
+struct FocusedSearch : ::testing::Test {
+  FindPlumeParams params;
+  FindPlumePlanner planner;
+  void SetUp() override {
+    params.focus_half_width_m = 20.0;
+    params.focus_widen_m = 10.0;
+    ASSERT_EQ(planner.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
+    planner.start({95, 35}, kPi);
+  }
+};
+
+TEST_F(FocusedSearch, ATraceNarrowsTheLanesAroundItAndClimbsUpFlowFromIt) {
+  planner.focus({70, 10});
+  EXPECT_TRUE(planner.focused());
+  EXPECT_EQ(planner.traces(), 1u);
+  // The lane under way now ends 20 m past the trace instead of at the area's edge ...
+  EXPECT_NEAR(planner.current().x, 70.0, 1e-9);
+  EXPECT_NEAR(planner.current().y, 10.0 - 20.0, 1e-9);
+  // ... the next lane is one step up-flow of the trace ...
+  planner.advance();
+  EXPECT_NEAR(planner.current().x, 70.0 - params.lane_spacing_m, 1e-9);
+  // ... and, flown without a new trace, reaches 10 m farther to the other side.
+  planner.advance();
+  EXPECT_NEAR(planner.current().x, 70.0 - params.lane_spacing_m, 1e-9);
+  EXPECT_NEAR(planner.current().y, 10.0 + 30.0, 1e-9);
+}
+
+TEST_F(FocusedSearch, LanesWithoutTracesWidenTheBandBackToTheWholeArea) {
+  planner.focus({70, 10});
+  // The band is centred on y = 10: it spans the area's lanes (|y| <= 45) at 55 m half-width,
+  // after four more lanes.
+  for (int lane = 0; lane < 3; ++lane) {
+    planner.advance();
+    planner.advance();
+    EXPECT_TRUE(planner.focused()) << lane;
+  }
+  planner.advance();
+  planner.advance();
+  EXPECT_FALSE(planner.focused());
+  const double y = planner.current().y;
+  EXPECT_NEAR(std::abs(y), 45.0, 1e-9);  // an edge of the area again
+}
+
+TEST_F(FocusedSearch, ATraceWhileSteppingBetweenLanesStartsTheNextLaneFromIt) {
+  planner.advance();  // at the lane's end (95, -45): stepping up-flow along the edge
+  planner.focus({88, -44});
+  // The lane from the trace runs back across, to 20 m on the other side of it.
+  EXPECT_NEAR(planner.current().x, 88.0, 1e-9);
+  EXPECT_NEAR(planner.current().y, -44.0 + 20.0, 1e-9);
+}
+
+TEST_F(FocusedSearch, ANonFiniteTraceIsIgnoredAndANewSearchForgetsTheFocus) {
+  planner.focus({std::nan(""), 0});
+  EXPECT_FALSE(planner.focused());
+  EXPECT_EQ(planner.traces(), 0u);
+  planner.focus({70, 10});
+  planner.start({95, 35}, kPi);
+  EXPECT_FALSE(planner.focused());
+  EXPECT_NEAR(planner.current().y, -45.0, 1e-9);
+}
+
 TEST(FindPlume, RejectsBadParametersAndTooSmallAreas) {
   FindPlumePlanner p;
   FindPlumeParams params;
   params.lane_spacing_m = 0;
   EXPECT_EQ(p.configure(params, {{0, 0}, {100, 100}}), Status::kInvalidArgument);
   EXPECT_EQ(p.configure(FindPlumeParams{}, {{0, 0}, {8, 100}}), Status::kInvalidArgument);
+  for (const double bad : {-1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    params = {};
+    params.trace_threshold = bad;
+    EXPECT_EQ(params.validate(), Status::kInvalidArgument) << bad;
+    params = {};
+    params.focus_widen_m = bad;
+    EXPECT_EQ(params.validate(), Status::kInvalidArgument) << bad;
+  }
+  params = {};
+  params.focus_half_width_m = 0.0;
+  EXPECT_EQ(params.validate(), Status::kInvalidArgument);
 }
 
 TEST(Geofence, ContainsTheAreaAndHomeAndClampsEverythingElse) {

@@ -58,6 +58,32 @@ TEST(LcdpQueue, OutOfRangeIndexIsClampedInsideTheRing) {
   EXPECT_EQ(q.at(99).position_m.x, 7.0);
 }
 
+TEST(LcdpQueue, MeanUpFlowIsTheCircularMeanOfTheRecordedDirections) {
+  constexpr double kPi = 3.14159265358979323846;
+  LcdpQueue<4> q;
+  double mean = 42.0;
+  EXPECT_EQ(q.mean_upflow_rad(mean), cpt::hal::Status::kNoData);  // nothing recorded
+  EXPECT_DOUBLE_EQ(mean, 42.0);
+  // Either side of the -pi/pi seam: the mean is pi, not the arithmetic 0.
+  (void)q.push({0, 0}, 1, kPi - 0.2);
+  (void)q.push({0, 0}, 2, -kPi + 0.2);
+  ASSERT_EQ(q.mean_upflow_rad(mean), cpt::hal::Status::kOk);
+  EXPECT_NEAR(std::abs(mean), kPi, 1e-12);
+  // Only the held LCDPs count: once these two are overwritten the mean is 0.5.
+  for (int i = 0; i < 4; ++i) (void)q.push({0, 0}, 3 + i, 0.5);
+  ASSERT_EQ(q.mean_upflow_rad(mean), cpt::hal::Status::kOk);
+  EXPECT_NEAR(mean, 0.5, 1e-12);
+}
+
+TEST(LcdpQueue, OpposedDirectionsHaveNoMeanUpFlow) {
+  LcdpQueue<4> q;
+  (void)q.push({0, 0}, 1, 0.0);
+  (void)q.push({0, 0}, 2, 3.14159265358979323846);
+  double mean = 42.0;
+  EXPECT_EQ(q.mean_upflow_rad(mean), cpt::hal::Status::kNoData);
+  EXPECT_DOUBLE_EQ(mean, 42.0);
+}
+
 TEST(LcdpQueue, ClearStartsANewMission) {
   LcdpQueue<2> q;
   (void)q.push({1, 1}, 0, 0);

@@ -98,6 +98,15 @@ TEST(ScenarioJson, OutOfRangeValuesAreErrorsNamingTheKey) {
   EXPECT_EQ(error_of(json::parse(R"({"firmware": {"flow": {"min_mean_flow_mps": 9}}})"))
                 .substr(0, 29),
             "firmware.flow.min_mean_flow_m");
+  EXPECT_EQ(error_of(json::parse(
+                R"({"firmware": {"detector": {"threshold": 5e9},
+                                 "find_plume": {"trace_threshold": 6e9}}})")),
+            "firmware.find_plume.trace_threshold: must be below detector.threshold (or 0: no "
+            "focus)");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"find_plume": {"trace_threshold": 1e9,
+                                    "square_to_area": true, "focus_half_width_m": 15,
+                                    "focus_widen_m": 5}}})")),
+            "");
   // A physics step the integrators cannot take, or one off the firmware's 10 ms grid, is
   // refused up front (0.5 s used to blow the vehicle state up to NaN).
   EXPECT_NE(error_of(json::parse(R"({"dt_s": 0.5})")).find("dt_s"), std::string::npos);
