@@ -346,7 +346,7 @@ void add_tune_command(CLI::App& app) {
       "common random numbers. Integer parameters are searched as continuous variables and\n"
       "rounded to the nearest integer before flying; a candidate whose applied values were\n"
       "flown before is not flown again (a cache hit in the trace; it still counts as an\n"
-      "evaluation). The detector threshold is searched in log10. The start point is the\n"
+      "evaluation). The detector and trace thresholds are searched in log10. The start point is the\n"
       "scenario's firmware parameters (after --scenario/--params) clamped into the bounds; the\n"
       "first steps are a quarter of each range. The run stops after --max-evals evaluations or\n"
       "when the steps become tiny (1e-4 of a range, 0.05 for an integer).\n"

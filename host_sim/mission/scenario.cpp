@@ -60,8 +60,19 @@ app::PayloadParams Scenario::default_firmware() {
   // made one Reacquire take 2-4 minutes.
   f.cloverleaf.leaf_length_m = 14.0;
   f.cloverleaf.turning_radius_m = 12.5;
+  // Three leaves, the two up-flow diagonals first and the down-flow leaf last: a vehicle that
+  // lost the thin young plume to one side re-crosses it on a diagonal before the current has
+  // carried it down-flow (400 runs of campaign seed 3, with the trace focus below: 59 %
+  // success against 48 % with four leaves, down-flow first).
+  f.cloverleaf.leaves = 3;
+  f.cloverleaf.first_leaf = 1;
   // Lanes closer than the ~25 m of detectable young plume, so one lane crosses it.
   f.find_plume.lane_spacing_m = 25.0;
+  // The old plume far down-flow (~1.5e9 at 90 s of age, see the threshold above) is a trace:
+  // it focuses the lanes on itself and the search climbs it instead of sweeping the whole
+  // area (a first detection after a median of 280 s otherwise, and 6 of seeds 1-50 never
+  // found the plume). 1e9 and 2.2e9 did worse (56 %, 51 % on the same 400 runs).
+  f.find_plume.trace_threshold = 1.5e9;
   // SIZ_F: with only the young plume detectable, every LCDP lies within ~25 m of the source,
   // so eps_F = 20 m keeps the near-source LCDPs together; N_min = 5 of N_ini = 7 (3 of 5
   // declared on chance clusters 6-20 m down-flow). The paper notes a failure with eps_F "too

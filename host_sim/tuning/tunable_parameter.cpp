@@ -61,6 +61,12 @@ const std::vector<TunableParameter> kCatalogue = {
     {"find_plume.lane_spacing_m", "m", 5.0, 50.0, 0.1, 1000.0, false, Scale::kLinear,
      [](const app::PayloadParams& p) { return p.find_plume.lane_spacing_m; },
      [](app::PayloadParams& p, double v) { p.find_plume.lane_spacing_m = v; }},
+    {"find_plume.trace_threshold", "sensor units", 3e8, 5e9, 1e-3, 1e30, false, Scale::kLog10,
+     [](const app::PayloadParams& p) { return p.find_plume.trace_threshold; },
+     [](app::PayloadParams& p, double v) { p.find_plume.trace_threshold = v; }},
+    {"find_plume.focus_half_width_m", "m", 5.0, 50.0, 0.1, 1000.0, false, Scale::kLinear,
+     [](const app::PayloadParams& p) { return p.find_plume.focus_half_width_m; },
+     [](app::PayloadParams& p, double v) { p.find_plume.focus_half_width_m = v; }},
 };
 
 std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }

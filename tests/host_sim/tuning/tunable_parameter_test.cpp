@@ -48,12 +48,14 @@ TEST(TuningCatalogue, HoldsTheDocumentedParameters) {
   EXPECT_EQ(catalogue_names(),
             "siz.eps_f_m, siz.n_min, siz.n_ini, behaviour.lambda_s, behaviour.beta_deg, "
             "behaviour.track_in_s, behaviour.cast_deg, cloverleaf.leaf_length_m, "
-            "cloverleaf.repetitions, detector.threshold, find_plume.lane_spacing_m");
+            "cloverleaf.repetitions, detector.threshold, find_plume.lane_spacing_m, "
+            "find_plume.trace_threshold, find_plume.focus_half_width_m");
   for (const char* n : {"siz.n_min", "siz.n_ini", "cloverleaf.repetitions"}) {
     EXPECT_TRUE(entry(n).integer) << n;
   }
   EXPECT_FALSE(entry("siz.eps_f_m").integer);
   EXPECT_EQ(entry("detector.threshold").scale, Scale::kLog10);
+  EXPECT_EQ(entry("find_plume.trace_threshold").scale, Scale::kLog10);
   EXPECT_EQ(find_parameter("siz.eps"), nullptr);
 }
 
