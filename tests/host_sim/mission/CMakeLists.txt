@@ -15,7 +15,7 @@ add_dependencies(run_cli_test cpt-sim)
 
 # The mission issue's acceptance figures over 50 fixed seeds (about 20 s of CPU in a release
 # build, ten times that under the sanitizers, which the closed-loop tests above already cover).
-# The test is DISABLED_ while the firmware does not meet them (22 of 50 on the built-in
+# The test is DISABLED_ while the firmware does not meet them (25 of 50 on the built-in
 # scenario, see the README's "Results"): ctest lists it as "Not Run (Disabled)" instead of
 # hiding it; `paper_scenario_success_test --gtest_also_run_disabled_tests` measures it.
 if(NOT CPT_SANITIZE)
