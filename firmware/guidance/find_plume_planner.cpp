@@ -68,10 +68,14 @@ void FindPlumePlanner::start(hal::Vec2 from_m, double upflow_rad) {
   focused_ = false;
   legs_ = 0;
   traces_ = 0;
+  traces_rejected_non_finite_ = 0;
 }
 
 void FindPlumePlanner::focus(hal::Vec2 trace_m) {
-  if (!hal::is_finite(trace_m)) return;
+  if (!hal::is_finite(trace_m)) {
+    ++traces_rejected_non_finite_;
+    return;
+  }
   ++traces_;
   focused_ = true;
   focus_centre_ = std::clamp(hal::dot(trace_m, across_), across_min_, across_max_);

@@ -54,10 +54,12 @@ class FindPlumePlanner {
   hal::Vec2 current() const;
   // The current waypoint is reached: on to the next.
   void advance();
-  // A trace at `trace_m`: narrow the lanes around it and climb up-flow from there.
+  // A trace at `trace_m`: narrow the lanes around it and climb up-flow from there. A
+  // non-finite position changes nothing and is counted (traces_rejected_non_finite()).
   void focus(hal::Vec2 trace_m);
   std::uint32_t legs() const { return legs_; }
   std::uint32_t traces() const { return traces_; }
+  std::uint32_t traces_rejected_non_finite() const { return traces_rejected_non_finite_; }
   bool focused() const { return focused_; }
 
  private:
@@ -79,6 +81,7 @@ class FindPlumePlanner {
   double focus_half_width_ = 0.0;
   std::uint32_t legs_ = 0;
   std::uint32_t traces_ = 0;
+  std::uint32_t traces_rejected_non_finite_ = 0;
 };
 
 }  // namespace cpt::guidance

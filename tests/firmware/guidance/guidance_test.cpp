@@ -235,6 +235,7 @@ TEST_F(FocusedSearch, ANonFiniteTraceIsIgnoredAndANewSearchForgetsTheFocus) {
   planner.focus({std::nan(""), 0});
   EXPECT_FALSE(planner.focused());
   EXPECT_EQ(planner.traces(), 0u);
+  EXPECT_EQ(planner.traces_rejected_non_finite(), 1u);
   planner.focus({70, 10});
   planner.start({95, 35}, kPi);
   EXPECT_FALSE(planner.focused());
