@@ -23,6 +23,15 @@ struct FtcsCoefficients {
 };
 
 // One FTCS sub-step of the interior nodes of (u, v) into (ou, ov).
+//
+// Hybrid differencing (Spalding 1972). Where a node's cell Peclet number |u| dx / (Kx/2)
+// exceeds 2, centred differences are no longer bounded: in this nonlinear (Burgers-like)
+// system a gust steepens into a front thinner than the grid and the wiggles feed on
+// themselves until the field overflows (campaign seed 4, run 153: 3.5 m/s at t = 6 s,
+// infinite at t = 21 s). There the diffusion is raised to |u| dx / 2, which turns the centred
+// step into the first-order upwind one: monotone, so no new extremes. Below the threshold
+// (|u| < 2 m/s on the paper grid) the scheme is the published centred one, unchanged.
+// |u| h / (2 dx) is exactly the upwind diffusion's coefficient, so ax |u| is compared with bx.
 CPT_PLUME_HOT void ftcs_interior(const double* __restrict ub, const double* __restrict vb,
                                  double* __restrict su, double* __restrict sv, std::size_t nx,
                                  std::size_t ny, FtcsCoefficients c) {
@@ -39,10 +48,14 @@ CPT_PLUME_HOT void ftcs_interior(const double* __restrict ub, const double* __re
     for (std::size_t i = 1; i + 1 < nx; ++i) {
       const double uc = u[i];
       const double vc = v[i];
+      const double ux = c.ax * std::abs(uc);
+      const double vy = c.ay * std::abs(vc);
+      const double bx = ux > c.bx ? ux : c.bx;
+      const double by = vy > c.by ? vy : c.by;
       ou[i] = uc - uc * c.ax * (u[i + 1] - u[i - 1]) - vc * c.ay * (un[i] - us[i]) +
-              c.bx * (u[i + 1] - 2.0 * uc + u[i - 1]) + c.by * (un[i] - 2.0 * uc + us[i]);
+              bx * (u[i + 1] - 2.0 * uc + u[i - 1]) + by * (un[i] - 2.0 * uc + us[i]);
       ov[i] = vc - uc * c.ax * (v[i + 1] - v[i - 1]) - vc * c.ay * (vn[i] - vs[i]) +
-              c.bx * (v[i + 1] - 2.0 * vc + v[i - 1]) + c.by * (vn[i] - 2.0 * vc + vs[i]);
+              bx * (v[i + 1] - 2.0 * vc + v[i - 1]) + by * (vn[i] - 2.0 * vc + vs[i]);
     }
   }
 }
@@ -141,8 +154,9 @@ void WindField::apply_boundary(std::vector<double>& u, std::vector<double>& v, d
 double WindField::max_stable_step_s() const {
   const double umax = umax_;
   const double vmax = vmax_;
-  const double kx = 0.5 * params_.diffusivity_x_m2_s;
-  const double ky = 0.5 * params_.diffusivity_y_m2_s;
+  // The diffusion the hybrid differencing uses at the fastest node (see ftcs_interior).
+  const double kx = std::max(0.5 * params_.diffusivity_x_m2_s, 0.5 * umax * dx_);
+  const double ky = std::max(0.5 * params_.diffusivity_y_m2_s, 0.5 * vmax * dy_);
   const double diffusion = 0.5 / (kx / (dx_ * dx_) + ky / (dy_ * dy_));
   const double adv_diff = 2.0 / (umax * umax / kx + vmax * vmax / ky + 1e-300);
   const double cfl = 1.0 / (umax / dx_ + vmax / dy_ + 1e-300);

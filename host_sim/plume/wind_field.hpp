@@ -13,7 +13,9 @@
 // numbers and c the Courant numbers per axis, plus the advective CFL |cx| + |cy| <= 1) and
 // splits the step into as many equal sub-steps as they need (with a 0.9 safety factor); a
 // field that nevertheless stops being finite throws std::runtime_error. Between two solver
-// states the wind is interpolated linearly in time.
+// states the wind is interpolated linearly in time. Where a node's cell Peclet number exceeds
+// 2 the advection is upwinded (hybrid differencing, see ftcs_interior in the .cpp): centred
+// differences there let a gust steepen into an unresolved front that overflows.
 //
 // Space. Velocity between nodes is bilinear in the four surrounding nodes: exact on fields
 // linear in x and y (and on the bilinear x*y term), continuous, and cheap enough for the

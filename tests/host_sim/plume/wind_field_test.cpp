@@ -123,6 +123,40 @@ TEST(WindField, StaysFiniteAndBoundedOver1000sOfLargeMeander) {
   EXPECT_EQ(w.solver_steps(), static_cast<std::uint64_t>(std::llround(end / 0.05)));
 }
 
+TEST(WindField, StaysFiniteInTheRunWhoseGustOnceOutranTheGrid) {
+  // Run 153 of campaign seed 4: with centred differences everywhere a 3.5 m/s gust steepened
+  // into a front thinner than the 5 m grid and the field overflowed at t = 20.8 s.
+  WindField w(paper_scenario(Meander::kLarge), 16935223386449805057ull);
+  double worst = 0.0;
+  for (double t = 1.0; t <= 60.0; t += 1.0) {
+    ASSERT_NO_THROW(w.advance_to(t)) << "t = " << t;
+    for (int j = 0; j < w.ny(); ++j) {
+      for (int i = 0; i < w.nx(); ++i) worst = std::max(worst, hal::norm(w.node(i, j)));
+    }
+  }
+  EXPECT_LT(worst, 10.0);
+}
+
+TEST(WindField, AFastFieldGainsNoNewExtremes) {
+  // 4.5 m/s water running into 1.5 m/s water: a front (a shock of the Burgers-like system)
+  // at cell Peclet numbers |u| dx / (Kx/2) of 3 to 9, where centred differences overshoot.
+  // The hybrid scheme turns to upwind there, which is monotone: the field stays between its
+  // initial extremes while the front moves down-flow.
+  PlumeParams p;
+  WindField w(p, 1);
+  w.set_field_for_test([](double x, double) { return hal::Vec2{x < 40.0 ? 4.5 : 1.5, 0.0}; });
+  for (double t = 0.5; t <= 20.0; t += 0.5) {
+    w.advance_to(t);
+    for (int j = 0; j < w.ny(); ++j) {
+      for (int i = 0; i < w.nx(); ++i) {
+        ASSERT_GE(w.node(i, j).x, 1.5 - 1e-9) << "t = " << t << " node " << i << "," << j;
+        ASSERT_LE(w.node(i, j).x, 4.5 + 1e-9) << "t = " << t << " node " << i << "," << j;
+        ASSERT_NEAR(w.node(i, j).y, 0.0, 1e-12);
+      }
+    }
+  }
+}
+
 TEST(WindField, SubStepsWhenTheStabilityLimitAsksForIt) {
   PlumeParams p;
   p.diffusivity_x_m2_s = 200.0;  // diffusion number limit: 0.5 / (2 * 100 / 25) = 0.0625 s
