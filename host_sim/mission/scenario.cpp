@@ -68,18 +68,27 @@ app::PayloadParams Scenario::default_firmware() {
   f.cloverleaf.first_leaf = 1;
   // Lanes closer than the ~25 m of detectable young plume, so one lane crosses it.
   f.find_plume.lane_spacing_m = 25.0;
+  // Lanes end one turning radius inside the area, so the U-turn to the next lane stays inside
+  // it: filaments that leave the area are gone, and with 5 m the turns (widened by the
+  // current) spent 10-18 % of the search outside, where there is nothing to find. 400 runs of
+  // campaign seed 3: 74.8 % success against 50.5 % with 5 m; the source moved to (10, 30),
+  // (40, -25), (75, 0) and (10, -42) did as well or better (200 runs each). Wider margins
+  // help the built-in source further but lose sources near an edge (16 % at (10, -42) with
+  // 22 m): they would only encode where this scenario's source is.
+  f.find_plume.edge_margin_m = 12.5;
   // The old plume far down-flow (~1.5e9 at 90 s of age, see the threshold above) is a trace:
   // it focuses the lanes on itself and the search climbs it instead of sweeping the whole
   // area (a first detection after a median of 280 s otherwise, and 6 of seeds 1-50 never
   // found the plume). 1e9 and 2.2e9 did worse (56 %, 51 % on the same 400 runs).
   f.find_plume.trace_threshold = 1.5e9;
   // SIZ_F: with only the young plume detectable, every LCDP lies within ~25 m of the source,
-  // so eps_F = 20 m keeps the near-source LCDPs together; N_min = 5 of N_ini = 7 (3 of 5
-  // declared on chance clusters 6-20 m down-flow). The paper notes a failure with eps_F "too
-  // small".
+  // so eps_F = 20 m keeps the near-source LCDPs together; N_min = 5 of N_ini = 6 (3 of 5
+  // declared on chance clusters 6-20 m down-flow). N_ini = 7 scored the same (74.8 % against
+  // 76.2 % on 400 runs of campaign seed 3) and took a cast more: 668 s against 608 s. The
+  // paper notes a failure with eps_F "too small".
   f.siz.eps_f_m = 20.0;
   f.siz.n_min = 5;
-  f.siz.n_ini = 7;
+  f.siz.n_ini = 6;
   return f;
 }
 
