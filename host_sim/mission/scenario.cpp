@@ -62,8 +62,9 @@ app::PayloadParams Scenario::default_firmware() {
   f.cloverleaf.turning_radius_m = 12.5;
   // Three leaves, the two up-flow diagonals first and the down-flow leaf last: a vehicle that
   // lost the thin young plume to one side re-crosses it on a diagonal before the current has
-  // carried it down-flow (400 runs of campaign seed 3, with the trace focus below: 59 %
-  // success against 48 % with four leaves, down-flow first).
+  // carried it down-flow (400 runs of campaign seed 3, with the trace focus below and before
+  // the wind solver's hybrid differencing: 59 % success against 48 % with four leaves,
+  // down-flow first).
   f.cloverleaf.leaves = 3;
   f.cloverleaf.first_leaf = 1;
   // Lanes closer than the ~25 m of detectable young plume, so one lane crosses it.
