@@ -1,4 +1,5 @@
 cpt_add_test(scenario_json_test SOURCES scenario_json_test.cpp LIBS cpt::mission)
+target_compile_definitions(scenario_json_test PRIVATE CPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
 # Closed-loop missions. The allocation counter replaces malloc, which the sanitizers own.
 if(NOT CPT_SANITIZE)

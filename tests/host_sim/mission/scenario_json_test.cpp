@@ -150,3 +150,33 @@ TEST(ScenarioJson, AParamsFileThatMovesHomeMovesTheVehiclesStartToo) {
   EXPECT_EQ(s.world.initial_pose.position_m, (cpt::hal::Vec2{105, 30}));
   EXPECT_DOUBLE_EQ(s.world.initial_pose.depth_m, 3.0);
 }
+
+// The files under examples/ are what the README tells users to fly: each must load, so that a
+// change of a default or a rule (the trace threshold below the detector's, say) that would
+// refuse one is caught here instead of by a user.
+TEST(ExampleFiles, EveryShippedParamsAndScenarioFileLoads) {
+  const std::filesystem::path root = CPT_EXAMPLES_DIR;
+  std::size_t loaded = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(root / "params")) {
+    if (entry.path().extension() != ".json") continue;
+    EXPECT_NO_THROW((void)cpt::sim::load_scenario("", entry.path().string())) << entry.path();
+    ++loaded;
+  }
+  for (const auto& entry : std::filesystem::directory_iterator(root / "scenarios")) {
+    if (entry.path().extension() != ".json") continue;
+    EXPECT_NO_THROW((void)cpt::sim::load_scenario(entry.path().string(), "")) << entry.path();
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 3u);  // searched.json, tuned.json, small_meander.json
+}
+
+TEST(ExampleFiles, TheSmallMeanderScenarioChangesOnlyTheMeander) {
+  const Scenario d;
+  Scenario s = cpt::sim::load_scenario(
+      std::string(CPT_EXAMPLES_DIR) + "/scenarios/small_meander.json", "");
+  EXPECT_DOUBLE_EQ(s.plume.meander.gain, 3.0);
+  EXPECT_DOUBLE_EQ(s.plume.meander.bandwidth_rad_s, 0.71);
+  EXPECT_DOUBLE_EQ(s.plume.meander.damping, 0.071);
+  s.plume.meander = d.plume.meander;
+  EXPECT_EQ(cpt::sim::scenario_to_json(s).dump(), cpt::sim::scenario_to_json(d).dump());
+}
