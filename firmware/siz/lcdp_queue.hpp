@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/sensing/angle.hpp"
 #include "firmware/siz/lcdp.hpp"
 #include "hal/status.hpp"
 
@@ -77,7 +78,7 @@ class LcdpQueue {
     }
     const double n = static_cast<double>(count_);
     if (count_ == 0 || std::hypot(sx, sy) < kMinMeanResultant * n) return hal::Status::kNoData;
-    out = std::atan2(sy, sx);
+    out = sensing::direction_rad(sx, sy);  // folds atan2's -pi onto +pi
     return hal::Status::kOk;
   }
 

@@ -75,6 +75,16 @@ TEST(LcdpQueue, MeanUpFlowIsTheCircularMeanOfTheRecordedDirections) {
   EXPECT_NEAR(mean, 0.5, 1e-12);
 }
 
+TEST(LcdpQueue, AMeanUpFlowDueWestIsPlusPiNeverMinusPi) {
+  // atan2 returns -pi for a vector due west with a hair of negative y (here sin(-pi)); the
+  // same direction must have one representation, +pi, like every other angle in the core.
+  LcdpQueue<2> q;
+  (void)q.push({0, 0}, 1, -3.14159265358979323846);
+  double mean = 0.0;
+  ASSERT_EQ(q.mean_upflow_rad(mean), cpt::hal::Status::kOk);
+  EXPECT_DOUBLE_EQ(mean, 3.14159265358979323846);
+}
+
 TEST(LcdpQueue, OpposedDirectionsHaveNoMeanUpFlow) {
   LcdpQueue<4> q;
   (void)q.push({0, 0}, 1, 0.0);
