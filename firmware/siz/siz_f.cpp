@@ -48,6 +48,15 @@ std::size_t farthest_from(std::span<const RankedLcdp> kept, hal::Vec2 centre, do
   return index;
 }
 
+// How far up-flow of the most up-flow kept LCDP the source is declared: the given fraction
+// of the kept LCDPs' mean spacing along the flow, at most max_shift_m (SizParams).
+double endpoint_shift_m(std::span<const RankedLcdp> kept, const SizParams& params) {
+  if (kept.size() < 2) return 0.0;  // one LCDP has no spacing
+  const double spread = kept.front().along_upflow_m - kept.back().along_upflow_m;  // >= 0
+  const double spacing = spread / static_cast<double>(kept.size() - 1);
+  return std::min(params.endpoint_gap_fraction * spacing, params.endpoint_max_shift_m);
+}
+
 }  // namespace
 
 SizResult rank_and_cluster(std::span<RankedLcdp> ranked, double flow_dir_rad,
@@ -85,7 +94,8 @@ SizResult rank_and_cluster(std::span<RankedLcdp> ranked, double flow_dir_rad,
     }
     result.outcome = SizOutcome::kDeclared;
     result.declared = true;
-    result.source_m = ranked[0].position_m;
+    result.upflow_shift_m = endpoint_shift_m(cluster, params);
+    result.source_m = ranked[0].position_m + result.upflow_shift_m * upflow;
     result.source_sequence = ranked[0].sequence;
     result.kept = static_cast<std::uint16_t>(kept);
     return result;

@@ -9,6 +9,10 @@
 //       down-flow one, i.e. later in the ranking);
 //       if |p - m| > eps_F: drop p          else: declare the first kept LCDP the source
 //
+// and then, an extension the paper does not have (SizParams::endpoint_gap_fraction, 0 turns
+// it off): the declared point moves up-flow of that LCDP by a fraction of the kept LCDPs'
+// mean spacing along the flow, bounded by endpoint_max_shift_m.
+//
 // The work is bounded by the queue's capacity C: at most C rounds of O(C), no allocation; the
 // ranking and the cluster live in a workspace of C entries owned by SizF.
 #include <array>
@@ -43,8 +47,9 @@ constexpr const char* to_string(SizOutcome o) {
 struct SizResult {
   SizOutcome outcome = SizOutcome::kTooFewLcdps;
   bool declared = false;
-  hal::Vec2 source_m;                  // the most up-flow kept LCDP; valid when declared
-  std::uint32_t source_sequence = 0;   // its sequence number; valid when declared
+  hal::Vec2 source_m;                  // the declared source; valid when declared
+  std::uint32_t source_sequence = 0;   // the most up-flow kept LCDP's sequence number; ditto
+  double upflow_shift_m = 0.0;         // source_m minus that LCDP, along up-flow; ditto
   std::uint16_t kept = 0;              // LCDPs left in the cluster (0 when not evaluated)
   std::uint16_t n_all = 0;             // LCDPs the evaluation was given
 };

@@ -24,15 +24,36 @@ struct SizParams {
   // up-flow directions recorded with the LCDPs instead: the flow's axis over the time the
   // LCDPs span. false is the paper's current frame.
   bool mean_flow_frame = true;
+  // Extrapolation of the declared point past the most up-flow kept LCDP (not in the paper,
+  // whose rule is endpoint_gap_fraction = 0). Every LCDP is a last detection, and detections
+  // exist only down-flow of the source, so the most up-flow of K kept LCDPs falls short of the
+  // source on average: for K points spread uniformly over a stretch of plume ending at the
+  // source, by one mean spacing, (first - last along the flow) / (K - 1). SIZ_F moves the
+  // declared point up-flow (along the ranking frame) by endpoint_gap_fraction times that
+  // spacing, at most endpoint_max_shift_m. The LCDPs crowd near the source rather than spread
+  // uniformly, so the unbiased fraction for the uniform case, 1, overshoots; see the scenario's
+  // default for the value chosen in simulation. The bound keeps a loose cluster (a spacing of
+  // several metres) from carrying the point far from every LCDP.
+  double endpoint_gap_fraction = 0.0;
+  double endpoint_max_shift_m = 2.0;
 
   static constexpr double kMaxEpsF_m = 1000.0;  // larger than any operation area we fly
+  static constexpr double kMaxGapFraction = 2.0;
+  static constexpr double kMaxShift_m = 100.0;
 
-  // kInvalidArgument unless eps_F is finite, 0 < eps_F <= kMaxEpsF_m and 1 <= N_min <= N_ini.
+  // kInvalidArgument unless eps_F is finite, 0 < eps_F <= kMaxEpsF_m, 1 <= N_min <= N_ini,
+  // 0 <= endpoint_gap_fraction <= kMaxGapFraction and 0 <= endpoint_max_shift_m <= kMaxShift_m.
   hal::Status validate() const {
     if (!std::isfinite(eps_f_m) || eps_f_m <= 0.0 || eps_f_m > kMaxEpsF_m) {
       return hal::Status::kInvalidArgument;
     }
     if (n_min < 1 || n_min > n_ini) return hal::Status::kInvalidArgument;
+    if (!(endpoint_gap_fraction >= 0.0 && endpoint_gap_fraction <= kMaxGapFraction)) {
+      return hal::Status::kInvalidArgument;  // also NaN
+    }
+    if (!(endpoint_max_shift_m >= 0.0 && endpoint_max_shift_m <= kMaxShift_m)) {
+      return hal::Status::kInvalidArgument;
+    }
     return hal::Status::kOk;
   }
 };

@@ -90,6 +90,13 @@ app::PayloadParams Scenario::default_firmware() {
   f.siz.eps_f_m = 20.0;
   f.siz.n_min = 5;
   f.siz.n_ini = 6;
+  // The most up-flow LCDP of the cluster lies a median 1.3 m down-flow of the source (1000 runs
+  // of campaign seed 2). Declaring 0.35 mean LCDP spacings further up-flow, at most 2 m, gave
+  // 314 successes of 400 (campaign seed 3) against 305 with the paper's rule, a mean error of
+  // 3.16 m against 3.29 m, and the same gain with the source moved to (40, -25) and (10, 30)
+  // (300 runs each); 0.25-0.5 scored alike, 0.75 and 1 overshot (291 and 260).
+  f.siz.endpoint_gap_fraction = 0.35;
+  f.siz.endpoint_max_shift_m = 2.0;
   return f;
 }
 

@@ -151,6 +151,89 @@ TEST(SizF, ANonFiniteFlowDirectionIsRejectedAndCounted) {
   EXPECT_EQ(siz.evaluations(), 2u);
 }
 
+// ---- the endpoint extrapolation (an extension; off in the paper's rule) --------------------
+
+SizParams extrapolating(double fraction, double max_shift) {
+  SizParams p = params(5, 4, 3);
+  p.endpoint_gap_fraction = fraction;
+  p.endpoint_max_shift_m = max_shift;
+  return p;
+}
+
+TEST(SizF, ThePapersRuleDeclaresTheLcdpItself) {
+  ASSERT_EQ(SizParams{}.endpoint_gap_fraction, 0.0);  // the firmware's default is the paper's
+  const auto r = evaluate({{10, 0}, {12, 1}, {14, 0}, {16, -1}}, kFlowEast, params(5, 4, 3));
+  EXPECT_EQ(r.source_m, (Vec2{10, 0}));
+  EXPECT_EQ(r.upflow_shift_m, 0.0);
+}
+
+TEST(SizF, TheDeclaredPointMovesUpFlowByAFractionOfTheMeanSpacing) {
+  // Kept along -x: 10, 12, 14, 16 -> spread 6 m over 3 spacings = 2 m; half of it is 1 m.
+  const auto r = evaluate({{10, 0}, {12, 1}, {14, 0}, {16, -1}}, kFlowEast, extrapolating(0.5, 5));
+  ASSERT_TRUE(r.declared);
+  EXPECT_DOUBLE_EQ(r.upflow_shift_m, 1.0);
+  EXPECT_DOUBLE_EQ(r.source_m.x, 9.0);  // up-flow of the most up-flow LCDP (10, 0)
+  EXPECT_DOUBLE_EQ(r.source_m.y, 0.0);  // not sideways
+  EXPECT_EQ(r.source_sequence, 0u);     // still names the LCDP it started from (pushed first)
+}
+
+TEST(SizF, TheShiftFollowsTheRankingFrame) {
+  // Flow toward +y: up-flow is -y. Kept along -y: 0, 3, 6 -> spacing 3 m, fraction 1: 3 m.
+  SizParams p = extrapolating(1.0, 10);
+  p.n_ini = 3;
+  const auto r = evaluate({{0, 6}, {0, 0}, {1, 3}}, kFlowNorth, p);
+  ASSERT_TRUE(r.declared);
+  EXPECT_NEAR(r.source_m.x, 0.0, 1e-12);
+  EXPECT_NEAR(r.source_m.y, -3.0, 1e-12);
+}
+
+TEST(SizF, TheShiftIsBoundedByEndpointMaxShift) {
+  // Spacing 2 m, fraction 2: 4 m, bounded to 1.5 m.
+  const auto r = evaluate({{10, 0}, {12, 1}, {14, 0}, {16, -1}}, kFlowEast, extrapolating(2, 1.5));
+  EXPECT_DOUBLE_EQ(r.upflow_shift_m, 1.5);
+  EXPECT_DOUBLE_EQ(r.source_m.x, 8.5);
+}
+
+TEST(SizF, OnlyTheKeptLcdpsSetTheSpacing) {
+  // (60, 0) is dropped first; the kept 10, 11, 12 are 1 m apart, so the shift is 1 m, not the
+  // 50/3 m the whole set would give.
+  const auto r = evaluate({{10, 0}, {11, 0}, {12, 0}, {60, 0}}, kFlowEast, extrapolating(1, 10));
+  ASSERT_TRUE(r.declared);
+  EXPECT_EQ(r.kept, 3);
+  EXPECT_DOUBLE_EQ(r.upflow_shift_m, 1.0);
+  EXPECT_DOUBLE_EQ(r.source_m.x, 9.0);
+}
+
+TEST(SizF, ALoneKeptLcdpHasNoSpacingAndIsNotMoved) {
+  SizParams p = extrapolating(1, 10);
+  p.n_ini = 1;
+  p.n_min = 1;
+  const auto r = evaluate({{10, 3}}, kFlowEast, p);
+  ASSERT_TRUE(r.declared);
+  EXPECT_EQ(r.upflow_shift_m, 0.0);
+  EXPECT_EQ(r.source_m, (Vec2{10, 3}));
+}
+
+TEST(SizF, NothingDeclaredMeansNoShift) {
+  const auto r = evaluate({{0, 0}, {40, 0}, {80, 0}, {120, 0}}, kFlowEast, extrapolating(1, 10));
+  EXPECT_FALSE(r.declared);
+  EXPECT_EQ(r.upflow_shift_m, 0.0);
+}
+
+TEST(SizParams, ValidationRejectsEveryBadEndpointValue) {
+  EXPECT_EQ(extrapolating(0, 0).validate(), cpt::hal::Status::kOk);
+  EXPECT_EQ(extrapolating(SizParams::kMaxGapFraction, SizParams::kMaxShift_m).validate(),
+            cpt::hal::Status::kOk);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double f : {-0.1, nan, inf, SizParams::kMaxGapFraction + 0.1}) {
+    EXPECT_EQ(extrapolating(f, 2).validate(), cpt::hal::Status::kInvalidArgument) << f;
+  }
+  for (double m : {-0.1, nan, inf, SizParams::kMaxShift_m + 1}) {
+    EXPECT_EQ(extrapolating(0.5, m).validate(), cpt::hal::Status::kInvalidArgument) << m;
+  }
+}
+
 TEST(SizParams, ValidationRejectsEveryBadValue) {
   EXPECT_EQ(params(5, 5, 3).validate(), cpt::hal::Status::kOk);
   EXPECT_EQ(params(5, 3, 3).validate(), cpt::hal::Status::kOk);  // N_min == N_ini
