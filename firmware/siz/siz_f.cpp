@@ -48,6 +48,13 @@ std::size_t farthest_from(std::span<const RankedLcdp> kept, hal::Vec2 centre, do
   return index;
 }
 
+// The sequence number of the newest LCDP (sequence numbers grow with each push).
+std::uint32_t newest_sequence(std::span<const RankedLcdp> all) {
+  std::uint32_t newest = 0;
+  for (const RankedLcdp& r : all) newest = std::max(newest, r.sequence);
+  return newest;
+}
+
 // How far up-flow of the most up-flow kept LCDP the source is declared: the given fraction
 // of the kept LCDPs' mean spacing along the flow, at most max_shift_m (SizParams).
 double endpoint_shift_m(std::span<const RankedLcdp> kept, const SizParams& params) {
@@ -77,6 +84,9 @@ SizResult rank_and_cluster(std::span<RankedLcdp> ranked, double flow_dir_rad,
   for (RankedLcdp& r : ranked) r.along_upflow_m = hal::dot(r.position_m, upflow);
   std::sort(ranked.begin(), ranked.end(), ranks_before);
 
+  // Before any drop: dropping overwrites the dropped LCDP.
+  const std::uint32_t newest = newest_sequence(ranked);
+
   // The kept LCDPs are always the prefix ranked[0, kept), still in ranking order: dropping
   // one shifts the ones behind it forward. At most ranked.size() rounds.
   std::size_t kept = ranked.size();
@@ -91,6 +101,11 @@ SizResult rank_and_cluster(std::span<RankedLcdp> ranked, double flow_dir_rad,
                 ranked.begin() + static_cast<std::ptrdiff_t>(far));
       --kept;
       continue;
+    }
+    if (params.hold_while_front_advances && ranked[0].sequence == newest) {
+      result.outcome = SizOutcome::kFrontAdvancing;
+      result.kept = static_cast<std::uint16_t>(kept);
+      return result;
     }
     result.outcome = SizOutcome::kDeclared;
     result.declared = true;

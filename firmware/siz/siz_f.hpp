@@ -9,9 +9,10 @@
 //       down-flow one, i.e. later in the ranking);
 //       if |p - m| > eps_F: drop p          else: declare the first kept LCDP the source
 //
-// and then, an extension the paper does not have (SizParams::endpoint_gap_fraction, 0 turns
-// it off): the declared point moves up-flow of that LCDP by a fraction of the kept LCDPs'
-// mean spacing along the flow, bounded by endpoint_max_shift_m.
+// with two extensions the paper does not have, each off by default: no declaration while the
+// first kept LCDP is the newest one recorded (SizParams::hold_while_front_advances), and the
+// declared point moved up-flow of that LCDP by a fraction of the kept LCDPs' mean spacing
+// along the flow, bounded by endpoint_max_shift_m (SizParams::endpoint_gap_fraction).
 //
 // The work is bounded by the queue's capacity C: at most C rounds of O(C), no allocation; the
 // ranking and the cluster live in a workspace of C entries owned by SizF.
@@ -32,6 +33,7 @@ enum class SizOutcome : std::uint8_t {
   kTooFewLcdps,        // N_all < N_ini: not evaluated
   kNoCluster,          // fewer than N_min LCDPs were left
   kInvalidFlowDirection,  // the flow direction was NaN or infinite: not evaluated
+  kFrontAdvancing,     // a cluster was found, but its front is the newest LCDP (held)
 };
 
 constexpr const char* to_string(SizOutcome o) {
@@ -40,6 +42,7 @@ constexpr const char* to_string(SizOutcome o) {
     case SizOutcome::kTooFewLcdps: return "too_few_lcdps";
     case SizOutcome::kNoCluster: return "no_cluster";
     case SizOutcome::kInvalidFlowDirection: return "invalid_flow_direction";
+    case SizOutcome::kFrontAdvancing: return "front_advancing";
   }
   return "unknown";
 }

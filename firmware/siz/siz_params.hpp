@@ -36,6 +36,12 @@ struct SizParams {
   // several metres) from carrying the point far from every LCDP.
   double endpoint_gap_fraction = 0.0;
   double endpoint_max_shift_m = 2.0;
+  // Hold the declaration while the front advances (not in the paper, whose rule is false):
+  // no source is declared while the newest LCDP is the most up-flow kept one. A tracer still
+  // approaching the source records each LCDP ahead of the last; one circling the source
+  // records them around it. So the front is declared only once a later LCDP has fallen
+  // behind it (kFrontAdvancing until then). One LCDP alone is always the front.
+  bool hold_while_front_advances = false;
 
   static constexpr double kMaxEpsF_m = 1000.0;  // larger than any operation area we fly
   static constexpr double kMaxGapFraction = 2.0;

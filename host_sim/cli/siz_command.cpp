@@ -24,6 +24,10 @@ struct SizOptions {
   int n_min = siz::SizParams{}.n_min;
   int n_ini = siz::SizParams{}.n_ini;
   double flow_dir_deg = 0.0;
+  // The two extensions (SizParams), off by default as in the paper.
+  double endpoint_gap_fraction = siz::SizParams{}.endpoint_gap_fraction;
+  double endpoint_max_shift_m = siz::SizParams{}.endpoint_max_shift_m;
+  bool hold_while_front_advances = siz::SizParams{}.hold_while_front_advances;
   std::string file;
 };
 
@@ -37,10 +41,22 @@ siz::SizParams to_params(const SizOptions& o) {
   }
   if (o.n_min < 1 || o.n_min > o.n_ini) throw CommandError("--n-min must be in [1, n-ini]");
   if (!std::isfinite(o.flow_dir_deg)) throw CommandError("--flow-dir-deg must be finite");
+  if (!(o.endpoint_gap_fraction >= 0.0 &&
+        o.endpoint_gap_fraction <= siz::SizParams::kMaxGapFraction)) {
+    throw CommandError("--endpoint-gap-fraction must be in [0, " +
+                       std::to_string(siz::SizParams::kMaxGapFraction) + "]");
+  }
+  if (!(o.endpoint_max_shift_m >= 0.0 && o.endpoint_max_shift_m <= siz::SizParams::kMaxShift_m)) {
+    throw CommandError("--endpoint-max-shift must be in [0, " +
+                       std::to_string(siz::SizParams::kMaxShift_m) + "] m");
+  }
   siz::SizParams p;
   p.eps_f_m = o.eps_f_m;
   p.n_min = static_cast<std::uint16_t>(o.n_min);
   p.n_ini = static_cast<std::uint16_t>(o.n_ini);
+  p.endpoint_gap_fraction = o.endpoint_gap_fraction;
+  p.endpoint_max_shift_m = o.endpoint_max_shift_m;
+  p.hold_while_front_advances = o.hold_while_front_advances;
   return p;
 }
 
@@ -66,6 +82,7 @@ void run_siz(const SizOptions& options) {
   out["declared"] = r.declared;
   out["source"] = r.declared ? nlohmann::ordered_json::array({r.source_m.x, r.source_m.y})
                              : nlohmann::ordered_json(nullptr);
+  out["shift_m"] = r.upflow_shift_m;
   out["kept"] = r.kept;
   out["n_all"] = r.n_all;
   out["outcome"] = siz::to_string(r.outcome);
@@ -81,7 +98,8 @@ void add_siz_command(CLI::App& app) {
       "Run SIZ_F source identification on a list of LCDPs.\n"
       "FILE is CSV: a header line 'x,y', then one LCDP per line in detection order (metres,\n"
       "x east, y north). Prints one JSON line:\n"
-      "  {\"declared\": bool, \"source\": [x, y] or null, \"kept\": K, \"n_all\": N, \"outcome\": ...}\n"
+      "  {\"declared\": bool, \"source\": [x, y] or null, \"shift_m\": S, \"kept\": K, \"n_all\": N,\n"
+      "   \"outcome\": ...}   (shift_m: how far up-flow of the front LCDP the source was declared)\n"
       "Bad input prints FILE:LINE: reason on stderr and exits with status 2.");
   cmd->add_option("--eps-f", options->eps_f_m, "SIZ_F size eps_F in metres (> 0)")
       ->capture_default_str();
@@ -92,6 +110,14 @@ void add_siz_command(CLI::App& app) {
   cmd->add_option("--flow-dir-deg", options->flow_dir_deg,
                   "direction the water moves toward, degrees counter-clockwise from +x (east)")
       ->capture_default_str();
+  cmd->add_option("--endpoint-gap-fraction", options->endpoint_gap_fraction,
+                  "declare this many mean LCDP spacings up-flow of the front (0: the paper)")
+      ->capture_default_str();
+  cmd->add_option("--endpoint-max-shift", options->endpoint_max_shift_m,
+                  "the most --endpoint-gap-fraction moves the declared point, metres")
+      ->capture_default_str();
+  cmd->add_flag("--hold-while-front-advances", options->hold_while_front_advances,
+                "no declaration while the newest LCDP is the cluster's front");
   cmd->add_option("FILE", options->file, "CSV file of LCDPs")->required();
   cmd->callback([options] { run_siz(*options); });
 }

@@ -83,20 +83,29 @@ app::PayloadParams Scenario::default_firmware() {
   // found the plume). 1e9 and 2.2e9 did worse (56 %, 51 % on the same 400 runs).
   f.find_plume.trace_threshold = 1.5e9;
   // SIZ_F: with only the young plume detectable, every LCDP lies within ~25 m of the source,
-  // so eps_F = 20 m keeps the near-source LCDPs together; N_min = 5 of N_ini = 6 (3 of 5
-  // declared on chance clusters 6-20 m down-flow). N_ini = 7 scored the same (74.8 % against
-  // 76.2 % on 400 runs of campaign seed 3) and took a cast more: 668 s against 608 s. The
-  // paper notes a failure with eps_F "too small".
-  f.siz.eps_f_m = 20.0;
+  // so eps_F = 25 m keeps the near-source LCDPs together and drops the odd one far down-flow;
+  // N_min = 5 of N_ini = 6 (3 of 5 declared on chance clusters 6-20 m down-flow). N_ini = 7
+  // scored the same (74.8 % against 76.2 % on 400 runs of campaign seed 3, before the two
+  // extensions below) and took a cast more: 668 s against 608 s. eps_F = 20 m: 315 successes
+  // against 319 of those 400 runs (with the extensions), 17 m: 305; 30 and 40 m: 321. The paper
+  // notes a failure with eps_F "too small".
+  f.siz.eps_f_m = 25.0;
   f.siz.n_min = 5;
   f.siz.n_ini = 6;
-  // The most up-flow LCDP of the cluster lies a median 1.3 m down-flow of the source (1000 runs
+  // The most up-flow LCDP of the cluster lay a median 1.3 m down-flow of the source (1000 runs
   // of campaign seed 2). Declaring 0.35 mean LCDP spacings further up-flow, at most 2 m, gave
   // 314 successes of 400 (campaign seed 3) against 305 with the paper's rule, a mean error of
   // 3.16 m against 3.29 m, and the same gain with the source moved to (40, -25) and (10, 30)
   // (300 runs each); 0.25-0.5 scored alike, 0.75 and 1 overshot (291 and 260).
   f.siz.endpoint_gap_fraction = 0.35;
   f.siz.endpoint_max_shift_m = 2.0;
+  // Holding while the front advances: the same successes (315 against 314 of those 400 runs,
+  // eps_F 20 m), fewer wrong declarations (48 against 51), a mean error of 3.07 m against
+  // 3.16 m, and 15 s more per success. With eps_F 25 m and the source at (40, -25) and
+  // (10, 30) (300 runs each): 20 and 45 wrong against 22 and 48, 213 and 215 successes against
+  // 216 and 214. Holding until two later LCDPs fell behind: 311 successes, 44 wrong, 45
+  // over-time (against 37).
+  f.siz.hold_while_front_advances = true;
   return f;
 }
 

@@ -60,6 +60,7 @@ void visit(V& v, siz::SizParams& p) {
   v.integer("n_ini", p.n_ini, 1, kLcdpCapacity);
   v.integer("n_min", p.n_min, 1, kLcdpCapacity);
   v.boolean("mean_flow_frame", p.mean_flow_frame);
+  v.boolean("hold_while_front_advances", p.hold_while_front_advances);
   v.number("endpoint_gap_fraction", p.endpoint_gap_fraction, 0,
            siz::SizParams::kMaxGapFraction, Bound::kInclusive);
   v.number("endpoint_max_shift_m", p.endpoint_max_shift_m, 0, siz::SizParams::kMaxShift_m,

@@ -220,6 +220,54 @@ TEST(SizF, NothingDeclaredMeansNoShift) {
   EXPECT_EQ(r.upflow_shift_m, 0.0);
 }
 
+// ---- holding while the front advances (an extension; off in the paper's rule) --------------
+
+SizParams holding() {
+  SizParams p = params(5, 4, 3);
+  p.hold_while_front_advances = true;
+  return p;
+}
+
+TEST(SizF, ThePapersRuleDeclaresEvenWhenTheNewestLcdpIsTheFront) {
+  ASSERT_FALSE(SizParams{}.hold_while_front_advances);  // the firmware's default is the paper's
+  const auto r = evaluate({{13, 0}, {12, 1}, {11, 0}, {10, -1}}, kFlowEast, params(5, 4, 3));
+  EXPECT_TRUE(r.declared);
+  EXPECT_EQ(r.source_m, (Vec2{10, -1}));
+}
+
+TEST(SizF, NoDeclarationWhileTheNewestLcdpIsTheFront) {
+  // Each LCDP up-flow of the last: the tracer is still closing in.
+  const auto r = evaluate({{13, 0}, {12, 1}, {11, 0}, {10, -1}}, kFlowEast, holding());
+  EXPECT_EQ(r.outcome, SizOutcome::kFrontAdvancing);
+  EXPECT_FALSE(r.declared);
+  EXPECT_EQ(r.kept, 4);  // the cluster was found
+}
+
+TEST(SizF, ALaterLcdpBehindTheFrontConfirmsIt) {
+  // The front (10, -1) was recorded third; the fourth fell behind it.
+  const auto r = evaluate({{13, 0}, {12, 1}, {10, -1}, {11, 0}}, kFlowEast, holding());
+  ASSERT_EQ(r.outcome, SizOutcome::kDeclared);
+  EXPECT_EQ(r.source_m, (Vec2{10, -1}));
+  EXPECT_EQ(r.source_sequence, 2u);
+}
+
+TEST(SizF, TheNewestLcdpCountsEvenWhenItWasDroppedFromTheCluster) {
+  // The newest LCDP (60, 0) is dropped as an outlier; it was still recorded after the front
+  // (10, 0), which is therefore confirmed.
+  const auto r = evaluate({{12, 0}, {11, 0}, {10, 0}, {60, 0}}, kFlowEast, holding());
+  ASSERT_EQ(r.outcome, SizOutcome::kDeclared);
+  EXPECT_EQ(r.kept, 3);
+  EXPECT_EQ(r.source_m, (Vec2{10, 0}));
+}
+
+TEST(SizF, ALoneLcdpIsTheNewestAndIsHeld) {
+  SizParams p = holding();
+  p.n_ini = 1;
+  p.n_min = 1;
+  EXPECT_EQ(evaluate({{10, 3}}, kFlowEast, p).outcome, SizOutcome::kFrontAdvancing);
+  EXPECT_TRUE(evaluate({{10, 3}, {11, 3}}, kFlowEast, p).declared);
+}
+
 TEST(SizParams, ValidationRejectsEveryBadEndpointValue) {
   EXPECT_EQ(extrapolating(0, 0).validate(), cpt::hal::Status::kOk);
   EXPECT_EQ(extrapolating(SizParams::kMaxGapFraction, SizParams::kMaxShift_m).validate(),

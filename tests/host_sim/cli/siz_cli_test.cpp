@@ -124,10 +124,58 @@ TEST(SizCli, InvalidParametersAreRejected) {
   }
 }
 
+TEST(SizCli, TheExtensionsAreOffByDefaultAndReachableByOption) {
+  // Four LCDPs 1 m apart along x, recorded moving up-flow (toward -x): the newest is the front.
+  const std::string file = write_temp_file("advancing.csv", "x,y\n13,0\n12,0\n11,0\n10,0\n");
+  auto base = std::vector<std::string>{"siz", "--n-ini", "4", "--n-min", "3"};
+
+  auto paper = base;
+  paper.push_back(file);
+  const auto j0 = nlohmann::json::parse(run_cpt_sim(paper).out);
+  EXPECT_EQ(j0["source"][0].get<double>(), 10.0);
+  EXPECT_EQ(j0["shift_m"].get<double>(), 0.0);
+
+  auto shifted = base;
+  for (const char* a : {"--endpoint-gap-fraction", "0.5", "--endpoint-max-shift", "2"}) {
+    shifted.emplace_back(a);
+  }
+  shifted.push_back(file);
+  const auto j1 = nlohmann::json::parse(run_cpt_sim(shifted).out);
+  EXPECT_DOUBLE_EQ(j1["source"][0].get<double>(), 9.5);  // half of the 1 m spacing
+  EXPECT_DOUBLE_EQ(j1["shift_m"].get<double>(), 0.5);
+
+  auto held = base;
+  held.emplace_back("--hold-while-front-advances");
+  held.push_back(file);
+  const auto r2 = run_cpt_sim(held);
+  ASSERT_EQ(r2.status, 0) << r2.err;
+  const auto j2 = nlohmann::json::parse(r2.out);
+  EXPECT_EQ(j2["declared"], false);
+  EXPECT_EQ(j2["outcome"], "front_advancing");
+}
+
+TEST(SizCli, BadExtensionValuesAreRejected) {
+  const std::string file = CPT_EXAMPLES_DIR "/lcdps_paper.csv";
+  for (const auto& [flag, value] :
+       std::vector<std::pair<std::string, std::string>>{{"--endpoint-gap-fraction", "-0.1"},
+                                                        {"--endpoint-gap-fraction", "nan"},
+                                                        {"--endpoint-gap-fraction", "2.5"},
+                                                        {"--endpoint-max-shift", "-1"},
+                                                        {"--endpoint-max-shift", "101"}}) {
+    auto args = kParams;
+    args.push_back(flag);
+    args.push_back(value);
+    args.push_back(file);
+    expect_rejected(run_cpt_sim(args), flag.substr(2));
+  }
+}
+
 TEST(SizCli, HelpDocumentsEveryOption) {
   const auto r = run_cpt_sim({"siz", "--help"});
   EXPECT_EQ(r.status, 0);
-  for (const char* word : {"--eps-f", "--n-min", "--n-ini", "--flow-dir-deg", "FILE", "x,y"}) {
+  for (const char* word : {"--eps-f", "--n-min", "--n-ini", "--flow-dir-deg",
+                           "--endpoint-gap-fraction", "--endpoint-max-shift",
+                           "--hold-while-front-advances", "FILE", "x,y", "shift_m"}) {
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
   }
 }

@@ -50,7 +50,7 @@ TEST(TuningCli, ATinyTuneWritesALoadableParamsFileAndItsTrace) {
   if (kSanitizedBuild) GTEST_SKIP() << "flies real missions: run by the host preset";
   const std::string out = write_temp_file("best.json", "");
   const std::string trace = write_temp_file("trace.csv", "");
-  const auto r = run_cpt_sim(tune({"--param", "siz.eps_f_m=15:25", "--runs", "2", "--max-evals", "3",
+  const auto r = run_cpt_sim(tune({"--param", "siz.eps_f_m=15:35", "--runs", "2", "--max-evals", "3",
                                    "--validate-runs", "2", "--jobs", "1", "--out", out, "--trace", trace}));
   ASSERT_EQ(r.status, 0) << r.err;
 
@@ -64,14 +64,14 @@ TEST(TuningCli, ATinyTuneWritesALoadableParamsFileAndItsTrace) {
     const auto f = fields_of(rows[k]);
     ASSERT_EQ(f.size(), 10u) << rows[k];
     EXPECT_EQ(f[0], std::to_string(k));
-    EXPECT_EQ(f[2], "1");  // every eps_F in [15, 25] is valid
+    EXPECT_EQ(f[2], "1");  // every eps_F in [15, 35] is valid
     const double eps = std::stod(f[1]), j = std::stod(f[8]);
     EXPECT_GE(eps, 15.0);
-    EXPECT_LE(eps, 25.0);
+    EXPECT_LE(eps, 35.0);
     if (j < best_j) best_j = j, best_eps = eps;
     EXPECT_EQ(std::stod(f[9]), best_j) << rows[k];
   }
-  EXPECT_EQ(fields_of(rows[1])[1], "20");  // the paper scenario's eps_F is the start
+  EXPECT_EQ(fields_of(rows[1])[1], "25");  // the paper scenario's eps_F is the start
 
   // The params file is complete (not only the tuned key) and `cpt-sim run` flies it.
   const auto params = nlohmann::json::parse(read_text_file(out));
@@ -84,7 +84,7 @@ TEST(TuningCli, ATinyTuneWritesALoadableParamsFileAndItsTrace) {
   EXPECT_EQ(run.status, 0) << run.err;
 
   // Progress on stderr, one line per evaluation; the result and the validation on stdout.
-  for (const char* line : {"eval 1/3: siz.eps_f_m=20", "eval 2/3:", "eval 3/3:"}) {
+  for (const char* line : {"eval 1/3: siz.eps_f_m=25", "eval 2/3:", "eval 3/3:"}) {
     EXPECT_NE(r.err.find(line), std::string::npos) << r.err;
   }
   for (const char* text : {"tuning: bobyqa, 3 evaluations", "best:  siz.eps_f_m=",
