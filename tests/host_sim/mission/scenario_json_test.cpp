@@ -56,6 +56,24 @@ TEST(ScenarioJson, KeysOverrideTheDefaultsInTheirUnits) {
   EXPECT_EQ(s.world.initial_pose.position_m, (cpt::hal::Vec2{105, 45}));
 }
 
+TEST(ScenarioJson, TheSizExtensionsAreKeysOfTheirOwn) {
+  const Scenario d;
+  ASSERT_TRUE(d.firmware.siz.hold_while_front_advances);  // the paper scenario's choice
+  ASSERT_DOUBLE_EQ(d.firmware.siz.endpoint_gap_fraction, 0.35);
+  const Scenario s = cpt::sim::scenario_from_json(json::parse(R"({"firmware": {"siz": {
+      "hold_while_front_advances": false, "endpoint_gap_fraction": 0,
+      "endpoint_max_shift_m": 3.5}}})"));
+  EXPECT_FALSE(s.firmware.siz.hold_while_front_advances);
+  EXPECT_EQ(s.firmware.siz.endpoint_gap_fraction, 0.0);  // the paper's rule
+  EXPECT_DOUBLE_EQ(s.firmware.siz.endpoint_max_shift_m, 3.5);
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"siz": {"endpoint_gap_fraction": 2.5}}})")),
+            "firmware.siz.endpoint_gap_fraction: must be in [0, 2], got 2.5");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"siz": {"endpoint_max_shift_m": -1}}})")),
+            "firmware.siz.endpoint_max_shift_m: must be in [0, 100], got -1");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"siz": {"hold_while_front_advances": 1}}})")),
+            "firmware.siz.hold_while_front_advances: must be true or false");
+}
+
 TEST(ScenarioJson, UnknownKeysAreErrorsNamingThem) {
   EXPECT_EQ(error_of(json::parse(R"({"dtt_s": 0.01})")), "dtt_s: unknown key");
   EXPECT_EQ(error_of(json::parse(R"({"firmware": {"siz": {"epsf": 1}}})")),
