@@ -1,5 +1,19 @@
 # GoogleTest suites mirroring the source tree, the no-heap checks and the benchmarks.
-find_package(GTest REQUIRED)
+# A cross build finds no GoogleTest for its target (Debian's libgtest is built for the host):
+# it builds GoogleTest from the sources that Debian's googletest package installs.
+if(CMAKE_CROSSCOMPILING)
+  set(cpt_gtest_src /usr/src/googletest)
+  if(NOT EXISTS ${cpt_gtest_src}/CMakeLists.txt)
+    message(FATAL_ERROR "cross build: GoogleTest sources not found in ${cpt_gtest_src} "
+                        "(Debian package googletest)")
+  endif()
+  set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+  set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+  add_subdirectory(${cpt_gtest_src} ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL SYSTEM)
+  # GoogleTest's own CMakeLists defines GTest::gtest and GTest::gtest_main.
+else()
+  find_package(GTest REQUIRED)
+endif()
 include(GoogleTest)
 
 # cpt_add_test(<name> SOURCES ... [LIBS ...]): one GoogleTest executable, its cases

@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libnlopt-cxx-dev           # host_sim numerics and tuning
   libcli11-dev nlohmann-json3-dev libfmt-dev  # host_sim command line, JSON, formatting
   libopenmpi-dev openmpi-bin               # campaigns across MPI ranks (CPT_WITH_MPI)
+  g++-aarch64-linux-gnu qemu-user          # the aarch64 cross build, its tests run under qemu
 )
 
 missing=()
