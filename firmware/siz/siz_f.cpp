@@ -64,6 +64,19 @@ double endpoint_shift_m(std::span<const RankedLcdp> kept, const SizParams& param
   return std::min(params.endpoint_gap_fraction * spacing, params.endpoint_max_shift_m);
 }
 
+// How far across the flow of the front (most up-flow) kept LCDP the source is declared: the
+// mean cross-flow coordinate of the first `count` kept LCDPs (all of them when fewer are
+// kept), relative to the front's. `across` is the unit vector left of up-flow.
+double cross_shift_m(std::span<const RankedLcdp> kept, hal::Vec2 across, std::uint16_t count) {
+  const std::size_t n = std::min<std::size_t>(count, kept.size());
+  if (n == 0) return 0.0;  // validate() forbids count 0; a declared cluster is never empty
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sum += hal::dot(kept[i].position_m - kept[0].position_m, across);
+  }
+  return sum / static_cast<double>(n);
+}
+
 }  // namespace
 
 SizResult rank_and_cluster(std::span<RankedLcdp> ranked, double flow_dir_rad,
@@ -109,8 +122,11 @@ SizResult rank_and_cluster(std::span<RankedLcdp> ranked, double flow_dir_rad,
     }
     result.outcome = SizOutcome::kDeclared;
     result.declared = true;
+    const hal::Vec2 across{-upflow.y, upflow.x};
     result.upflow_shift_m = endpoint_shift_m(cluster, params);
-    result.source_m = ranked[0].position_m + result.upflow_shift_m * upflow;
+    result.cross_shift_m = cross_shift_m(cluster, across, params.cross_flow_front_count);
+    result.source_m =
+        ranked[0].position_m + result.upflow_shift_m * upflow + result.cross_shift_m * across;
     result.source_sequence = ranked[0].sequence;
     result.kept = static_cast<std::uint16_t>(kept);
     return result;

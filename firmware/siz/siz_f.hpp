@@ -9,10 +9,12 @@
 //       down-flow one, i.e. later in the ranking);
 //       if |p - m| > eps_F: drop p          else: declare the first kept LCDP the source
 //
-// with two extensions the paper does not have, each off by default: no declaration while the
-// first kept LCDP is the newest one recorded (SizParams::hold_while_front_advances), and the
+// with three extensions the paper does not have, each off by default: no declaration while the
+// first kept LCDP is the newest one recorded (SizParams::hold_while_front_advances); the
 // declared point moved up-flow of that LCDP by a fraction of the kept LCDPs' mean spacing
-// along the flow, bounded by endpoint_max_shift_m (SizParams::endpoint_gap_fraction).
+// along the flow, bounded by endpoint_max_shift_m (SizParams::endpoint_gap_fraction); and its
+// cross-flow coordinate the mean of the first few kept LCDPs' (SizParams::
+// cross_flow_front_count).
 //
 // The work is bounded by the queue's capacity C: at most C rounds of O(C), no allocation; the
 // ranking and the cluster live in a workspace of C entries owned by SizF.
@@ -53,6 +55,7 @@ struct SizResult {
   hal::Vec2 source_m;                  // the declared source; valid when declared
   std::uint32_t source_sequence = 0;   // the most up-flow kept LCDP's sequence number; ditto
   double upflow_shift_m = 0.0;         // source_m minus that LCDP, along up-flow; ditto
+  double cross_shift_m = 0.0;          // the same across the flow (left of up-flow > 0); ditto
   std::uint16_t kept = 0;              // LCDPs left in the cluster (0 when not evaluated)
   std::uint16_t n_all = 0;             // LCDPs the evaluation was given
 };

@@ -42,13 +42,23 @@ struct SizParams {
   // records them around it. So the front is declared only once a later LCDP has fallen
   // behind it (kFrontAdvancing until then). One LCDP alone is always the front.
   bool hold_while_front_advances = false;
+  // The declared point's cross-flow coordinate (not in the paper, whose rule is 1): the mean
+  // cross-flow coordinate of the first cross_flow_front_count kept LCDPs in the ranking (all
+  // of them when fewer are kept). The front LCDP alone is one sample of where the vehicle
+  // happened to lose the plume: its cross-flow position scatters by the width the tracer
+  // zigzags over (a median 1.5 m off the source in simulation), while the next LCDPs behind
+  // it lie within a few metres of the source too. Averaging a few of them cuts that scatter;
+  // averaging many brings in LCDPs far down-flow, where the meander has carried the plume
+  // sideways. The along-flow coordinate stays the front's (plus the endpoint shift).
+  std::uint16_t cross_flow_front_count = 1;
 
   static constexpr double kMaxEpsF_m = 1000.0;  // larger than any operation area we fly
   static constexpr double kMaxGapFraction = 2.0;
   static constexpr double kMaxShift_m = 100.0;
 
   // kInvalidArgument unless eps_F is finite, 0 < eps_F <= kMaxEpsF_m, 1 <= N_min <= N_ini,
-  // 0 <= endpoint_gap_fraction <= kMaxGapFraction and 0 <= endpoint_max_shift_m <= kMaxShift_m.
+  // 0 <= endpoint_gap_fraction <= kMaxGapFraction, 0 <= endpoint_max_shift_m <= kMaxShift_m
+  // and cross_flow_front_count >= 1.
   hal::Status validate() const {
     if (!std::isfinite(eps_f_m) || eps_f_m <= 0.0 || eps_f_m > kMaxEpsF_m) {
       return hal::Status::kInvalidArgument;
@@ -60,6 +70,7 @@ struct SizParams {
     if (!(endpoint_max_shift_m >= 0.0 && endpoint_max_shift_m <= kMaxShift_m)) {
       return hal::Status::kInvalidArgument;
     }
+    if (cross_flow_front_count < 1) return hal::Status::kInvalidArgument;
     return hal::Status::kOk;
   }
 };

@@ -24,10 +24,11 @@ struct SizOptions {
   int n_min = siz::SizParams{}.n_min;
   int n_ini = siz::SizParams{}.n_ini;
   double flow_dir_deg = 0.0;
-  // The two extensions (SizParams), off by default as in the paper.
+  // The three extensions (SizParams), off by default as in the paper.
   double endpoint_gap_fraction = siz::SizParams{}.endpoint_gap_fraction;
   double endpoint_max_shift_m = siz::SizParams{}.endpoint_max_shift_m;
   bool hold_while_front_advances = siz::SizParams{}.hold_while_front_advances;
+  int cross_flow_front_count = siz::SizParams{}.cross_flow_front_count;
   std::string file;
 };
 
@@ -50,6 +51,10 @@ siz::SizParams to_params(const SizOptions& o) {
     throw CommandError("--endpoint-max-shift must be in [0, " +
                        std::to_string(siz::SizParams::kMaxShift_m) + "] m");
   }
+  if (o.cross_flow_front_count < 1 || o.cross_flow_front_count > static_cast<int>(kQueueCapacity)) {
+    throw CommandError("--cross-flow-front-count must be in [1, " +
+                       std::to_string(kQueueCapacity) + "]");
+  }
   siz::SizParams p;
   p.eps_f_m = o.eps_f_m;
   p.n_min = static_cast<std::uint16_t>(o.n_min);
@@ -57,6 +62,7 @@ siz::SizParams to_params(const SizOptions& o) {
   p.endpoint_gap_fraction = o.endpoint_gap_fraction;
   p.endpoint_max_shift_m = o.endpoint_max_shift_m;
   p.hold_while_front_advances = o.hold_while_front_advances;
+  p.cross_flow_front_count = static_cast<std::uint16_t>(o.cross_flow_front_count);
   return p;
 }
 
@@ -83,6 +89,7 @@ void run_siz(const SizOptions& options) {
   out["source"] = r.declared ? nlohmann::ordered_json::array({r.source_m.x, r.source_m.y})
                              : nlohmann::ordered_json(nullptr);
   out["shift_m"] = r.upflow_shift_m;
+  out["cross_shift_m"] = r.cross_shift_m;
   out["kept"] = r.kept;
   out["n_all"] = r.n_all;
   out["outcome"] = siz::to_string(r.outcome);
@@ -98,8 +105,10 @@ void add_siz_command(CLI::App& app) {
       "Run SIZ_F source identification on a list of LCDPs.\n"
       "FILE is CSV: a header line 'x,y', then one LCDP per line in detection order (metres,\n"
       "x east, y north). Prints one JSON line:\n"
-      "  {\"declared\": bool, \"source\": [x, y] or null, \"shift_m\": S, \"kept\": K, \"n_all\": N,\n"
-      "   \"outcome\": ...}   (shift_m: how far up-flow of the front LCDP the source was declared)\n"
+      "  {\"declared\": bool, \"source\": [x, y] or null, \"shift_m\": S, \"cross_shift_m\": C,\n"
+      "   \"kept\": K, \"n_all\": N, \"outcome\": ...}\n"
+      "(shift_m: how far up-flow of the front LCDP the source was declared; cross_shift_m: how\n"
+      "far across the flow, left of up-flow positive)\n"
       "Bad input prints FILE:LINE: reason on stderr and exits with status 2.");
   cmd->add_option("--eps-f", options->eps_f_m, "SIZ_F size eps_F in metres (> 0)")
       ->capture_default_str();
@@ -118,6 +127,9 @@ void add_siz_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--hold-while-front-advances", options->hold_while_front_advances,
                 "no declaration while the newest LCDP is the cluster's front");
+  cmd->add_option("--cross-flow-front-count", options->cross_flow_front_count,
+                  "declare at the mean cross-flow position of this many front LCDPs (1: the paper)")
+      ->capture_default_str();
   cmd->add_option("FILE", options->file, "CSV file of LCDPs")->required();
   cmd->callback([options] { run_siz(*options); });
 }

@@ -106,6 +106,12 @@ app::PayloadParams Scenario::default_firmware() {
   // 216 and 214. Holding until two later LCDPs fell behind: 311 successes, 44 wrong, 45
   // over-time (against 37).
   f.siz.hold_while_front_advances = true;
+  // The declared points of the successes lay a median 1.5 m across the flow from the source,
+  // more than their along-flow error (1000 runs of campaign seed 2). Taking the cross-flow
+  // coordinate as the mean of the first 3 kept LCDPs (it changes where the source is
+  // declared, never when): 328 successes of 400 (campaign seed 3) against 319, a mean error
+  // of 2.82 m against 2.99 m; the first 2: 325; 4: 325; all kept: 312.
+  f.siz.cross_flow_front_count = 3;
   return f;
 }
 

@@ -65,6 +65,7 @@ void visit(V& v, siz::SizParams& p) {
            siz::SizParams::kMaxGapFraction, Bound::kInclusive);
   v.number("endpoint_max_shift_m", p.endpoint_max_shift_m, 0, siz::SizParams::kMaxShift_m,
            Bound::kInclusive);
+  v.integer("cross_flow_front_count", p.cross_flow_front_count, 1, kLcdpCapacity);
 }
 
 template <typename V>

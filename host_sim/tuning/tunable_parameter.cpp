@@ -40,6 +40,11 @@ const std::vector<TunableParameter> kCatalogue = {
     {"siz.endpoint_gap_fraction", "", 0.0, 1.0, 0.0, siz::SizParams::kMaxGapFraction, false,
      Scale::kLinear, [](const app::PayloadParams& p) { return p.siz.endpoint_gap_fraction; },
      [](app::PayloadParams& p, double v) { p.siz.endpoint_gap_fraction = v; }},
+    {"siz.cross_flow_front_count", "", 1.0, 6.0, 1.0, kLcdpCapacity, true, Scale::kLinear,
+     [](const app::PayloadParams& p) { return static_cast<double>(p.siz.cross_flow_front_count); },
+     [](app::PayloadParams& p, double v) {
+       p.siz.cross_flow_front_count = to_count<std::uint16_t>(v);
+     }},
     {"behaviour.lambda_s", "s", 2.0, 30.0, 0.1, 600.0, false, Scale::kLinear,
      [](const app::PayloadParams& p) { return p.behaviour.lambda_s; },
      [](app::PayloadParams& p, double v) { p.behaviour.lambda_s = v; }},

@@ -268,6 +268,68 @@ TEST(SizF, ALoneLcdpIsTheNewestAndIsHeld) {
   EXPECT_TRUE(evaluate({{10, 3}, {11, 3}}, kFlowEast, p).declared);
 }
 
+// ---- the cross-flow mean of the front LCDPs (an extension; 1 is the paper's rule) ----------
+
+SizParams averaging_across(int count) {
+  SizParams p = params(5, 4, 3);
+  p.cross_flow_front_count = static_cast<std::uint16_t>(count);
+  return p;
+}
+
+TEST(SizF, ThePapersRuleTakesTheFrontLcdpsCrossFlowPosition) {
+  ASSERT_EQ(SizParams{}.cross_flow_front_count, 1);  // the firmware's default is the paper's
+  const auto r = evaluate({{10, 1}, {11, -2}, {12, 4}, {13, 0}}, kFlowEast, averaging_across(1));
+  EXPECT_EQ(r.source_m, (Vec2{10, 1}));
+  EXPECT_EQ(r.cross_shift_m, 0.0);
+}
+
+TEST(SizF, TheCrossFlowPositionIsTheMeanOfTheFirstFewKeptLcdps) {
+  // Ranked along -x: (10, 1), (11, -2), (12, 4), (13, 0). The first 3 have a mean y of 1,
+  // which is where the front already is; the along-flow position stays the front's.
+  const auto r3 = evaluate({{13, 0}, {12, 4}, {11, -2}, {10, 1}}, kFlowEast, averaging_across(3));
+  ASSERT_TRUE(r3.declared);
+  EXPECT_DOUBLE_EQ(r3.source_m.x, 10.0);
+  EXPECT_DOUBLE_EQ(r3.source_m.y, 1.0);
+  // The first 2: a mean y of -0.5, 1.5 m to the left of the front for an observer looking
+  // up-flow (west, so left is -y): cross_shift_m is +1.5.
+  const auto r2 = evaluate({{13, 0}, {12, 4}, {11, -2}, {10, 1}}, kFlowEast, averaging_across(2));
+  ASSERT_TRUE(r2.declared);
+  EXPECT_DOUBLE_EQ(r2.source_m.x, 10.0);
+  EXPECT_DOUBLE_EQ(r2.source_m.y, -0.5);
+  EXPECT_DOUBLE_EQ(r2.cross_shift_m, 1.5);
+}
+
+TEST(SizF, ACountBeyondTheClusterAveragesEveryKeptLcdpAndNoDroppedOne) {
+  // (60, 30) is dropped; the kept (10, 0), (11, 3), (12, 3) have a mean y of 2.
+  SizParams p = averaging_across(50);
+  p.eps_f_m = 10;
+  const auto r = evaluate({{10, 0}, {11, 3}, {12, 3}, {60, 30}}, kFlowEast, p);
+  ASSERT_TRUE(r.declared);
+  EXPECT_EQ(r.kept, 3);
+  EXPECT_DOUBLE_EQ(r.source_m.x, 10.0);
+  EXPECT_DOUBLE_EQ(r.source_m.y, 2.0);
+}
+
+TEST(SizF, TheCrossFlowMeanFollowsTheRankingFrameAndAddsToTheEndpointShift) {
+  // Flow toward +y: up-flow is -y, across is x. Ranked: (1, 0), (-1, 2), (3, 4): spacing 2 m.
+  // The first 2 have a mean x of 0; fraction 0.5 moves the point 1 m further up-flow.
+  SizParams p = averaging_across(2);
+  p.n_ini = 3;
+  p.endpoint_gap_fraction = 0.5;
+  p.endpoint_max_shift_m = 5;
+  const auto r = evaluate({{3, 4}, {-1, 2}, {1, 0}}, kFlowNorth, p);
+  ASSERT_TRUE(r.declared);
+  EXPECT_NEAR(r.source_m.x, 0.0, 1e-12);
+  EXPECT_NEAR(r.source_m.y, -1.0, 1e-12);
+  EXPECT_NEAR(r.upflow_shift_m, 1.0, 1e-12);
+}
+
+TEST(SizParams, ValidationRejectsACrossFlowCountOfZero) {
+  EXPECT_EQ(averaging_across(1).validate(), cpt::hal::Status::kOk);
+  EXPECT_EQ(averaging_across(200).validate(), cpt::hal::Status::kOk);  // capped at the cluster
+  EXPECT_EQ(averaging_across(0).validate(), cpt::hal::Status::kInvalidArgument);
+}
+
 TEST(SizParams, ValidationRejectsEveryBadEndpointValue) {
   EXPECT_EQ(extrapolating(0, 0).validate(), cpt::hal::Status::kOk);
   EXPECT_EQ(extrapolating(SizParams::kMaxGapFraction, SizParams::kMaxShift_m).validate(),

@@ -152,6 +152,16 @@ TEST(SizCli, TheExtensionsAreOffByDefaultAndReachableByOption) {
   const auto j2 = nlohmann::json::parse(r2.out);
   EXPECT_EQ(j2["declared"], false);
   EXPECT_EQ(j2["outcome"], "front_advancing");
+
+  // A zigzag across the flow: the first 3 LCDPs' mean y is 1, the front's own is 3.
+  const std::string zigzag = write_temp_file("zigzag.csv", "x,y\n12,-1\n11,1\n10,3\n13,0\n");
+  auto across = base;
+  for (const char* a : {"--cross-flow-front-count", "3"}) across.emplace_back(a);
+  across.push_back(zigzag);
+  const auto j3 = nlohmann::json::parse(run_cpt_sim(across).out);
+  EXPECT_DOUBLE_EQ(j3["source"][0].get<double>(), 10.0);
+  EXPECT_DOUBLE_EQ(j3["source"][1].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j3["cross_shift_m"].get<double>(), 2.0);  // left of up-flow (-x) is -y
 }
 
 TEST(SizCli, BadExtensionValuesAreRejected) {
@@ -161,7 +171,9 @@ TEST(SizCli, BadExtensionValuesAreRejected) {
                                                         {"--endpoint-gap-fraction", "nan"},
                                                         {"--endpoint-gap-fraction", "2.5"},
                                                         {"--endpoint-max-shift", "-1"},
-                                                        {"--endpoint-max-shift", "101"}}) {
+                                                        {"--endpoint-max-shift", "101"},
+                                                        {"--cross-flow-front-count", "0"},
+                                                        {"--cross-flow-front-count", "129"}}) {
     auto args = kParams;
     args.push_back(flag);
     args.push_back(value);
@@ -175,7 +187,8 @@ TEST(SizCli, HelpDocumentsEveryOption) {
   EXPECT_EQ(r.status, 0);
   for (const char* word : {"--eps-f", "--n-min", "--n-ini", "--flow-dir-deg",
                            "--endpoint-gap-fraction", "--endpoint-max-shift",
-                           "--hold-while-front-advances", "FILE", "x,y", "shift_m"}) {
+                           "--hold-while-front-advances", "--cross-flow-front-count", "FILE",
+                           "x,y", "shift_m", "cross_shift_m"}) {
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
   }
 }

@@ -60,9 +60,11 @@ TEST(ScenarioJson, TheSizExtensionsAreKeysOfTheirOwn) {
   const Scenario d;
   ASSERT_TRUE(d.firmware.siz.hold_while_front_advances);  // the paper scenario's choice
   ASSERT_DOUBLE_EQ(d.firmware.siz.endpoint_gap_fraction, 0.35);
+  ASSERT_EQ(d.firmware.siz.cross_flow_front_count, 3);
   const Scenario s = cpt::sim::scenario_from_json(json::parse(R"({"firmware": {"siz": {
       "hold_while_front_advances": false, "endpoint_gap_fraction": 0,
-      "endpoint_max_shift_m": 3.5}}})"));
+      "endpoint_max_shift_m": 3.5, "cross_flow_front_count": 1}}})"));
+  EXPECT_EQ(s.firmware.siz.cross_flow_front_count, 1);  // the paper's rule
   EXPECT_FALSE(s.firmware.siz.hold_while_front_advances);
   EXPECT_EQ(s.firmware.siz.endpoint_gap_fraction, 0.0);  // the paper's rule
   EXPECT_DOUBLE_EQ(s.firmware.siz.endpoint_max_shift_m, 3.5);
@@ -72,6 +74,12 @@ TEST(ScenarioJson, TheSizExtensionsAreKeysOfTheirOwn) {
             "firmware.siz.endpoint_max_shift_m: must be in [0, 100], got -1");
   EXPECT_EQ(error_of(json::parse(R"({"firmware": {"siz": {"hold_while_front_advances": 1}}})")),
             "firmware.siz.hold_while_front_advances: must be true or false");
+  EXPECT_NE(error_of(json::parse(R"({"firmware": {"siz": {"cross_flow_front_count": 0}}})"))
+                .find("firmware.siz.cross_flow_front_count: must be"),
+            std::string::npos);
+  EXPECT_NE(error_of(json::parse(R"({"firmware": {"siz": {"cross_flow_front_count": 2.5}}})"))
+                .find("firmware.siz.cross_flow_front_count: must be"),
+            std::string::npos);
 }
 
 TEST(ScenarioJson, UnknownKeysAreErrorsNamingThem) {

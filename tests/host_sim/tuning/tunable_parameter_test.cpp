@@ -46,12 +46,13 @@ std::string error_of(const std::string& spec) {
 
 TEST(TuningCatalogue, HoldsTheDocumentedParameters) {
   EXPECT_EQ(catalogue_names(),
-            "siz.eps_f_m, siz.n_min, siz.n_ini, siz.endpoint_gap_fraction, behaviour.lambda_s, "
-            "behaviour.beta_deg, "
+            "siz.eps_f_m, siz.n_min, siz.n_ini, siz.endpoint_gap_fraction, "
+            "siz.cross_flow_front_count, behaviour.lambda_s, behaviour.beta_deg, "
             "behaviour.track_in_s, behaviour.cast_deg, cloverleaf.leaf_length_m, "
             "cloverleaf.repetitions, detector.threshold, find_plume.lane_spacing_m, "
             "find_plume.trace_threshold, find_plume.focus_half_width_m");
-  for (const char* n : {"siz.n_min", "siz.n_ini", "cloverleaf.repetitions"}) {
+  for (const char* n :
+       {"siz.n_min", "siz.n_ini", "siz.cross_flow_front_count", "cloverleaf.repetitions"}) {
     EXPECT_TRUE(entry(n).integer) << n;
   }
   EXPECT_FALSE(entry("siz.eps_f_m").integer);
