@@ -16,10 +16,8 @@ add_dependencies(run_cli_test cpt-sim)
 
 # The mission issue's acceptance figures over 50 fixed seeds (about 20 s of CPU in a release
 # build, ten times that under the sanitizers, which the closed-loop tests above already cover).
-# The test is DISABLED_ while the firmware does not meet them (41 of 50, but a mean error of
-# 3.19 m on the built-in scenario, see the README): ctest lists it as "Not Run (Disabled)"
-# instead of hiding it; `paper_scenario_success_test --gtest_also_run_disabled_tests`
-# measures it.
+# The built-in scenario meets them with 42 of 50 and a mean error of 2.81 m (see the README);
+# the test fails when a change to the firmware or the simulator loses either.
 if(NOT CPT_SANITIZE)
   cpt_add_test(paper_scenario_success_test SOURCES paper_scenario_success_test.cpp
     LIBS cpt::mission cpt::campaign)

@@ -67,8 +67,7 @@ std::vector<SeedRun> fly_the_fifty_seeds(const Scenario& scenario) {
   return runs;
 }
 
-// DISABLED_: the target is not met yet (see tests/host_sim/mission/CMakeLists.txt).
-TEST(PaperScenario, DISABLED_FiftyFixedSeedsFindTheSourceAndComeHome) {
+TEST(PaperScenario, FiftyFixedSeedsFindTheSourceAndComeHome) {
   const Scenario scenario;
   const std::vector<SeedRun> runs = fly_the_fifty_seeds(scenario);
   std::size_t successes = 0;
