@@ -6,6 +6,7 @@
 #include <numbers>
 #include <string>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "firmware/siz/lcdp_queue.hpp"
@@ -34,8 +35,8 @@ struct SizOptions {
 
 siz::SizParams to_params(const SizOptions& o) {
   if (!std::isfinite(o.eps_f_m) || o.eps_f_m <= 0.0 || o.eps_f_m > siz::SizParams::kMaxEpsF_m) {
-    throw CommandError("--eps-f must be a finite number in (0, " +
-                       std::to_string(siz::SizParams::kMaxEpsF_m) + "] m");
+    throw CommandError(
+        fmt::format("--eps-f must be a finite number in (0, {}] m", siz::SizParams::kMaxEpsF_m));
   }
   if (o.n_ini < 1 || o.n_ini > static_cast<int>(kQueueCapacity)) {
     throw CommandError("--n-ini must be in [1, " + std::to_string(kQueueCapacity) + "]");
@@ -44,12 +45,12 @@ siz::SizParams to_params(const SizOptions& o) {
   if (!std::isfinite(o.flow_dir_deg)) throw CommandError("--flow-dir-deg must be finite");
   if (!(o.endpoint_gap_fraction >= 0.0 &&
         o.endpoint_gap_fraction <= siz::SizParams::kMaxGapFraction)) {
-    throw CommandError("--endpoint-gap-fraction must be in [0, " +
-                       std::to_string(siz::SizParams::kMaxGapFraction) + "]");
+    throw CommandError(fmt::format("--endpoint-gap-fraction must be in [0, {}]",
+                                   siz::SizParams::kMaxGapFraction));
   }
   if (!(o.endpoint_max_shift_m >= 0.0 && o.endpoint_max_shift_m <= siz::SizParams::kMaxShift_m)) {
-    throw CommandError("--endpoint-max-shift must be in [0, " +
-                       std::to_string(siz::SizParams::kMaxShift_m) + "] m");
+    throw CommandError(
+        fmt::format("--endpoint-max-shift must be in [0, {}] m", siz::SizParams::kMaxShift_m));
   }
   if (o.cross_flow_front_count < 1 || o.cross_flow_front_count > static_cast<int>(kQueueCapacity)) {
     throw CommandError("--cross-flow-front-count must be in [1, " +

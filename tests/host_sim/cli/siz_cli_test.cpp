@@ -182,6 +182,15 @@ TEST(SizCli, BadExtensionValuesAreRejected) {
   }
 }
 
+TEST(SizCli, ARangeErrorStatesTheBoundAsTheDocsDo) {
+  auto args = kParams;
+  for (const char* a : {"--endpoint-max-shift", "101", CPT_EXAMPLES_DIR "/lcdps_paper.csv"}) {
+    args.emplace_back(a);
+  }
+  const auto r = run_cpt_sim(args);
+  expect_rejected(r, "--endpoint-max-shift must be in [0, 100] m");  // not "100.000000"
+}
+
 TEST(SizCli, HelpDocumentsEveryOption) {
   const auto r = run_cpt_sim({"siz", "--help"});
   EXPECT_EQ(r.status, 0);
