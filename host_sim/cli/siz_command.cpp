@@ -129,7 +129,8 @@ void add_siz_command(CLI::App& app) {
   cmd->add_flag("--hold-while-front-advances", options->hold_while_front_advances,
                 "no declaration while the newest LCDP is the cluster's front");
   cmd->add_option("--cross-flow-front-count", options->cross_flow_front_count,
-                  "declare at the mean cross-flow position of this many front LCDPs (1: the paper)")
+                  "declare at the mean cross-flow position of the first this many kept LCDPs, most up-flow "
+                  "first, at most all kept (1: the front's own, the paper)")
       ->capture_default_str();
   cmd->add_option("FILE", options->file, "CSV file of LCDPs")->required();
   cmd->callback([options] { run_siz(*options); });

@@ -284,15 +284,18 @@ TEST(SizF, ThePapersRuleTakesTheFrontLcdpsCrossFlowPosition) {
 }
 
 TEST(SizF, TheCrossFlowPositionIsTheMeanOfTheFirstFewKeptLcdps) {
-  // Ranked along -x: (10, 1), (11, -2), (12, 4), (13, 0). The first 3 have a mean y of 1,
-  // which is where the front already is; the along-flow position stays the front's.
-  const auto r3 = evaluate({{13, 0}, {12, 4}, {11, -2}, {10, 1}}, kFlowEast, averaging_across(3));
+  // Ranked along -x: (10, 1), (11, -2), (12, 5), (13, 0), all kept. The first 3 have a mean y
+  // of 4/3, a third of a metre to the right of the front for an observer looking up-flow
+  // (west, so left is -y); the along-flow position stays the front's.
+  const auto r3 = evaluate({{13, 0}, {12, 5}, {11, -2}, {10, 1}}, kFlowEast, averaging_across(3));
   ASSERT_TRUE(r3.declared);
+  EXPECT_EQ(r3.kept, 4);
   EXPECT_DOUBLE_EQ(r3.source_m.x, 10.0);
-  EXPECT_DOUBLE_EQ(r3.source_m.y, 1.0);
+  EXPECT_NEAR(r3.source_m.y, 4.0 / 3.0, 1e-12);
+  EXPECT_NEAR(r3.cross_shift_m, -1.0 / 3.0, 1e-12);
   // The first 2: a mean y of -0.5, 1.5 m to the left of the front for an observer looking
   // up-flow (west, so left is -y): cross_shift_m is +1.5.
-  const auto r2 = evaluate({{13, 0}, {12, 4}, {11, -2}, {10, 1}}, kFlowEast, averaging_across(2));
+  const auto r2 = evaluate({{13, 0}, {12, 5}, {11, -2}, {10, 1}}, kFlowEast, averaging_across(2));
   ASSERT_TRUE(r2.declared);
   EXPECT_DOUBLE_EQ(r2.source_m.x, 10.0);
   EXPECT_DOUBLE_EQ(r2.source_m.y, -0.5);
@@ -311,8 +314,9 @@ TEST(SizF, ACountBeyondTheClusterAveragesEveryKeptLcdpAndNoDroppedOne) {
 }
 
 TEST(SizF, TheCrossFlowMeanFollowsTheRankingFrameAndAddsToTheEndpointShift) {
-  // Flow toward +y: up-flow is -y, across is x. Ranked: (1, 0), (-1, 2), (3, 4): spacing 2 m.
-  // The first 2 have a mean x of 0; fraction 0.5 moves the point 1 m further up-flow.
+  // Flow toward +y: up-flow is -y, and left of it (facing south) is +x. Ranked: (1, 0),
+  // (-1, 2), (3, 4): spacing 2 m. The first 2 have a mean x of 0, 1 m to the right of the
+  // front (cross_shift_m -1); fraction 0.5 moves the point 1 m further up-flow.
   SizParams p = averaging_across(2);
   p.n_ini = 3;
   p.endpoint_gap_fraction = 0.5;
@@ -322,6 +326,7 @@ TEST(SizF, TheCrossFlowMeanFollowsTheRankingFrameAndAddsToTheEndpointShift) {
   EXPECT_NEAR(r.source_m.x, 0.0, 1e-12);
   EXPECT_NEAR(r.source_m.y, -1.0, 1e-12);
   EXPECT_NEAR(r.upflow_shift_m, 1.0, 1e-12);
+  EXPECT_NEAR(r.cross_shift_m, -1.0, 1e-12);
 }
 
 TEST(SizParams, ValidationRejectsACrossFlowCountOfZero) {

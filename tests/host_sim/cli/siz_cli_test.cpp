@@ -155,6 +155,11 @@ TEST(SizCli, TheExtensionsAreOffByDefaultAndReachableByOption) {
 
   // A zigzag across the flow: the first 3 LCDPs' mean y is 1, the front's own is 3.
   const std::string zigzag = write_temp_file("zigzag.csv", "x,y\n12,-1\n11,1\n10,3\n13,0\n");
+  auto front_only = base;
+  front_only.push_back(zigzag);
+  const auto j_front = nlohmann::json::parse(run_cpt_sim(front_only).out);
+  EXPECT_DOUBLE_EQ(j_front["source"][1].get<double>(), 3.0);  // the paper's rule by default
+  EXPECT_EQ(j_front["cross_shift_m"].get<double>(), 0.0);
   auto across = base;
   for (const char* a : {"--cross-flow-front-count", "3"}) across.emplace_back(a);
   across.push_back(zigzag);

@@ -77,6 +77,9 @@ TEST(ScenarioJson, TheSizExtensionsAreKeysOfTheirOwn) {
   EXPECT_NE(error_of(json::parse(R"({"firmware": {"siz": {"cross_flow_front_count": 0}}})"))
                 .find("firmware.siz.cross_flow_front_count: must be"),
             std::string::npos);
+  EXPECT_NE(error_of(json::parse(R"({"firmware": {"siz": {"cross_flow_front_count": 129}}})"))
+                .find("firmware.siz.cross_flow_front_count: must be"),
+            std::string::npos);
   EXPECT_NE(error_of(json::parse(R"({"firmware": {"siz": {"cross_flow_front_count": 2.5}}})"))
                 .find("firmware.siz.cross_flow_front_count: must be"),
             std::string::npos);
