@@ -39,7 +39,7 @@ siz::SizParams to_params(const SizOptions& o) {
         fmt::format("--eps-f must be a finite number in (0, {}] m", siz::SizParams::kMaxEpsF_m));
   }
   if (o.n_ini < 1 || o.n_ini > static_cast<int>(kQueueCapacity)) {
-    throw CommandError("--n-ini must be in [1, " + std::to_string(kQueueCapacity) + "]");
+    throw CommandError(fmt::format("--n-ini must be in [1, {}]", kQueueCapacity));
   }
   if (o.n_min < 1 || o.n_min > o.n_ini) throw CommandError("--n-min must be in [1, n-ini]");
   if (!std::isfinite(o.flow_dir_deg)) throw CommandError("--flow-dir-deg must be finite");
@@ -53,8 +53,7 @@ siz::SizParams to_params(const SizOptions& o) {
         fmt::format("--endpoint-max-shift must be in [0, {}] m", siz::SizParams::kMaxShift_m));
   }
   if (o.cross_flow_front_count < 1 || o.cross_flow_front_count > static_cast<int>(kQueueCapacity)) {
-    throw CommandError("--cross-flow-front-count must be in [1, " +
-                       std::to_string(kQueueCapacity) + "]");
+    throw CommandError(fmt::format("--cross-flow-front-count must be in [1, {}]", kQueueCapacity));
   }
   siz::SizParams p;
   p.eps_f_m = o.eps_f_m;
@@ -129,8 +128,8 @@ void add_siz_command(CLI::App& app) {
   cmd->add_flag("--hold-while-front-advances", options->hold_while_front_advances,
                 "no declaration while the newest LCDP is the cluster's front");
   cmd->add_option("--cross-flow-front-count", options->cross_flow_front_count,
-                  "declare at the mean cross-flow position of the first this many kept LCDPs, most up-flow "
-                  "first, at most all kept (1: the front's own, the paper)")
+                  "declare at the mean cross-flow position of the first this many kept LCDPs, "
+                  "most up-flow first, at most all kept (1: the front's own, the paper)")
       ->capture_default_str();
   cmd->add_option("FILE", options->file, "CSV file of LCDPs")->required();
   cmd->callback([options] { run_siz(*options); });
