@@ -2,6 +2,7 @@
 # a board or the simulator links a HAL back end to it.
 add_library(cpt_firmware STATIC
   siz/siz_f.cpp
+  siz/near_source_rule.cpp
   sensing/chemical_detector.cpp
   sensing/flow_estimator.cpp
   behaviour/behaviour_machine.cpp

@@ -37,6 +37,7 @@ hal::Status PayloadApp::configure(const PayloadParams& params) {
       detector_.configure(params.detector),
       flow_.configure(params.flow),
       siz_.configure(params.siz),
+      near_source_.configure(params.near_source),
       geofence_.configure(m.operation_area, m.home_m, m.geofence_margin_m),
       find_plume_.configure(params.find_plume, m.operation_area),
       cloverleaf_.configure(params.cloverleaf),
@@ -99,6 +100,28 @@ void PayloadApp::acquire_chemistry(std::uint64_t now_us) {
       detector_.newest_concentration() > trace) {
     find_plume_.focus(navigation_.position_m);
   }
+  if (located) check_near_source(now_us);
+}
+
+void PayloadApp::check_near_source(std::uint64_t now_us) {
+  // Only while searching: the states in which the behaviour machine takes a declaration.
+  if (telemetry_.source_declared ||
+      !behaviour::has_transition(machine_.behaviour, behaviour::Event::kSourceDeclared)) {
+    return;
+  }
+  hal::Vec2 source{};
+  const bool declared = near_source_.evaluate(detector_.newest_concentration(),
+                                              navigation_.position_m, known_upflow(), source);
+  telemetry_.near_source_rejected_non_finite = near_source_.rejected_non_finite();
+  if (declared) declare_source(source, DeclaredBy::kNearSource, now_us);
+}
+
+void PayloadApp::declare_source(hal::Vec2 source_m, DeclaredBy rule, std::uint64_t now_us) {
+  if (telemetry_.source_declared) return;
+  telemetry_.source_declared = true;
+  telemetry_.source_m = source_m;
+  telemetry_.declared_at_us = now_us;
+  telemetry_.declared_by = rule;
 }
 
 void PayloadApp::acquire_flow(std::uint64_t now_us) {
@@ -151,7 +174,7 @@ double PayloadApp::current_upflow(std::uint64_t now_us) {
     sensing::saturating_increment(telemetry_.control_steps_without_flow);
   }
   // Never a valid flow yet: assume the vehicle points up-flow (it keeps its heading).
-  return has_upflow_ ? upflow_rad_ : navigation_.heading_rad;
+  return known_upflow();
 }
 
 void PayloadApp::handle_actions(std::uint8_t actions, std::uint64_t now_us) {
@@ -163,8 +186,9 @@ void PayloadApp::handle_actions(std::uint8_t actions, std::uint64_t now_us) {
   }
   if (actions & behaviour::kActionStartFindPlume) start_find_plume(now_us);
   if (actions & behaviour::kActionReportSource) {
+    const bool by_siz = telemetry_.declared_by == DeclaredBy::kSizF;
     log(hal::LogEvent::kSourceDeclared, telemetry_.source_m.x, telemetry_.source_m.y,
-        telemetry_.last_siz.kept, telemetry_.last_siz.n_all);
+        by_siz ? telemetry_.last_siz.kept : 0.0, static_cast<double>(lcdps_.size()));
   }
 }
 
@@ -202,11 +226,7 @@ void PayloadApp::record_lcdp(std::uint64_t now_us) {
   }
   const siz::SizResult result = siz_.evaluate(lcdps_, frame_upflow - std::numbers::pi);
   telemetry_.last_siz = result;
-  if (result.declared && !telemetry_.source_declared) {
-    telemetry_.source_declared = true;
-    telemetry_.source_m = result.source_m;
-    telemetry_.declared_at_us = now_us;
-  }
+  if (result.declared) declare_source(result.source_m, DeclaredBy::kSizF, now_us);
 }
 
 hal::Vec2 PayloadApp::goal_for_behaviour(hal::Vec2 p, bool& waypoint_goal) const {

@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 
+#include "firmware/app/declared_by.hpp"
 #include "firmware/app/payload_params.hpp"
 #include "firmware/behaviour/behaviour_machine.hpp"
 #include "firmware/guidance/cloverleaf_planner.hpp"
@@ -66,6 +67,8 @@ struct Telemetry {
   bool source_declared = false;
   hal::Vec2 source_m{};
   std::uint64_t declared_at_us = 0;
+  DeclaredBy declared_by = DeclaredBy::kNone;
+  std::uint32_t near_source_rejected_non_finite = 0;  // samples the rule could not place
   // counted troubles
   std::uint32_t commands_rejected = 0;
   std::uint32_t log_records_dropped = 0;
@@ -115,11 +118,17 @@ class PayloadApp {
   // below the last detection.
   void start_find_plume(std::uint64_t now_us);
   void record_lcdp(std::uint64_t now_us);
+  // A sample strong enough for the near-source rule declares the source where it was taken.
+  void check_near_source(std::uint64_t now_us);
+  // The first declaration stands; later ones (SIZ_F after the rule, say) change nothing.
+  void declare_source(hal::Vec2 source_m, DeclaredBy rule, std::uint64_t now_us);
   void steer(std::uint64_t now_us);
   hal::Vec2 goal_for_behaviour(hal::Vec2 position_m, bool& waypoint_goal) const;
   void send_command(const hal::VehicleCommand& command);
   void log(hal::LogEvent event, double a, double b = 0.0, double c = 0.0, double d = 0.0);
   double current_upflow(std::uint64_t now_us);
+  // The up-flow direction as of the last refresh (current_upflow), without refreshing it.
+  double known_upflow() const { return has_upflow_ ? upflow_rad_ : navigation_.heading_rad; }
 
   static constexpr std::array<sched::TaskSpec<PayloadApp>, kTaskCount> kTasks{{
       {"acquire", 20'000, 2'000, 0, &PayloadApp::acquire_task},
@@ -141,6 +150,7 @@ class PayloadApp {
   behaviour::MachineState machine_{};
   siz::LcdpQueue<kLcdpCapacity> lcdps_;
   siz::SizF<kLcdpCapacity> siz_;
+  siz::NearSourceRule near_source_;
 
   guidance::Geofence geofence_;
   guidance::FindPlumePlanner find_plume_;

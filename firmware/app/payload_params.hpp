@@ -11,6 +11,7 @@
 #include "firmware/guidance/waypoint_follower.hpp"
 #include "firmware/sensing/chemical_detector_params.hpp"
 #include "firmware/sensing/flow_estimator_params.hpp"
+#include "firmware/siz/near_source_rule.hpp"
 #include "firmware/siz/siz_params.hpp"
 #include "hal/status.hpp"
 #include "hal/vec2.hpp"
@@ -58,6 +59,7 @@ struct PayloadParams {
   sensing::FlowEstimatorParams flow;
   behaviour::BehaviourParams behaviour;
   siz::SizParams siz;
+  siz::NearSourceParams near_source;
   guidance::CloverleafParams cloverleaf;
   guidance::FindPlumeParams find_plume;
   guidance::WaypointParams waypoint;
@@ -65,14 +67,20 @@ struct PayloadParams {
   hal::Status validate() const {
     const hal::Status parts[] = {mission.validate(),   detector.validate(),
                                  flow.validate(),      behaviour.validate(),
-                                 siz.validate(),       cloverleaf.validate(),
-                                 find_plume.validate(), waypoint.validate()};
+                                 siz.validate(),       near_source.validate(),
+                                 cloverleaf.validate(), find_plume.validate(),
+                                 waypoint.validate()};
     for (const hal::Status s : parts) {
       if (!hal::ok(s)) return s;
     }
     // A trace is fainter than a detection: at or above the detector's threshold every trace
     // would already be a detection.
     if (find_plume.trace_threshold > 0.0 && !(find_plume.trace_threshold < detector.threshold)) {
+      return hal::Status::kInvalidArgument;
+    }
+    // A near-source sample is stronger than a detection: at or below the detector's threshold
+    // the rule would declare on the first detection, wherever it came.
+    if (near_source.enabled() && !(near_source.concentration > detector.threshold)) {
       return hal::Status::kInvalidArgument;
     }
     return hal::Status::kOk;

@@ -24,7 +24,8 @@ RecordWords encode(const RunRecord& r) {
   w[0] = static_cast<std::uint64_t>(r.position);
   w[1] = m.seed;
   w[2] = static_cast<std::uint64_t>(m.outcome) | (std::uint64_t{m.declared} << 8) |
-         (std::uint64_t{m.home_reached} << 9);
+         (std::uint64_t{m.home_reached} << 9) |
+         (static_cast<std::uint64_t>(m.declared_by) << 10);
   w[3] = std::bit_cast<std::uint64_t>(m.source_m.x);
   w[4] = std::bit_cast<std::uint64_t>(m.source_m.y);
   w[5] = std::bit_cast<std::uint64_t>(m.error_m);
@@ -39,7 +40,8 @@ RecordWords encode(const RunRecord& r) {
 RunRecord decode(const RecordWords& w) {
   if (w[10] != check_word(w)) throw std::runtime_error("campaign record: bad check word");
   const std::uint64_t flags = w[2];
-  if ((flags & 0xFF) > static_cast<std::uint64_t>(Outcome::kAborted) || (flags >> 10) != 0 ||
+  if ((flags & 0xFF) > static_cast<std::uint64_t>(Outcome::kAborted) ||
+      (flags >> 10) > static_cast<std::uint64_t>(app::DeclaredBy::kNearSource) ||
       w[7] > 0xFFFF'FFFFull) {
     throw std::runtime_error("campaign record: field out of range");
   }
@@ -50,6 +52,7 @@ RunRecord decode(const RecordWords& w) {
   m.outcome = static_cast<Outcome>(flags & 0xFF);
   m.declared = ((flags >> 8) & 1) != 0;
   m.home_reached = ((flags >> 9) & 1) != 0;
+  m.declared_by = static_cast<app::DeclaredBy>(flags >> 10);
   m.source_m.x = std::bit_cast<double>(w[3]);
   m.source_m.y = std::bit_cast<double>(w[4]);
   m.error_m = std::bit_cast<double>(w[5]);

@@ -31,7 +31,8 @@ void write_runs_csv(std::ostream& out, const CampaignRuns& runs) {
       out << ",,,";
     }
     out << ',' << r.lcdps << ',' << number(r.distance_m) << ',' << (r.home_reached ? 1 : 0)
-        << ',' << number(r.mission_time_s) << '\n';
+        << ',' << number(r.mission_time_s) << ','
+        << (r.declared ? app::to_string(r.declared_by) : "") << '\n';
   }
 }
 

@@ -15,7 +15,7 @@ namespace cpt::sim::campaign {
 
 inline constexpr const char* kRunCsvHeader =
     "index,seed,outcome,declared,source_x_m,source_y_m,error_m,identification_time_s,lcdps,"
-    "distance_m,home_reached,mission_time_s";
+    "distance_m,home_reached,mission_time_s,declared_by";
 
 void write_runs_csv(std::ostream& out, const CampaignRuns& runs);
 

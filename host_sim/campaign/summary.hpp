@@ -66,6 +66,7 @@ struct CampaignSummary {
   std::size_t over_time = 0;
   std::size_t aborted = 0;
   std::size_t declared = 0;      // runs with a declared source (the error statistics' count)
+  std::size_t declared_near_source = 0;  // of those, declared by the near-source rule
   std::size_t home_reached = 0;
   std::optional<double> success_rate;
   std::optional<Interval> success_ci95;

@@ -34,6 +34,8 @@ nlohmann::ordered_json to_json(const MissionResult& r) {
   j["outcome"] = to_string(r.outcome);
   j["source"] = r.declared ? nlohmann::ordered_json::array({r.source_m.x, r.source_m.y})
                            : nlohmann::ordered_json(nullptr);
+  j["declared_by"] = r.declared ? nlohmann::ordered_json(app::to_string(r.declared_by))
+                                : nlohmann::ordered_json(nullptr);
   j["error_m"] = r.declared ? nlohmann::ordered_json(r.error_m) : nlohmann::ordered_json(nullptr);
   j["identification_time_s"] = r.declared ? nlohmann::ordered_json(r.identification_time_s)
                                           : nlohmann::ordered_json(nullptr);
@@ -48,7 +50,8 @@ void print_text(const MissionResult& r, const Scenario& sc) {
   std::cout << std::fixed << std::setprecision(2);
   std::cout << "outcome:             " << to_string(r.outcome) << '\n';
   if (r.declared) {
-    std::cout << "declared source:     (" << r.source_m.x << ", " << r.source_m.y << ") m\n"
+    std::cout << "declared source:     (" << r.source_m.x << ", " << r.source_m.y << ") m, by "
+              << app::to_string(r.declared_by) << "\n"
               << "true source:         (" << true_source(sc).x << ", " << true_source(sc).y
               << ") m\n"
               << "error:               " << r.error_m << " m\n"
@@ -109,7 +112,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--csv", o->csv_file, "write the trace (one row per control step) here");
   cmd->add_flag("--json", o->json,
                 "print the outcome as one JSON object: outcome, source, error_m, "
-                "identification_time_s, lcdps, distance_m, home_reached, mission_time_s");
+                "declared_by, identification_time_s, lcdps, distance_m, home_reached, mission_time_s");
   cmd->callback([o] { run(*o); });
 }
 

@@ -2,6 +2,7 @@
 // The outcome of one simulated mission, as `cpt-sim run` reports it and campaigns aggregate.
 #include <cstdint>
 
+#include "firmware/app/declared_by.hpp"
 #include "hal/vec2.hpp"
 
 namespace cpt::sim {
@@ -27,6 +28,7 @@ struct MissionResult {
   std::uint64_t seed = 0;
   Outcome outcome = Outcome::kAborted;
   bool declared = false;
+  app::DeclaredBy declared_by = app::DeclaredBy::kNone;  // which rule; kNone when not declared
   hal::Vec2 source_m{};                // declared source; meaningful when declared
   double error_m = 0.0;                // |declared - true source|; meaningful when declared
   double identification_time_s = 0.0;  // leaving home to the declaration; when declared

@@ -82,6 +82,7 @@ MissionResult outcome_of(const Scenario& sc, const app::Telemetry& t, const Worl
   r.declared = t.source_declared;
   if (r.declared) {
     r.source_m = t.source_m;
+    r.declared_by = t.declared_by;
     r.error_m = hal::norm(t.source_m - true_source(sc));
     r.identification_time_s = seconds(t.declared_at_us - t.mission_start_us);
   }

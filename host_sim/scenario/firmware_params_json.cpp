@@ -69,6 +69,12 @@ void visit(V& v, siz::SizParams& p) {
 }
 
 template <typename V>
+void visit(V& v, siz::NearSourceParams& p) {
+  v.number("concentration", p.concentration, 0, 1e30);
+  v.number("upflow_shift_m", p.upflow_shift_m, 0, siz::NearSourceParams::kMaxShift_m);
+}
+
+template <typename V>
 void visit(V& v, guidance::CloverleafParams& p) {
   v.number("leaf_length_m", p.leaf_length_m, 0, 1000, Bound::kExclusive);
   v.integer("leaves", p.leaves, 2, 8);
@@ -109,6 +115,7 @@ void visit_all(V& v, app::PayloadParams& p) {
   section(v, "flow", p.flow);
   section(v, "behaviour", p.behaviour);
   section(v, "siz", p.siz);
+  section(v, "near_source", p.near_source);
   section(v, "cloverleaf", p.cloverleaf);
   section(v, "find_plume", p.find_plume);
   section(v, "waypoint", p.waypoint);
@@ -142,6 +149,9 @@ void check_cross_field(const JsonReader& r, const app::PayloadParams& p) {
   if (p.find_plume.trace_threshold > 0.0 &&
       !(p.find_plume.trace_threshold < p.detector.threshold)) {
     r.fail("find_plume.trace_threshold", "must be below detector.threshold (or 0: no focus)");
+  }
+  if (p.near_source.enabled() && !(p.near_source.concentration > p.detector.threshold)) {
+    r.fail("near_source.concentration", "must be above detector.threshold (or 0: off)");
   }
   if (p.waypoint.passing_radius_m < p.waypoint.acceptance_radius_m) {
     r.fail("waypoint.passing_radius_m", "must be >= waypoint.acceptance_radius_m");

@@ -184,6 +184,7 @@ TEST_F(AppTest, EnoughClusteredLcdpsDeclareTheSourceAndSendTheVehicleHome) {
     run(params.behaviour.lambda_s + 0.3, {20, 20}, 0.0);
   }
   ASSERT_TRUE(app->telemetry().source_declared);
+  EXPECT_EQ(app->telemetry().declared_by, cpt::app::DeclaredBy::kSizF);
   EXPECT_NEAR(app->telemetry().source_m.x, 12.0, 1e-9);
   run(0.3, {20, 20});
   EXPECT_EQ(behaviour(), Behaviour::kReturnHome);
@@ -193,6 +194,73 @@ TEST_F(AppTest, EnoughClusteredLcdpsDeclareTheSourceAndSendTheVehicleHome) {
   run(0.3, params.mission.home_m);
   EXPECT_EQ(behaviour(), Behaviour::kAtHome);
   EXPECT_DOUBLE_EQ(hal.commands.back().speed_mps, 0.0);
+}
+
+// The same application with the near-source rule on: a sample 100 times the detector's
+// threshold declares the source 2 m up-flow of where it was taken.
+struct NearSourceAppTest : AppTest {
+  void SetUp() override {
+    params.near_source.concentration = 100.0 * params.detector.threshold;
+    params.near_source.upflow_shift_m = 2.0;
+    AppTest::SetUp();
+  }
+  double strong() const { return 2.0 * params.near_source.concentration; }
+};
+
+TEST_F(NearSourceAppTest, AStrongSampleWhileSearchingDeclaresTheSourceUpFlowOfIt) {
+  run(0.5, params.mission.home_m);
+  run(0.5, {95, 40});
+  ASSERT_EQ(behaviour(), Behaviour::kFindPlume);
+  run(0.05, {30, 5}, strong());
+  const auto& t = app->telemetry();
+  ASSERT_TRUE(t.source_declared);
+  EXPECT_EQ(t.declared_by, cpt::app::DeclaredBy::kNearSource);
+  EXPECT_EQ(app->lcdps().size(), 0u);  // no LCDP needed
+  // The flow runs toward +x: up-flow is -x.
+  EXPECT_NEAR(t.source_m.x, 28.0, 1e-6);
+  EXPECT_NEAR(t.source_m.y, 5.0, 1e-6);
+  run(0.3, {30, 5});
+  EXPECT_EQ(behaviour(), Behaviour::kReturnHome);
+  bool logged = false;
+  for (const auto& r : hal.records) {
+    if (r.event != cpt::hal::LogEvent::kSourceDeclared) continue;
+    logged = true;
+    EXPECT_NEAR(r.values[0], 28.0, 1e-6);
+    EXPECT_EQ(r.values[2], 0.0);  // kept: SIZ_F did not declare
+  }
+  EXPECT_TRUE(logged);
+}
+
+TEST_F(NearSourceAppTest, TheFirstDeclarationStands) {
+  run(0.5, params.mission.home_m);
+  run(0.5, {95, 40});
+  run(0.05, {30, 5}, strong());
+  ASSERT_TRUE(app->telemetry().source_declared);
+  const std::uint64_t at = app->telemetry().declared_at_us;
+  run(0.05, {60, -5}, strong());  // returning home now: not searching
+  EXPECT_EQ(app->telemetry().declared_at_us, at);
+  EXPECT_NEAR(app->telemetry().source_m.x, 28.0, 1e-6);
+}
+
+TEST_F(NearSourceAppTest, ADetectionBelowItsThresholdDeclaresNothing) {
+  run(0.5, params.mission.home_m);
+  run(0.5, {95, 40});
+  run(0.3, {50, 0}, 0.5 * params.near_source.concentration);  // a detection, not enough
+  EXPECT_EQ(behaviour(), Behaviour::kTrackIn);
+  EXPECT_FALSE(app->telemetry().source_declared);
+  EXPECT_EQ(app->telemetry().declared_by, cpt::app::DeclaredBy::kNone);
+}
+
+TEST_F(AppTest, ANearSourceThresholdAtOrBelowTheDetectorsIsRejected) {
+  cpt::test::FakeHal other;
+  PayloadApp bad(other.payload_hal());
+  PayloadParams p;
+  p.near_source.concentration = p.detector.threshold;
+  EXPECT_EQ(bad.configure(p), cpt::hal::Status::kInvalidArgument);
+  p.near_source.concentration = 1.01 * p.detector.threshold;
+  EXPECT_EQ(bad.configure(p), cpt::hal::Status::kOk);
+  p.near_source.upflow_shift_m = -1.0;
+  EXPECT_EQ(bad.configure(p), cpt::hal::Status::kInvalidArgument);
 }
 
 // Four LCDPs recorded in a flow toward +x, the fifth after the flow has turned toward +y.

@@ -357,7 +357,10 @@ TEST(CampaignSummary, OnAHandBuiltCampaign) {
       result(Outcome::kSuccess, 400, 3.0, 900),       result(Outcome::kAborted, 0, 0, 1000),
       result(Outcome::kSuccess, 500, 4.0, 1100),
   };
-  const CampaignSummary s = summarize(runs);
+  std::vector<MissionResult> by_rule = runs;
+  by_rule[1].declared_by = cpt::app::DeclaredBy::kNearSource;  // a success
+  by_rule[2].declared_by = cpt::app::DeclaredBy::kNearSource;  // the wrong one
+  const CampaignSummary s = summarize(by_rule);
   EXPECT_EQ(s.requested, 7u);
   EXPECT_EQ(s.runs, 7u);
   EXPECT_FALSE(s.interrupted);
@@ -366,6 +369,7 @@ TEST(CampaignSummary, OnAHandBuiltCampaign) {
   EXPECT_EQ(s.over_time, 1u);
   EXPECT_EQ(s.aborted, 1u);
   EXPECT_EQ(s.declared, 5u);
+  EXPECT_EQ(s.declared_near_source, 2u);
   EXPECT_EQ(s.home_reached, 6u);
   EXPECT_DOUBLE_EQ(*s.success_rate, 4.0 / 7.0);
   EXPECT_EQ(*s.success_ci95, *wilson_interval(4, 7));
@@ -388,6 +392,7 @@ TEST(CampaignSummary, OnAHandBuiltCampaign) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["runs"], 7);
+  EXPECT_EQ(j["declared_near_source"], 2);
   EXPECT_EQ(j["success_ci95"].size(), 2u);
   EXPECT_DOUBLE_EQ(j["success_ci95"][0].get<double>(), s.success_ci95->lo);
   EXPECT_DOUBLE_EQ(j["p90_time_s"].get<double>(), 470.0);
@@ -396,6 +401,8 @@ TEST(CampaignSummary, OnAHandBuiltCampaign) {
   const std::string text = to_text(s);
   EXPECT_NE(text.find("4 / 7 = 57.1 %"), std::string::npos) << text;
   EXPECT_NE(text.find("mean 300.0 s, median 300.0 s, p90 470.0 s"), std::string::npos) << text;
+  EXPECT_NE(text.find("declared by       SIZ_F 3, near-source rule 2"), std::string::npos)
+      << text;
   EXPECT_EQ(text.find("INTERRUPTED"), std::string::npos);
 }
 
@@ -447,11 +454,12 @@ TEST(CampaignRunCsv, HasAHeaderAndOneRowPerRun) {
   const auto lines = split(csv, '\n');
   ASSERT_EQ(lines.size(), 58u);
   EXPECT_EQ(lines[0], kRunCsvHeader);
-  EXPECT_EQ(split(lines[0], ',').size(), 12u);
+  EXPECT_EQ(split(lines[0], ',').size(), 13u);
   std::size_t undeclared = 0;
+  std::size_t by_near_source = 0;
   for (std::size_t k = 1; k < lines.size(); ++k) {
     const auto f = split(lines[k], ',');
-    ASSERT_EQ(f.size(), 12u) << lines[k];
+    ASSERT_EQ(f.size(), 13u) << lines[k];
     const MissionResult& r = runs.results[k - 1];
     EXPECT_EQ(f[0], std::to_string(k - 1));
     EXPECT_EQ(f[1], std::to_string(r.seed));
@@ -460,15 +468,21 @@ TEST(CampaignRunCsv, HasAHeaderAndOneRowPerRun) {
     if (r.declared) {
       EXPECT_EQ(std::stod(f[6]), r.error_m);  // shortest round-trip form
       EXPECT_EQ(std::stod(f[7]), r.identification_time_s);
+      EXPECT_EQ(f[12], cpt::app::to_string(r.declared_by));
+      EXPECT_TRUE(f[12] == "siz_f" || f[12] == "near_source") << lines[k];
+      by_near_source += f[12] == "near_source" ? 1 : 0;
     } else {
       ++undeclared;
-      EXPECT_TRUE(f[4].empty() && f[5].empty() && f[6].empty() && f[7].empty()) << lines[k];
+      EXPECT_TRUE(f[4].empty() && f[5].empty() && f[6].empty() && f[7].empty() &&
+                  f[12].empty())
+          << lines[k];
     }
     EXPECT_EQ(f[8], std::to_string(r.lcdps));
     EXPECT_EQ(std::stod(f[9]), r.distance_m);
     EXPECT_EQ(std::stod(f[11]), r.mission_time_s);
   }
   EXPECT_GT(undeclared, 0u);
+  EXPECT_GT(by_near_source, 0u);
 }
 
 TEST(CampaignRunCsv, AnUnwritablePathIsAnError) {
@@ -565,17 +579,27 @@ TEST(CampaignRecordCodec, RoundTripsEveryBit) {
   for (Outcome o : {Outcome::kSuccess, Outcome::kDeclaredWrong, Outcome::kOverTime, Outcome::kAborted}) {
     r.result.outcome = o;
     r.result.declared = o == Outcome::kDeclaredWrong;
+    r.result.declared_by = o == Outcome::kDeclaredWrong ? cpt::app::DeclaredBy::kNearSource
+                                                        : cpt::app::DeclaredBy::kNone;
     const RunRecord back = decode(encode(r));
     EXPECT_EQ(encode(back), encode(r));
     EXPECT_EQ(back.position, r.position);
     EXPECT_EQ(back.result.outcome, o);
     EXPECT_EQ(back.result.declared, r.result.declared);
+    EXPECT_EQ(back.result.declared_by, r.result.declared_by);
     EXPECT_TRUE(std::signbit(back.result.source_m.x));
     EXPECT_TRUE(std::isnan(back.result.error_m));
   }
   RecordWords w = encode(r);
   w[5] ^= 1;
   EXPECT_THROW((void)decode(w), std::runtime_error);
+}
+
+TEST(CampaignRecordCodec, RefusesARuleThatDoesNotExist) {
+  RunRecord r;
+  r.result = cpt::test::synthetic_mission(5, 0);
+  r.result.declared_by = static_cast<cpt::app::DeclaredBy>(3);  // one past kNearSource
+  EXPECT_THROW((void)decode(encode(r)), std::runtime_error);
 }
 
 // P ranks simulated by P threads of this process: the collectives meet at a barrier.

@@ -71,6 +71,10 @@ inline sim::MissionResult synthetic_mission(std::uint64_t seed, std::size_t inde
     r.identification_time_s = 30.0 + 400.0 * rng.uniform();
   }
   r.lcdps = static_cast<std::uint32_t>(rng() % 60);
+  // Which rule declared, from a field already drawn (no new draw: the other fields stay).
+  if (r.declared) {
+    r.declared_by = r.lcdps % 3 == 0 ? app::DeclaredBy::kNearSource : app::DeclaredBy::kSizF;
+  }
   r.distance_m = 300.0 + 1500.0 * rng.uniform();
   r.home_reached = r.outcome != sim::Outcome::kAborted;
   r.mission_time_s = r.identification_time_s + 100.0 + 200.0 * rng.uniform();

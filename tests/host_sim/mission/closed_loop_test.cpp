@@ -83,8 +83,10 @@ TEST(ClosedLoop, TheFirmwareAllocatesNothingDuringAWholeMission) {
   };
   const MissionResult r = cpt::sim::run_mission(scenario, 3, options);
   EXPECT_EQ(inside_firmware, 0u);
-  EXPECT_GT(calls, 50'000u);  // the whole mission: ~100 steps per simulated second
+  // The whole mission, home to home, went through the firmware: ~100 steps per second.
   EXPECT_TRUE(r.home_reached);
+  EXPECT_GT(r.mission_time_s, 200.0);
+  EXPECT_GT(static_cast<double>(calls), 99.0 * r.mission_time_s);
 }
 
 }  // namespace

@@ -16,14 +16,19 @@ TEST(RunCli, JsonHasEveryDocumentedKey) {
   const auto r = run_cpt_sim({"run", "--seed", "2", "--json"});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"outcome", "source", "error_m", "identification_time_s", "lcdps",
-                          "distance_m", "home_reached", "mission_time_s"}) {
+  for (const char* key : {"outcome", "source", "declared_by", "error_m", "identification_time_s",
+                          "lcdps", "distance_m", "home_reached", "mission_time_s"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   const std::string outcome = j["outcome"];
   EXPECT_TRUE(outcome == "success" || outcome == "declared_wrong" || outcome == "over_time" ||
               outcome == "aborted");
   EXPECT_EQ(j["source"].is_null(), j["error_m"].is_null());
+  EXPECT_EQ(j["source"].is_null(), j["declared_by"].is_null());
+  if (!j["declared_by"].is_null()) {
+    const std::string by = j["declared_by"];
+    EXPECT_TRUE(by == "siz_f" || by == "near_source") << by;
+  }
 }
 
 TEST(RunCli, WritesTheFigureAndTheTrace) {

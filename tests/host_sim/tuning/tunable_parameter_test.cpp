@@ -48,7 +48,8 @@ TEST(TuningCatalogue, HoldsTheDocumentedParameters) {
   EXPECT_EQ(catalogue_names(),
             "siz.eps_f_m, siz.n_min, siz.n_ini, siz.endpoint_gap_fraction, "
             "siz.cross_flow_front_count, behaviour.lambda_s, behaviour.beta_deg, "
-            "behaviour.track_in_s, behaviour.cast_deg, cloverleaf.leaf_length_m, "
+            "behaviour.track_in_s, behaviour.cast_deg, near_source.concentration, "
+            "near_source.upflow_shift_m, cloverleaf.leaf_length_m, "
             "cloverleaf.repetitions, detector.threshold, find_plume.lane_spacing_m, "
             "find_plume.trace_threshold, find_plume.focus_half_width_m");
   for (const char* n :
@@ -58,6 +59,8 @@ TEST(TuningCatalogue, HoldsTheDocumentedParameters) {
   EXPECT_FALSE(entry("siz.eps_f_m").integer);
   EXPECT_EQ(entry("detector.threshold").scale, Scale::kLog10);
   EXPECT_EQ(entry("find_plume.trace_threshold").scale, Scale::kLog10);
+  EXPECT_EQ(entry("near_source.concentration").scale, Scale::kLog10);
+  EXPECT_EQ(entry("near_source.upflow_shift_m").scale, Scale::kLinear);
   EXPECT_EQ(find_parameter("siz.eps"), nullptr);
 }
 

@@ -1,0 +1,34 @@
+#include "firmware/siz/near_source_rule.hpp"
+
+#include <cmath>
+
+#include "firmware/sensing/counter.hpp"
+
+namespace cpt::siz {
+
+hal::Status NearSourceParams::validate() const {
+  if (!std::isfinite(concentration) || concentration < 0.0) return hal::Status::kInvalidArgument;
+  if (!std::isfinite(upflow_shift_m) || upflow_shift_m < 0.0 || upflow_shift_m > kMaxShift_m) {
+    return hal::Status::kInvalidArgument;
+  }
+  return hal::Status::kOk;
+}
+
+hal::Status NearSourceRule::configure(const NearSourceParams& params) {
+  if (!hal::ok(params.validate())) return hal::Status::kInvalidArgument;
+  params_ = params;
+  return hal::Status::kOk;
+}
+
+bool NearSourceRule::evaluate(double concentration, hal::Vec2 position_m, double upflow_rad,
+                              hal::Vec2& source_m) {
+  if (!params_.enabled() || !(concentration > params_.concentration)) return false;
+  if (!hal::is_finite(position_m) || !std::isfinite(upflow_rad)) {
+    sensing::saturating_increment(rejected_non_finite_);
+    return false;
+  }
+  source_m = position_m + params_.upflow_shift_m * hal::Vec2{std::cos(upflow_rad), std::sin(upflow_rad)};
+  return true;
+}
+
+}  // namespace cpt::siz
