@@ -2,7 +2,8 @@
 // `cpt-sim run --seed 1 .. 50`): the acceptance figures of the mission issue. Every run must
 // come back home and never command a set-point outside the geofence; at least 40 of the 50
 // must declare the source within 5 m, and the declared sources must be within 3 m of the
-// true one on average.
+// true one on average. Both declaration rules take part: the near-source rule, where the
+// vehicle crosses the source's first metres, and SIZ_F, where it does not.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -86,6 +87,26 @@ TEST(PaperScenario, FiftyFixedSeedsFindTheSourceAndComeHome) {
   EXPECT_LE(mean_error, 3.0);
   RecordProperty("successes", static_cast<int>(successes));
   RecordProperty("mean_error_mm", static_cast<int>(mean_error * 1000.0));
+}
+
+TEST(PaperScenario, BothRulesDeclareAndTheNearSourceRuleLandsNearTheSource) {
+  const Scenario scenario;
+  ASSERT_TRUE(scenario.firmware.near_source.enabled());
+  std::size_t by_siz = 0;
+  std::vector<double> near_source_errors;
+  for (const SeedRun& run : fly_the_fifty_seeds(scenario)) {
+    const MissionResult& r = run.result;
+    EXPECT_EQ(r.declared, r.declared_by != cpt::app::DeclaredBy::kNone) << "seed " << r.seed;
+    if (r.declared_by == cpt::app::DeclaredBy::kSizF) ++by_siz;
+    if (r.declared_by == cpt::app::DeclaredBy::kNearSource) near_source_errors.push_back(r.error_m);
+  }
+  EXPECT_GE(by_siz, 10u);
+  ASSERT_GE(near_source_errors.size(), 20u);
+  // One sample a second or two old: within a few metres, and never wildly off here.
+  const double mean = std::accumulate(near_source_errors.begin(), near_source_errors.end(), 0.0) /
+                      static_cast<double>(near_source_errors.size());
+  EXPECT_LE(mean, 2.5);
+  EXPECT_LE(*std::max_element(near_source_errors.begin(), near_source_errors.end()), 5.0);
 }
 
 }  // namespace
