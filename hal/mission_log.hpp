@@ -13,7 +13,7 @@ enum class LogEvent : std::uint16_t {
   kBehaviourChange,    // values: from, to
   kDetection,          // values: x, y, concentration
   kLcdp,               // values: x, y, up-flow direction (rad), sequence
-  kSourceDeclared,     // values: x, y, kept (0: the near-source rule declared), n_all
+  kSourceDeclared,     // values: x, y, rule (app::DeclaredBy: 1 SIZ_F, 2 near-source), LCDPs queued
   kFault,              // values: fault code, detail
   kCounterSnapshot,    // values: counter id, value
 };

@@ -109,9 +109,12 @@ void PayloadApp::check_near_source(std::uint64_t now_us) {
       !behaviour::has_transition(machine_.behaviour, behaviour::Event::kSourceDeclared)) {
     return;
   }
+  // The up-flow direction of the last valid flow estimate (refreshed by the control task);
+  // before the first one there is no direction to shift along.
   hal::Vec2 source{};
   const bool declared = near_source_.evaluate(detector_.newest_concentration(),
-                                              navigation_.position_m, known_upflow(), source);
+                                              navigation_.position_m, has_upflow_, upflow_rad_,
+                                              source);
   telemetry_.near_source_rejected_non_finite = near_source_.rejected_non_finite();
   if (declared) declare_source(source, DeclaredBy::kNearSource, now_us);
 }
@@ -186,9 +189,8 @@ void PayloadApp::handle_actions(std::uint8_t actions, std::uint64_t now_us) {
   }
   if (actions & behaviour::kActionStartFindPlume) start_find_plume(now_us);
   if (actions & behaviour::kActionReportSource) {
-    const bool by_siz = telemetry_.declared_by == DeclaredBy::kSizF;
     log(hal::LogEvent::kSourceDeclared, telemetry_.source_m.x, telemetry_.source_m.y,
-        by_siz ? telemetry_.last_siz.kept : 0.0, static_cast<double>(lcdps_.size()));
+        static_cast<double>(telemetry_.declared_by), static_cast<double>(lcdps_.size()));
   }
 }
 

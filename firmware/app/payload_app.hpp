@@ -118,7 +118,8 @@ class PayloadApp {
   // below the last detection.
   void start_find_plume(std::uint64_t now_us);
   void record_lcdp(std::uint64_t now_us);
-  // A sample strong enough for the near-source rule declares the source where it was taken.
+  // A sample strong enough for the near-source rule (siz::NearSourceRule) declares the source
+  // upflow_shift_m up-flow of where it was taken; only while searching.
   void check_near_source(std::uint64_t now_us);
   // The first declaration stands; later ones (SIZ_F after the rule, say) change nothing.
   void declare_source(hal::Vec2 source_m, DeclaredBy rule, std::uint64_t now_us);

@@ -1,7 +1,8 @@
 #pragma once
 // The binary chemical detector of the moth-inspired strategies: the fluorometer's
 // concentration thresholded into "detection" or "no detection". The behaviours react to
-// detections and their absence only, never to the concentration's size.
+// detections and their absence only; the concentration's size is used by the Find-Plume trace
+// focus and the near-source rule, which read newest_concentration().
 //
 //   detection  <=>  concentration > threshold      (equal to the threshold is NOT a detection)
 //

@@ -53,6 +53,9 @@ RunRecord decode(const RecordWords& w) {
   m.declared = ((flags >> 8) & 1) != 0;
   m.home_reached = ((flags >> 9) & 1) != 0;
   m.declared_by = static_cast<app::DeclaredBy>(flags >> 10);
+  if (m.declared != (m.declared_by != app::DeclaredBy::kNone)) {
+    throw std::runtime_error("campaign record: declared and declared_by disagree");
+  }
   m.source_m.x = std::bit_cast<double>(w[3]);
   m.source_m.y = std::bit_cast<double>(w[4]);
   m.error_m = std::bit_cast<double>(w[5]);

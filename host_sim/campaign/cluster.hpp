@@ -24,7 +24,8 @@ struct RunRecord {
 // The fixed-size wire form of a RunRecord: 11 unsigned 64-bit words (doubles by their bit
 // pattern), so the records of all ranks travel as one MPI_UINT64_T array and come back
 // bit-identical:
-//   [0] position  [1] seed  [2] outcome | declared << 8 | home_reached << 9
+//   [0] position  [1] seed
+//   [2] outcome | declared << 8 | home_reached << 9 | declared_by << 10
 //   [3] source x  [4] source y  [5] error  [6] identification time  [7] lcdps
 //   [8] distance  [9] mission time  [10] a check word (a hash of words 0..9)
 inline constexpr std::size_t kRecordWords = 11;

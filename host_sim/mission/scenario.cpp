@@ -112,16 +112,19 @@ app::PayloadParams Scenario::default_firmware() {
   // declared, never when): 328 successes of 400 (campaign seed 3) against 319, a mean error
   // of 2.82 m against 2.99 m; the first 2: 325; 4: 325; all kept: 312.
   f.siz.cross_flow_front_count = 3;
-  // The near-source rule (siz::NearSourceRule): a sample above 4e10 comes from a filament
-  // about a second old (the lagged peak ~1e11/(1 + age in s), see the threshold above), and
-  // such samples lay a median 1.6 m down-flow of the source (seeds 1-200). Declaring 2.5 m
-  // up-flow of the first one, unless SIZ_F declared before: 342 successes of 400 (campaign
-  // seed 3) against 328, a mean identification time of 481 s against 618 s, a mean error of
-  // 2.42 m against 2.82 m. 3e10 and 3.5e10: 340 and 344 (433 s, 460 s; more declared wrong);
-  // shifts of 1.5 and 3.5 m: 337 and 345. With the rule, a detector threshold of 4e9 scored
-  // 291 and 9e9 328; N_ini 5, 7 and 8: 339, 343 and 337.
-  f.near_source.concentration = 4.0e10;
+  // The near-source rule (siz::NearSourceRule): a sample above 3e10-4e10 comes from a filament
+  // a second or two old (the lagged peak ~1e11/(1 + age in s), see the threshold above); the
+  // first sample above 4e10 lay a median 1.6 m down-flow of the source (seeds 1-200).
+  // Declaring 2.5 m up-flow of one sample above 4e10, unless SIZ_F declared before: 342
+  // successes of 400 (campaign seed 3) against 328, 481 s against 618 s, 2.42 m against
+  // 2.82 m (3e10: 340, 40 wrong; 3.5e10: 344, 35 wrong, 460 s; shifts of 1.5 and 3.5 m: 337
+  // and 345: all within the noise). A declaration is final, so one spurious sample must not
+  // make it: two consecutive samples above 3e10 scored as well (343, 37 wrong, 456 s; two
+  // above 2.5e10: 334, 47 wrong; above 3.5e10: 342, 479 s). With the rule on, a detector
+  // threshold of 4e9 scored 291 and 9e9 328; N_ini 5, 7 and 8: 339, 343 and 337.
+  f.near_source.concentration = 3.5e10;
   f.near_source.upflow_shift_m = 2.5;
+  f.near_source.confirm_samples = 2;
   return f;
 }
 

@@ -72,6 +72,7 @@ template <typename V>
 void visit(V& v, siz::NearSourceParams& p) {
   v.number("concentration", p.concentration, 0, 1e30);
   v.number("upflow_shift_m", p.upflow_shift_m, 0, siz::NearSourceParams::kMaxShift_m);
+  v.integer("confirm_samples", p.confirm_samples, 1, siz::NearSourceParams::kMaxConfirmSamples);
 }
 
 template <typename V>

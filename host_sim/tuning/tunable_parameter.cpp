@@ -63,6 +63,12 @@ const std::vector<TunableParameter> kCatalogue = {
     {"near_source.upflow_shift_m", "m", 0.0, 5.0, 0.0, siz::NearSourceParams::kMaxShift_m, false,
      Scale::kLinear, [](const app::PayloadParams& p) { return p.near_source.upflow_shift_m; },
      [](app::PayloadParams& p, double v) { p.near_source.upflow_shift_m = v; }},
+    {"near_source.confirm_samples", "", 1.0, 3.0, 1.0,
+     static_cast<double>(siz::NearSourceParams::kMaxConfirmSamples), true, Scale::kLinear,
+     [](const app::PayloadParams& p) { return static_cast<double>(p.near_source.confirm_samples); },
+     [](app::PayloadParams& p, double v) {
+       p.near_source.confirm_samples = to_count<std::uint8_t>(v);
+     }},
     {"cloverleaf.leaf_length_m", "m", 13.0, 40.0, 0.1, 1000.0, false, Scale::kLinear,
      [](const app::PayloadParams& p) { return p.cloverleaf.leaf_length_m; },
      [](app::PayloadParams& p, double v) { p.cloverleaf.leaf_length_m = v; }},

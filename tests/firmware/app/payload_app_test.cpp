@@ -189,7 +189,12 @@ TEST_F(AppTest, EnoughClusteredLcdpsDeclareTheSourceAndSendTheVehicleHome) {
   run(0.3, {20, 20});
   EXPECT_EQ(behaviour(), Behaviour::kReturnHome);
   bool logged = false;
-  for (const auto& r : hal.records) logged |= r.event == cpt::hal::LogEvent::kSourceDeclared;
+  for (const auto& r : hal.records) {
+    if (r.event != cpt::hal::LogEvent::kSourceDeclared) continue;
+    logged = true;
+    EXPECT_EQ(r.values[2], static_cast<double>(cpt::app::DeclaredBy::kSizF));
+    EXPECT_EQ(r.values[3], static_cast<double>(params.siz.n_ini));  // LCDPs queued
+  }
   EXPECT_TRUE(logged);
   run(0.3, params.mission.home_m);
   EXPECT_EQ(behaviour(), Behaviour::kAtHome);
@@ -226,7 +231,8 @@ TEST_F(NearSourceAppTest, AStrongSampleWhileSearchingDeclaresTheSourceUpFlowOfIt
     if (r.event != cpt::hal::LogEvent::kSourceDeclared) continue;
     logged = true;
     EXPECT_NEAR(r.values[0], 28.0, 1e-6);
-    EXPECT_EQ(r.values[2], 0.0);  // kept: SIZ_F did not declare
+    EXPECT_EQ(r.values[2], static_cast<double>(cpt::app::DeclaredBy::kNearSource));
+    EXPECT_EQ(r.values[3], 0.0);  // no LCDP queued
   }
   EXPECT_TRUE(logged);
 }
@@ -249,6 +255,70 @@ TEST_F(NearSourceAppTest, ADetectionBelowItsThresholdDeclaresNothing) {
   EXPECT_EQ(behaviour(), Behaviour::kTrackIn);
   EXPECT_FALSE(app->telemetry().source_declared);
   EXPECT_EQ(app->telemetry().declared_by, cpt::app::DeclaredBy::kNone);
+}
+
+TEST_F(NearSourceAppTest, AfterAnLcdpThatDidNotDeclareTheRuleStillDeclares) {
+  run(0.5, params.mission.home_m);
+  run(0.2, {40, 3}, 0.5 * params.near_source.concentration);  // a detection, not enough
+  run(params.behaviour.lambda_s + 0.3, {60, 20}, 0.0);  // lost: one LCDP, SIZ_F waits
+  ASSERT_EQ(app->lcdps().size(), 1u);
+  ASSERT_FALSE(app->telemetry().source_declared);
+  run(0.05, {30, 5}, strong());
+  ASSERT_TRUE(app->telemetry().source_declared);
+  EXPECT_EQ(app->telemetry().declared_by, cpt::app::DeclaredBy::kNearSource);
+  run(0.3, {30, 5});
+  for (const auto& r : hal.records) {
+    if (r.event != cpt::hal::LogEvent::kSourceDeclared) continue;
+    EXPECT_EQ(r.values[2], static_cast<double>(cpt::app::DeclaredBy::kNearSource));
+    EXPECT_EQ(r.values[3], 1.0);
+  }
+}
+
+// The rule never declares outside the search: not before the start, and not on the way home
+// after T_max (an over-time run stays one).
+struct NearSourceOverTimeAppTest : NearSourceAppTest {
+  void SetUp() override {
+    params.mission.auto_start = false;
+    params.behaviour.t_max_s = 2.0;
+    NearSourceAppTest::SetUp();
+  }
+};
+
+TEST_F(NearSourceOverTimeAppTest, NeitherBeforeTheStartNorOnTheWayHome) {
+  run(0.5, {50, 0}, strong());
+  EXPECT_EQ(behaviour(), Behaviour::kIdle);
+  EXPECT_FALSE(app->telemetry().source_declared);
+  app->start_mission();
+  run(0.5, params.mission.home_m);
+  run(3.0, {95, 40});  // Find-Plume until T_max
+  ASSERT_EQ(behaviour(), Behaviour::kReturnHome);
+  ASSERT_TRUE(app->telemetry().over_time);
+  run(0.5, {60, 20}, strong());
+  EXPECT_EQ(behaviour(), Behaviour::kReturnHome);
+  EXPECT_FALSE(app->telemetry().source_declared);
+  EXPECT_EQ(app->telemetry().declared_by, cpt::app::DeclaredBy::kNone);
+}
+
+struct ConfirmingNearSourceAppTest : NearSourceAppTest {
+  void SetUp() override {
+    params.near_source.confirm_samples = 2;
+    NearSourceAppTest::SetUp();
+  }
+};
+
+TEST_F(ConfirmingNearSourceAppTest, OneStrongSampleAloneIsNotEnough) {
+  run(0.5, params.mission.home_m);
+  run(0.5, {95, 40});
+  // The acquisition task runs every 20 ms: 30 ms of one strong sample is one acquisition.
+  for (int i = 0; i < 3; ++i) {
+    hal.now += 10'000;
+    hal.sense({30, 5}, 0.0, i == 0 ? strong() : 0.0);
+    app->run_once(hal.now);
+  }
+  run(0.3, {30, 5}, 0.0);
+  EXPECT_FALSE(app->telemetry().source_declared);
+  run(0.1, {30, 5}, strong());
+  EXPECT_TRUE(app->telemetry().source_declared);
 }
 
 TEST_F(AppTest, ANearSourceThresholdAtOrBelowTheDetectorsIsRejected) {

@@ -578,9 +578,10 @@ TEST(CampaignRecordCodec, RoundTripsEveryBit) {
   r.result.home_reached = true;
   for (Outcome o : {Outcome::kSuccess, Outcome::kDeclaredWrong, Outcome::kOverTime, Outcome::kAborted}) {
     r.result.outcome = o;
-    r.result.declared = o == Outcome::kDeclaredWrong;
-    r.result.declared_by = o == Outcome::kDeclaredWrong ? cpt::app::DeclaredBy::kNearSource
-                                                        : cpt::app::DeclaredBy::kNone;
+    r.result.declared = o == Outcome::kSuccess || o == Outcome::kDeclaredWrong;
+    r.result.declared_by = o == Outcome::kSuccess         ? cpt::app::DeclaredBy::kSizF
+                           : o == Outcome::kDeclaredWrong ? cpt::app::DeclaredBy::kNearSource
+                                                          : cpt::app::DeclaredBy::kNone;
     const RunRecord back = decode(encode(r));
     EXPECT_EQ(encode(back), encode(r));
     EXPECT_EQ(back.position, r.position);
@@ -598,7 +599,13 @@ TEST(CampaignRecordCodec, RoundTripsEveryBit) {
 TEST(CampaignRecordCodec, RefusesARuleThatDoesNotExist) {
   RunRecord r;
   r.result = cpt::test::synthetic_mission(5, 0);
+  r.result.declared = true;
   r.result.declared_by = static_cast<cpt::app::DeclaredBy>(3);  // one past kNearSource
+  EXPECT_THROW((void)decode(encode(r)), std::runtime_error);
+  r.result.declared_by = cpt::app::DeclaredBy::kNone;  // declared, but by no rule
+  EXPECT_THROW((void)decode(encode(r)), std::runtime_error);
+  r.result.declared = false;
+  r.result.declared_by = cpt::app::DeclaredBy::kSizF;  // a rule, but nothing declared
   EXPECT_THROW((void)decode(encode(r)), std::runtime_error);
 }
 

@@ -87,21 +87,25 @@ TEST(ScenarioJson, TheSizExtensionsAreKeysOfTheirOwn) {
 
 TEST(ScenarioJson, TheNearSourceRuleIsASectionOfItsOwn) {
   const Scenario d;
-  ASSERT_DOUBLE_EQ(d.firmware.near_source.concentration, 4e10);  // the paper scenario's choice
+  ASSERT_DOUBLE_EQ(d.firmware.near_source.concentration, 3.5e10);  // the paper scenario's
   ASSERT_DOUBLE_EQ(d.firmware.near_source.upflow_shift_m, 2.5);
+  ASSERT_EQ(d.firmware.near_source.confirm_samples, 2);
   EXPECT_FALSE(cpt::app::PayloadParams{}.near_source.enabled());  // the firmware's: off
   const Scenario off = cpt::sim::scenario_from_json(
       json::parse(R"({"firmware": {"near_source": {"concentration": 0}}})"));
   EXPECT_FALSE(off.firmware.near_source.enabled());
   const Scenario s = cpt::sim::scenario_from_json(json::parse(
-      R"({"firmware": {"near_source": {"concentration": 5e10, "upflow_shift_m": 1.5}}})"));
+      R"({"firmware": {"near_source": {"concentration": 5e10, "upflow_shift_m": 1.5,
+                                       "confirm_samples": 1}}})"));
   EXPECT_DOUBLE_EQ(s.firmware.near_source.concentration, 5e10);
   EXPECT_DOUBLE_EQ(s.firmware.near_source.upflow_shift_m, 1.5);
+  EXPECT_EQ(s.firmware.near_source.confirm_samples, 1);
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"near_source": {"confirm_samples": 0}}})")),
+            "firmware.near_source.confirm_samples: must be in [1, 20], got 0");
   EXPECT_EQ(error_of(json::parse(R"({"firmware": {"near_source": {"upflow_shift_m": 101}}})")),
             "firmware.near_source.upflow_shift_m: must be in [0, 100], got 101");
-  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"near_source": {"concentration": -1}}})"))
-                .substr(0, 41),
-            "firmware.near_source.concentration: must ");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"near_source": {"concentration": -1}}})")),
+            "firmware.near_source.concentration: must be in [0, 1e+30], got -1");
   EXPECT_EQ(error_of(json::parse(R"({"firmware": {"near_source": {"concentration": 5e9}}})")),
             "firmware.near_source.concentration: must be above detector.threshold (or 0: off)");
   EXPECT_EQ(error_of(json::parse(R"({"firmware": {"near_source": {"shift": 1}}})")),

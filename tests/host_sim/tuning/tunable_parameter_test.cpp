@@ -49,11 +49,12 @@ TEST(TuningCatalogue, HoldsTheDocumentedParameters) {
             "siz.eps_f_m, siz.n_min, siz.n_ini, siz.endpoint_gap_fraction, "
             "siz.cross_flow_front_count, behaviour.lambda_s, behaviour.beta_deg, "
             "behaviour.track_in_s, behaviour.cast_deg, near_source.concentration, "
-            "near_source.upflow_shift_m, cloverleaf.leaf_length_m, "
+            "near_source.upflow_shift_m, near_source.confirm_samples, cloverleaf.leaf_length_m, "
             "cloverleaf.repetitions, detector.threshold, find_plume.lane_spacing_m, "
             "find_plume.trace_threshold, find_plume.focus_half_width_m");
   for (const char* n :
-       {"siz.n_min", "siz.n_ini", "siz.cross_flow_front_count", "cloverleaf.repetitions"}) {
+       {"siz.n_min", "siz.n_ini", "siz.cross_flow_front_count", "near_source.confirm_samples",
+        "cloverleaf.repetitions"}) {
     EXPECT_TRUE(entry(n).integer) << n;
   }
   EXPECT_FALSE(entry("siz.eps_f_m").integer);
