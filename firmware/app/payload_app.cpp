@@ -177,7 +177,7 @@ double PayloadApp::current_upflow(std::uint64_t now_us) {
     sensing::saturating_increment(telemetry_.control_steps_without_flow);
   }
   // Never a valid flow yet: assume the vehicle points up-flow (it keeps its heading).
-  return known_upflow();
+  return has_upflow_ ? upflow_rad_ : navigation_.heading_rad;
 }
 
 void PayloadApp::handle_actions(std::uint8_t actions, std::uint64_t now_us) {

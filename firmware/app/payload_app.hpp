@@ -128,8 +128,6 @@ class PayloadApp {
   void send_command(const hal::VehicleCommand& command);
   void log(hal::LogEvent event, double a, double b = 0.0, double c = 0.0, double d = 0.0);
   double current_upflow(std::uint64_t now_us);
-  // The up-flow direction as of the last refresh (current_upflow), without refreshing it.
-  double known_upflow() const { return has_upflow_ ? upflow_rad_ : navigation_.heading_rad; }
 
   static constexpr std::array<sched::TaskSpec<PayloadApp>, kTaskCount> kTasks{{
       {"acquire", 20'000, 2'000, 0, &PayloadApp::acquire_task},

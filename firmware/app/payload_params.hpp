@@ -73,17 +73,23 @@ struct PayloadParams {
     for (const hal::Status s : parts) {
       if (!hal::ok(s)) return s;
     }
-    // A trace is fainter than a detection: at or above the detector's threshold every trace
-    // would already be a detection.
-    if (find_plume.trace_threshold > 0.0 && !(find_plume.trace_threshold < detector.threshold)) {
-      return hal::Status::kInvalidArgument;
-    }
-    // A near-source sample is stronger than a detection: at or below the detector's threshold
-    // the rule would declare on the first detection, wherever it came.
-    if (near_source.enabled() && !(near_source.concentration > detector.threshold)) {
+    if (!trace_threshold_fits() || !near_source_threshold_fits()) {
       return hal::Status::kInvalidArgument;
     }
     return hal::Status::kOk;
+  }
+
+  // The thresholds that must fit around the detector's (validate() and the params-file reader
+  // both check them, the reader naming the key).
+  // A trace is fainter than a detection: at or above the detector's threshold every trace
+  // would already be a detection. 0 turns the trace focus off.
+  bool trace_threshold_fits() const {
+    return !(find_plume.trace_threshold > 0.0) || find_plume.trace_threshold < detector.threshold;
+  }
+  // A near-source sample is stronger than a detection: at or below the detector's threshold
+  // the rule would declare on the first detection, wherever it came. 0 turns the rule off.
+  bool near_source_threshold_fits() const {
+    return !near_source.enabled() || near_source.concentration > detector.threshold;
   }
 };
 

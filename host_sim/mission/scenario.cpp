@@ -119,8 +119,10 @@ app::PayloadParams Scenario::default_firmware() {
   // successes of 400 (campaign seed 3) against 328, 481 s against 618 s, 2.42 m against
   // 2.82 m (3e10: 340, 40 wrong; 3.5e10: 344, 35 wrong, 460 s; shifts of 1.5 and 3.5 m: 337
   // and 345: all within the noise). A declaration is final, so one spurious sample must not
-  // make it: two consecutive samples above 3e10 scored as well (343, 37 wrong, 456 s; two
-  // above 2.5e10: 334, 47 wrong; above 3.5e10: 342, 479 s). With the rule on, a detector
+  // make it: two consecutive samples. Above 3.5e10: 342, 479 s; above 3e10: 343, 456 s, but
+  // on the 1000 runs of campaign seed 2 it scored 818 (43 wrong near-source declarations)
+  // against 831 (14) above 3.5e10 and 833 (16) for one sample above 4e10; above 2.5e10: 334,
+  // 47 wrong. With the rule on, a detector
   // threshold of 4e9 scored 291 and 9e9 328; N_ini 5, 7 and 8: 339, 343 and 337.
   f.near_source.concentration = 3.5e10;
   f.near_source.upflow_shift_m = 2.5;

@@ -147,11 +147,10 @@ void check_cross_field(const JsonReader& r, const app::PayloadParams& p) {
   if (!(p.flow.min_mean_flow_mps <= p.flow.max_flow_speed_mps)) {
     r.fail("flow.min_mean_flow_mps", "must be <= flow.max_flow_speed_mps");
   }
-  if (p.find_plume.trace_threshold > 0.0 &&
-      !(p.find_plume.trace_threshold < p.detector.threshold)) {
+  if (!p.trace_threshold_fits()) {
     r.fail("find_plume.trace_threshold", "must be below detector.threshold (or 0: no focus)");
   }
-  if (p.near_source.enabled() && !(p.near_source.concentration > p.detector.threshold)) {
+  if (!p.near_source_threshold_fits()) {
     r.fail("near_source.concentration", "must be above detector.threshold (or 0: off)");
   }
   if (p.waypoint.passing_radius_m < p.waypoint.acceptance_radius_m) {

@@ -167,14 +167,19 @@ TEST_F(TraceFocusAppTest, ClearWaterAndTracesOutsideFindPlumeChangeNothing) {
   EXPECT_NEAR(app->telemetry().goal_m.y, -45.0, 1e-6);
 }
 
-TEST_F(AppTest, ATraceThresholdAtOrAboveTheDetectorsIsRejected) {
-  cpt::test::FakeHal other;
-  PayloadApp bad(other.payload_hal());
+// What a fresh application on its own HAL says to these parameters.
+cpt::hal::Status configure_fresh(const PayloadParams& p) {
+  cpt::test::FakeHal hal;
+  PayloadApp app(hal.payload_hal());
+  return app.configure(p);
+}
+
+TEST(AppParams, ATraceThresholdAtOrAboveTheDetectorsIsRejected) {
   PayloadParams p;
   p.find_plume.trace_threshold = p.detector.threshold;
-  EXPECT_EQ(bad.configure(p), cpt::hal::Status::kInvalidArgument);
+  EXPECT_EQ(configure_fresh(p), cpt::hal::Status::kInvalidArgument);
   p.find_plume.trace_threshold = 0.99 * p.detector.threshold;
-  EXPECT_EQ(bad.configure(p), cpt::hal::Status::kOk);
+  EXPECT_EQ(configure_fresh(p), cpt::hal::Status::kOk);
 }
 
 TEST_F(AppTest, EnoughClusteredLcdpsDeclareTheSourceAndSendTheVehicleHome) {
@@ -321,16 +326,14 @@ TEST_F(ConfirmingNearSourceAppTest, OneStrongSampleAloneIsNotEnough) {
   EXPECT_TRUE(app->telemetry().source_declared);
 }
 
-TEST_F(AppTest, ANearSourceThresholdAtOrBelowTheDetectorsIsRejected) {
-  cpt::test::FakeHal other;
-  PayloadApp bad(other.payload_hal());
+TEST(AppParams, ANearSourceThresholdAtOrBelowTheDetectorsIsRejected) {
   PayloadParams p;
   p.near_source.concentration = p.detector.threshold;
-  EXPECT_EQ(bad.configure(p), cpt::hal::Status::kInvalidArgument);
+  EXPECT_EQ(configure_fresh(p), cpt::hal::Status::kInvalidArgument);
   p.near_source.concentration = 1.01 * p.detector.threshold;
-  EXPECT_EQ(bad.configure(p), cpt::hal::Status::kOk);
+  EXPECT_EQ(configure_fresh(p), cpt::hal::Status::kOk);
   p.near_source.upflow_shift_m = -1.0;
-  EXPECT_EQ(bad.configure(p), cpt::hal::Status::kInvalidArgument);
+  EXPECT_EQ(configure_fresh(p), cpt::hal::Status::kInvalidArgument);
 }
 
 // Four LCDPs recorded in a flow toward +x, the fifth after the flow has turned toward +y.
