@@ -100,7 +100,12 @@ void PayloadApp::acquire_chemistry(std::uint64_t now_us) {
       detector_.newest_concentration() > trace) {
     find_plume_.focus(navigation_.position_m);
   }
-  if (located) check_near_source(now_us);
+  if (!located) return;
+  detection_peaks_.note(detector_.newest_is_detection(),
+                        {navigation_.position_m, detector_.newest_concentration(), has_upflow_,
+                         upflow_rad_});
+  telemetry_.detection_peaks_overwritten = detection_peaks_.overwritten();
+  check_near_source(now_us);
 }
 
 void PayloadApp::check_near_source(std::uint64_t now_us) {
@@ -228,7 +233,14 @@ void PayloadApp::record_lcdp(std::uint64_t now_us) {
   }
   const siz::SizResult result = siz_.evaluate(lcdps_, frame_upflow - std::numbers::pi);
   telemetry_.last_siz = result;
-  if (result.declared) declare_source(result.source_m, DeclaredBy::kSizF, now_us);
+  if (!result.declared || telemetry_.source_declared) return;
+  hal::Vec2 source = result.source_m;
+  const siz::SizParams& sp = params_.siz;
+  if (sp.anchor_radius_m > 0.0) {
+    telemetry_.siz_anchored =
+        siz::anchor_to_peak(detection_peaks_, sp.anchor_radius_m, sp.anchor_shift_m, source);
+  }
+  declare_source(source, DeclaredBy::kSizF, now_us);
 }
 
 hal::Vec2 PayloadApp::goal_for_behaviour(hal::Vec2 p, bool& waypoint_goal) const {

@@ -24,6 +24,7 @@
 #include "firmware/sensing/flow_estimator.hpp"
 #include "firmware/sensing/sensor_health.hpp"
 #include "firmware/siz/lcdp_queue.hpp"
+#include "firmware/siz/detection_peaks.hpp"
 #include "firmware/siz/siz_f.hpp"
 #include "hal/chemical_sensor.hpp"
 #include "hal/clock.hpp"
@@ -68,12 +69,14 @@ struct Telemetry {
   hal::Vec2 source_m{};
   std::uint64_t declared_at_us = 0;
   DeclaredBy declared_by = DeclaredBy::kNone;
+  bool siz_anchored = false;  // SIZ_F's point was moved to a detection peak (anchor_radius_m)
   std::uint32_t near_source_rejected_non_finite = 0;  // samples the rule could not place
   // counted troubles
   std::uint32_t commands_rejected = 0;
   std::uint32_t log_records_dropped = 0;
   std::uint32_t lcdps_without_position = 0;
   std::uint32_t lcdps_overwritten = 0;
+  std::uint32_t detection_peaks_overwritten = 0;
   std::uint32_t control_steps_without_flow = 0;
   std::uint32_t control_steps_without_navigation = 0;
   std::uint32_t geofence_clamps = 0;
@@ -82,6 +85,7 @@ struct Telemetry {
 class PayloadApp {
  public:
   static constexpr std::size_t kLcdpCapacity = 128;
+  static constexpr std::size_t kDetectionPeakCapacity = 64;
   static constexpr std::size_t kTaskCount = 3;
   static constexpr std::size_t kControlTask = 1;  // index in kTasks, for tracing
 
@@ -101,6 +105,9 @@ class PayloadApp {
   const Telemetry& telemetry() const { return telemetry_; }
   const siz::LcdpQueue<kLcdpCapacity>& lcdps() const { return lcdps_; }
   const sched::Scheduler<PayloadApp, kTaskCount>& scheduler() const { return scheduler_; }
+  const siz::DetectionPeaks<kDetectionPeakCapacity>& detection_peaks() const {
+    return detection_peaks_;
+  }
   const sensing::ChemicalDetector& detector() const { return detector_; }
   const sensing::FlowEstimator& flow_estimator() const { return flow_; }
   const sensing::SensorHealth& navigation_health() const { return navigation_health_; }
@@ -150,6 +157,7 @@ class PayloadApp {
   siz::LcdpQueue<kLcdpCapacity> lcdps_;
   siz::SizF<kLcdpCapacity> siz_;
   siz::NearSourceRule near_source_;
+  siz::DetectionPeaks<kDetectionPeakCapacity> detection_peaks_;
 
   guidance::Geofence geofence_;
   guidance::FindPlumePlanner find_plume_;

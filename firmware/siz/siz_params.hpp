@@ -51,14 +51,22 @@ struct SizParams {
   // averaging many brings in LCDPs far down-flow, where the meander has carried the plume
   // sideways. The along-flow coordinate stays the front's (plus the endpoint shift).
   std::uint16_t cross_flow_front_count = 1;
+  // The peak anchor (not in the paper, whose rule is anchor_radius_m = 0): the application
+  // moves the declared point to the strongest detection made within anchor_radius_m of it,
+  // plus anchor_shift_m up-flow (along the flow direction of that detection's time). See
+  // DetectionPeaks for why. 0 turns it off; with no detection that close the point stays.
+  double anchor_radius_m = 0.0;
+  double anchor_shift_m = 0.0;
 
   static constexpr double kMaxEpsF_m = 1000.0;  // larger than any operation area we fly
   static constexpr double kMaxGapFraction = 2.0;
-  static constexpr double kMaxShift_m = 100.0;
+  static constexpr double kMaxShift_m = 100.0;  // endpoint_max_shift_m, anchor_shift_m
+  static constexpr double kMaxAnchorRadius_m = 1000.0;
 
   // kInvalidArgument unless eps_F is finite, 0 < eps_F <= kMaxEpsF_m, 1 <= N_min <= N_ini,
   // 0 <= endpoint_gap_fraction <= kMaxGapFraction, 0 <= endpoint_max_shift_m <= kMaxShift_m
-  // and cross_flow_front_count >= 1.
+  // cross_flow_front_count >= 1, 0 <= anchor_radius_m <= kMaxAnchorRadius_m and
+  // 0 <= anchor_shift_m <= kMaxShift_m.
   hal::Status validate() const {
     if (!std::isfinite(eps_f_m) || eps_f_m <= 0.0 || eps_f_m > kMaxEpsF_m) {
       return hal::Status::kInvalidArgument;
@@ -71,6 +79,12 @@ struct SizParams {
       return hal::Status::kInvalidArgument;
     }
     if (cross_flow_front_count < 1) return hal::Status::kInvalidArgument;
+    if (!(anchor_radius_m >= 0.0 && anchor_radius_m <= kMaxAnchorRadius_m)) {
+      return hal::Status::kInvalidArgument;
+    }
+    if (!(anchor_shift_m >= 0.0 && anchor_shift_m <= kMaxShift_m)) {
+      return hal::Status::kInvalidArgument;
+    }
     return hal::Status::kOk;
   }
 };

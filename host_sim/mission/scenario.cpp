@@ -112,6 +112,18 @@ app::PayloadParams Scenario::default_firmware() {
   // declared, never when): 328 successes of 400 (campaign seed 3) against 319, a mean error
   // of 2.82 m against 2.99 m; the first 2: 325; 4: 325; all kept: 312.
   f.siz.cross_flow_front_count = 3;
+  // The peak anchor (siz::DetectionPeaks): SIZ_F's wrong declarations lay mostly 5-10 m
+  // down-flow of the source (a mean 5.9 m along the flow, with an s.d. of 3.7 m across it;
+  // 400 runs of campaign seed 3), at LCDPs where the vehicle lost a plume it had not yet
+  // followed to its end. Moving the point to the strongest detection within 6 m, then 5 m
+  // up-flow along that detection's flow direction (it changes where SIZ_F declares, never
+  // when): 362 successes of those 400 runs against 342, 16 wrong against 36. Shift 3, 4, 6
+  // and 7 m: 347, 355, 352 and 326; radius 4, 5 and 8 m (shift 4 m): 356, 356 and 350;
+  // radius 5 and 8 m (shift 5 m): 362 and 358. Held out (1000 runs of campaign seed 2): 868
+  // against 831, 56 wrong against 93. The shift is longer than the near-source rule's
+  // because these detections are weaker: older filaments, carried farther.
+  f.siz.anchor_radius_m = 6.0;
+  f.siz.anchor_shift_m = 5.0;
   // The near-source rule (siz::NearSourceRule): a sample above 3e10-4e10 comes from a filament
   // a second or two old (the lagged peak ~1e11/(1 + age in s), see the threshold above); the
   // first sample above 4e10 lay a median 1.6 m down-flow of the source (seeds 1-200).

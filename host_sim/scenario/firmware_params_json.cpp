@@ -66,6 +66,8 @@ void visit(V& v, siz::SizParams& p) {
   v.number("endpoint_max_shift_m", p.endpoint_max_shift_m, 0, siz::SizParams::kMaxShift_m,
            Bound::kInclusive);
   v.integer("cross_flow_front_count", p.cross_flow_front_count, 1, kLcdpCapacity);
+  v.number("anchor_radius_m", p.anchor_radius_m, 0, siz::SizParams::kMaxAnchorRadius_m);
+  v.number("anchor_shift_m", p.anchor_shift_m, 0, siz::SizParams::kMaxShift_m);
 }
 
 template <typename V>

@@ -45,6 +45,12 @@ const std::vector<TunableParameter> kCatalogue = {
      [](app::PayloadParams& p, double v) {
        p.siz.cross_flow_front_count = to_count<std::uint16_t>(v);
      }},
+    {"siz.anchor_radius_m", "m", 0.0, 10.0, 0.0, siz::SizParams::kMaxAnchorRadius_m, false,
+     Scale::kLinear, [](const app::PayloadParams& p) { return p.siz.anchor_radius_m; },
+     [](app::PayloadParams& p, double v) { p.siz.anchor_radius_m = v; }},
+    {"siz.anchor_shift_m", "m", 0.0, 8.0, 0.0, siz::SizParams::kMaxShift_m, false,
+     Scale::kLinear, [](const app::PayloadParams& p) { return p.siz.anchor_shift_m; },
+     [](app::PayloadParams& p, double v) { p.siz.anchor_shift_m = v; }},
     {"behaviour.lambda_s", "s", 2.0, 30.0, 0.1, 600.0, false, Scale::kLinear,
      [](const app::PayloadParams& p) { return p.behaviour.lambda_s; },
      [](app::PayloadParams& p, double v) { p.behaviour.lambda_s = v; }},

@@ -1,7 +1,7 @@
 cpt_add_test(scheduler_test SOURCES scheduler/scheduler_test.cpp LIBS cpt::firmware)
 cpt_add_test(siz_test
   SOURCES siz/lcdp_queue_test.cpp siz/siz_f_test.cpp siz/siz_f_property_test.cpp
-          siz/near_source_rule_test.cpp
+          siz/near_source_rule_test.cpp siz/detection_peaks_test.cpp
   LIBS cpt::firmware)
 add_subdirectory(no_heap)
 add_subdirectory(link_check)

@@ -206,6 +206,48 @@ TEST_F(AppTest, EnoughClusteredLcdpsDeclareTheSourceAndSendTheVehicleHome) {
   EXPECT_DOUBLE_EQ(hal.commands.back().speed_mps, 0.0);
 }
 
+// The same application with SIZ_F's peak anchor on: the declared point moves from the front
+// LCDP to the strongest detection within 1 m of it, then 2 m up-flow.
+struct AnchoredSizAppTest : AppTest {
+  void SetUp() override {
+    params.siz.anchor_radius_m = 1.0;
+    params.siz.anchor_shift_m = 2.0;
+    AppTest::SetUp();
+  }
+};
+
+TEST_F(AnchoredSizAppTest, SizDeclaresUpFlowOfTheStrongestDetectionNearItsPoint) {
+  run(0.5, params.mission.home_m);
+  // LCDPs at (12 + 0.5 i, 0.3 i); SIZ_F's point is the front one, (12, 0). The strongest
+  // contact, (13, 0.6), is 1.17 m from it: outside the radius. The strongest inside is
+  // (12.5, 0.3).
+  const double strength[] = {1e6, 3e6, 9e6, 1e6, 1e6};
+  ASSERT_EQ(params.siz.n_ini, 5);
+  for (int i = 0; i < params.siz.n_ini; ++i) {
+    run(0.2, {12.0 + 0.5 * i, 0.3 * i}, strength[i]);
+    run(params.behaviour.lambda_s + 0.3, {20, 20}, 0.0);
+  }
+  const auto& t = app->telemetry();
+  ASSERT_TRUE(t.source_declared);
+  EXPECT_EQ(t.declared_by, cpt::app::DeclaredBy::kSizF);
+  EXPECT_TRUE(t.siz_anchored);
+  EXPECT_NEAR(t.last_siz.source_m.x, 12.0, 1e-9);  // SIZ_F's own point is kept in telemetry
+  EXPECT_NEAR(t.source_m.x, 10.5, 1e-6);           // 12.5 - 2: the flow runs toward +x
+  EXPECT_NEAR(t.source_m.y, 0.3, 1e-6);
+  EXPECT_EQ(app->detection_peaks().size(), 5u);  // one per contact
+}
+
+TEST_F(AppTest, WithoutTheAnchorSizDeclaresItsOwnPoint) {
+  run(0.5, params.mission.home_m);
+  for (int i = 0; i < params.siz.n_ini; ++i) {
+    run(0.2, {12.0 + 0.5 * i, 0.3 * i}, i == 1 ? 9e6 : 1e6);
+    run(params.behaviour.lambda_s + 0.3, {20, 20}, 0.0);
+  }
+  ASSERT_TRUE(app->telemetry().source_declared);
+  EXPECT_FALSE(app->telemetry().siz_anchored);
+  EXPECT_NEAR(app->telemetry().source_m.x, 12.0, 1e-9);
+}
+
 // The same application with the near-source rule on: a sample 100 times the detector's
 // threshold declares the source 2 m up-flow of where it was taken.
 struct NearSourceAppTest : AppTest {

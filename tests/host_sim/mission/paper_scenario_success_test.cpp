@@ -3,7 +3,8 @@
 // come back home and never command a set-point outside the geofence; at least 40 of the 50
 // must declare the source within 5 m, and the declared sources must be within 3 m of the
 // true one on average. Both declaration rules take part: the near-source rule, where the
-// vehicle crosses the source's first metres, and SIZ_F, where it does not.
+// vehicle crosses the source's first metres, and SIZ_F, where it does not. SIZ_F's peak
+// anchor moves where it declares, never when, and brings its points closer.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -110,6 +111,35 @@ TEST(PaperScenario, BothRulesDeclareAndTheNearSourceRuleLandsNearTheSource) {
   const auto off = std::count_if(near_source_errors.begin(), near_source_errors.end(),
                                  [](double e) { return e > 5.0; });
   EXPECT_LE(static_cast<std::size_t>(off) * 10, near_source_errors.size());
+}
+
+TEST(PaperScenario, ThePeakAnchorMovesSizFsPointsNeverTheirTimeAndBringsThemCloser) {
+  const Scenario anchored;
+  ASSERT_GT(anchored.firmware.siz.anchor_radius_m, 0.0);
+  Scenario unanchored;
+  unanchored.firmware.siz.anchor_radius_m = 0.0;
+  const std::vector<SeedRun> with = fly_the_fifty_seeds(anchored);
+  const std::vector<SeedRun> without = fly_the_fifty_seeds(unanchored);
+  double error_with = 0.0;
+  double error_without = 0.0;
+  std::size_t by_siz = 0;
+  for (std::size_t k = 0; k < kSeeds; ++k) {
+    const MissionResult& a = with[k].result;
+    const MissionResult& b = without[k].result;
+    // Until a declaration the two missions are the same mission.
+    ASSERT_EQ(a.declared_by, b.declared_by) << "seed " << a.seed;
+    ASSERT_EQ(a.identification_time_s, b.identification_time_s) << "seed " << a.seed;
+    if (a.declared_by != cpt::app::DeclaredBy::kSizF) {
+      EXPECT_EQ(a.error_m, b.error_m) << "seed " << a.seed;  // the near-source rule's own
+      continue;
+    }
+    ++by_siz;
+    error_with += a.error_m;
+    error_without += b.error_m;
+  }
+  ASSERT_GE(by_siz, 10u);
+  // Measured: 2.78 m against 3.72 m over the 17 SIZ_F declarations of these seeds.
+  EXPECT_LT(error_with, 0.9 * error_without);
 }
 
 }  // namespace

@@ -85,6 +85,21 @@ TEST(ScenarioJson, TheSizExtensionsAreKeysOfTheirOwn) {
             std::string::npos);
 }
 
+TEST(ScenarioJson, TheSizPeakAnchorIsTwoKeys) {
+  const Scenario d;
+  ASSERT_DOUBLE_EQ(d.firmware.siz.anchor_radius_m, 6.0);  // the paper scenario's
+  ASSERT_DOUBLE_EQ(d.firmware.siz.anchor_shift_m, 5.0);
+  EXPECT_EQ(cpt::app::PayloadParams{}.siz.anchor_radius_m, 0.0);  // the firmware's: off
+  const Scenario s = cpt::sim::scenario_from_json(json::parse(
+      R"({"firmware": {"siz": {"anchor_radius_m": 0, "anchor_shift_m": 1.5}}})"));
+  EXPECT_EQ(s.firmware.siz.anchor_radius_m, 0.0);
+  EXPECT_DOUBLE_EQ(s.firmware.siz.anchor_shift_m, 1.5);
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"siz": {"anchor_radius_m": -1}}})")),
+            "firmware.siz.anchor_radius_m: must be in [0, 1000], got -1");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"siz": {"anchor_shift_m": 101}}})")),
+            "firmware.siz.anchor_shift_m: must be in [0, 100], got 101");
+}
+
 TEST(ScenarioJson, TheNearSourceRuleIsASectionOfItsOwn) {
   const Scenario d;
   ASSERT_DOUBLE_EQ(d.firmware.near_source.concentration, 3.5e10);  // the paper scenario's

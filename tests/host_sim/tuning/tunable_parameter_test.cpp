@@ -47,7 +47,8 @@ std::string error_of(const std::string& spec) {
 TEST(TuningCatalogue, HoldsTheDocumentedParameters) {
   EXPECT_EQ(catalogue_names(),
             "siz.eps_f_m, siz.n_min, siz.n_ini, siz.endpoint_gap_fraction, "
-            "siz.cross_flow_front_count, behaviour.lambda_s, behaviour.beta_deg, "
+            "siz.cross_flow_front_count, siz.anchor_radius_m, siz.anchor_shift_m, "
+            "behaviour.lambda_s, behaviour.beta_deg, "
             "behaviour.track_in_s, behaviour.cast_deg, near_source.concentration, "
             "near_source.upflow_shift_m, near_source.confirm_samples, cloverleaf.leaf_length_m, "
             "cloverleaf.repetitions, detector.threshold, find_plume.lane_spacing_m, "
