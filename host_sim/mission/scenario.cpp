@@ -136,6 +136,10 @@ app::PayloadParams Scenario::default_firmware() {
   // against 831 (14) above 3.5e10 and 833 (16) for one sample above 4e10; above 2.5e10: 334,
   // 47 wrong. With the rule on, a detector
   // threshold of 4e9 scored 291 and 9e9 328; N_ini 5, 7 and 8: 339, 343 and 337.
+  // With the peak anchor on (362 successes, 485 s): two samples above 3e10 with a 4 m shift
+  // scored 361 in 461 s (campaign seed 5: 355 in 486 s against 350 in 513 s), but on seed 2's
+  // 1000 runs 867 against 868, with 69 wrong against 56; above 2.5e10, 356 in 433 s (seed 5:
+  // 356 in 458 s); one sample above 3e10, 361 in 438 s. Faster, as accurate, more often wrong.
   f.near_source.concentration = 3.5e10;
   f.near_source.upflow_shift_m = 2.5;
   f.near_source.confirm_samples = 2;
