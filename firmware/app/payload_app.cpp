@@ -100,11 +100,15 @@ void PayloadApp::acquire_chemistry(std::uint64_t now_us) {
       detector_.newest_concentration() > trace) {
     find_plume_.focus(navigation_.position_m);
   }
-  if (!located) return;
+  if (!located) {
+    detection_peaks_.end_run();
+    return;
+  }
   detection_peaks_.note(detector_.newest_is_detection(),
                         {navigation_.position_m, detector_.newest_concentration(), has_upflow_,
                          upflow_rad_});
   telemetry_.detection_peaks_overwritten = detection_peaks_.overwritten();
+  telemetry_.detection_peaks_rejected_non_finite = detection_peaks_.rejected_non_finite();
   check_near_source(now_us);
 }
 

@@ -77,6 +77,7 @@ struct Telemetry {
   std::uint32_t lcdps_without_position = 0;
   std::uint32_t lcdps_overwritten = 0;
   std::uint32_t detection_peaks_overwritten = 0;
+  std::uint32_t detection_peaks_rejected_non_finite = 0;
   std::uint32_t control_steps_without_flow = 0;
   std::uint32_t control_steps_without_navigation = 0;
   std::uint32_t geofence_clamps = 0;

@@ -7,7 +7,8 @@
 // the source. SIZ_F's own point is an LCDP, where the vehicle *lost* the plume; in simulation
 // it falls short of the source, down-flow, by 5-10 m in most of the declarations it gets
 // wrong. The strongest detection nearby, moved up-flow by about the distance its filament had
-// drifted, is closer.
+// drifted, is closer on average: it rescues most of those, though in a straighter plume the
+// same shift can move a good point a little farther off (see the scenario's default).
 //
 // One entry per run of consecutive detection samples (the run's strongest), so that one pass
 // through the plume takes one slot. Capacity is a compile-time constant; when full, the
@@ -61,12 +62,17 @@ class DetectionPeaks {
     push(sample);
   }
 
+  // A sample the application could not place (no fresh navigation): the plume may have been
+  // left meanwhile, so the current run ends.
+  void end_run() { in_run_ = false; }
+
   // The strongest held peak within radius_m of point_m (ties: the older); false when none.
   bool strongest_within(hal::Vec2 point_m, double radius_m, DetectionPeak& out) const {
     bool found = false;
     for (std::size_t i = 0; i < count_; ++i) {
       const DetectionPeak& p = ring_[(head_ + i) % Capacity];
-      if (hal::norm(p.position_m - point_m) > radius_m) continue;
+      // Written so that a NaN point or radius finds nothing rather than everything.
+      if (!(hal::norm(p.position_m - point_m) <= radius_m)) continue;
       if (!found || p.concentration > out.concentration) out = p;
       found = true;
     }

@@ -237,6 +237,22 @@ TEST_F(AnchoredSizAppTest, SizDeclaresUpFlowOfTheStrongestDetectionNearItsPoint)
   EXPECT_EQ(app->detection_peaks().size(), 5u);  // one per contact
 }
 
+TEST_F(AppTest, ADetectionWithoutNavigationEndsARunOfDetections) {
+  run(0.5, params.mission.home_m);
+  run(0.2, {50, 0}, 1e6);
+  ASSERT_EQ(app->detection_peaks().size(), 1u);
+  // Navigation stops updating for 1.5 s (over its 1 s age limit) while detections go on.
+  for (int i = 0; i < 150; ++i) {
+    hal.now += 10'000;
+    const auto nav = hal.nav;
+    hal.sense({50, 0}, 0.0, 1e6);
+    hal.nav = nav;
+    app->run_once(hal.now);
+  }
+  run(0.2, {52, 0}, 1e6);  // the same concentration again: a new pass, not the old one
+  EXPECT_EQ(app->detection_peaks().size(), 2u);
+}
+
 TEST_F(AppTest, WithoutTheAnchorSizDeclaresItsOwnPoint) {
   run(0.5, params.mission.home_m);
   for (int i = 0; i < params.siz.n_ini; ++i) {

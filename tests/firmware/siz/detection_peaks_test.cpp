@@ -34,8 +34,9 @@ TEST(DetectionPeaks, EachRunOfDetectionsKeepsOnlyItsStrongestSample) {
   peaks.note(true, sample({5, 0}, 4.0));
   EXPECT_EQ(peaks.size(), 2u);
   DetectionPeak p{};
-  ASSERT_TRUE(peaks.strongest_within({1, 0}, 1.5, p));  // (1, 0) and (3, 0) were not kept
-  EXPECT_EQ(p.position_m, (Vec2{2, 0}));
+  EXPECT_FALSE(peaks.strongest_within({1, 0}, 0.1, p));  // the run's weaker samples were
+  EXPECT_FALSE(peaks.strongest_within({3, 0}, 0.1, p));  // not kept
+  ASSERT_TRUE(peaks.strongest_within({2, 0}, 0.1, p));
   EXPECT_EQ(p.concentration, 5.0);
   ASSERT_TRUE(peaks.strongest_within({5, 0}, 0.1, p));
   EXPECT_EQ(p.concentration, 4.0);
@@ -65,6 +66,37 @@ TEST(DetectionPeaks, WhenFullTheOldestIsOverwrittenAndCounted) {
   DetectionPeak p{};
   EXPECT_FALSE(peaks.strongest_within({0, 0}, 1.0, p));  // the first is gone
   EXPECT_TRUE(peaks.strongest_within({20, 0}, 1.0, p));
+}
+
+TEST(DetectionPeaks, AfterTheRingWrapsARunStillUpdatesItsOwnSlot) {
+  DetectionPeaks<2> peaks;
+  for (int i = 0; i < 3; ++i) {
+    peaks.note(false, sample({0, 0}, 0.0));
+    peaks.note(true, sample({static_cast<double>(10 * i), 0}, 1.0));
+  }
+  peaks.note(true, sample({25, 0}, 8.0));  // the third run goes on, stronger
+  DetectionPeak p{};
+  ASSERT_TRUE(peaks.strongest_within({25, 0}, 0.1, p));
+  EXPECT_EQ(p.concentration, 8.0);
+  ASSERT_TRUE(peaks.strongest_within({10, 0}, 0.1, p));  // the second run's is untouched
+  EXPECT_EQ(p.concentration, 1.0);
+  EXPECT_FALSE(peaks.strongest_within({20, 0}, 0.1, p));  // replaced by the stronger sample
+}
+
+TEST(DetectionPeaks, AnEndedRunIsNotContinued) {
+  DetectionPeaks<8> peaks;
+  peaks.note(true, sample({0, 0}, 1.0));
+  peaks.end_run();  // e.g. a sample without navigation in between
+  peaks.note(true, sample({5, 0}, 0.5));
+  EXPECT_EQ(peaks.size(), 2u);
+}
+
+TEST(PeakAnchor, ANonFinitePointOrRadiusFindsNothing) {
+  DetectionPeaks<8> peaks;
+  peaks.note(true, sample({0, 0}, 1.0));
+  DetectionPeak p{};
+  EXPECT_FALSE(peaks.strongest_within({kNaN, 0}, 6.0, p));
+  EXPECT_FALSE(peaks.strongest_within({0, 0}, kNaN, p));
 }
 
 TEST(DetectionPeaks, NonFiniteSamplesAreCountedNotStoredAndEndTheRun) {

@@ -4,7 +4,7 @@
 // must declare the source within 5 m, and the declared sources must be within 3 m of the
 // true one on average. Both declaration rules take part: the near-source rule, where the
 // vehicle crosses the source's first metres, and SIZ_F, where it does not. SIZ_F's peak
-// anchor moves where it declares, never when, and brings its points closer.
+// anchor moves where it declares, never when, and brings its points closer on average.
 #include <gtest/gtest.h>
 
 #include <algorithm>
