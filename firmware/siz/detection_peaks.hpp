@@ -14,12 +14,13 @@
 // through the plume takes one slot. Capacity is a compile-time constant; when full, the
 // oldest entry is overwritten and the event counted: the newest entries are the ones near
 // where the search is now, and the anchor looks only near SIZ_F's point.
-#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 
 #include "firmware/sensing/counter.hpp"
+#include "firmware/siz/overwriting_ring.hpp"
+#include "firmware/siz/upflow_shift.hpp"
 #include "hal/vec2.hpp"
 
 namespace cpt::siz {
@@ -33,8 +34,6 @@ struct DetectionPeak {
 
 template <std::size_t Capacity = 64>
 class DetectionPeaks {
-  static_assert(Capacity > 0 && Capacity <= 65535, "capacity must fit a 16-bit count");
-
  public:
   static constexpr std::size_t kCapacity = Capacity;
 
@@ -54,12 +53,12 @@ class DetectionPeaks {
       return;
     }
     if (in_run_) {
-      DetectionPeak& newest = ring_[(head_ + count_ - 1) % Capacity];
+      DetectionPeak& newest = ring_.at(ring_.size() - 1);  // the run's slot
       if (sample.concentration > newest.concentration) newest = sample;
       return;
     }
     in_run_ = true;
-    push(sample);
+    (void)ring_.push(sample);  // an overwrite is counted by the ring
   }
 
   // A sample the application could not place (no fresh navigation): the plume may have been
@@ -69,8 +68,8 @@ class DetectionPeaks {
   // The strongest held peak within radius_m of point_m (ties: the older); false when none.
   bool strongest_within(hal::Vec2 point_m, double radius_m, DetectionPeak& out) const {
     bool found = false;
-    for (std::size_t i = 0; i < count_; ++i) {
-      const DetectionPeak& p = ring_[(head_ + i) % Capacity];
+    for (std::size_t i = 0; i < ring_.size(); ++i) {
+      const DetectionPeak& p = ring_.at(i);
       // Written so that a NaN point or radius finds nothing rather than everything.
       if (!(hal::norm(p.position_m - point_m) <= radius_m)) continue;
       if (!found || p.concentration > out.concentration) out = p;
@@ -79,27 +78,13 @@ class DetectionPeaks {
     return found;
   }
 
-  std::size_t size() const { return count_; }
-  std::uint32_t overwritten() const { return overwritten_; }
+  std::size_t size() const { return ring_.size(); }
+  std::uint32_t overwritten() const { return ring_.overwritten(); }
   std::uint32_t rejected_non_finite() const { return rejected_non_finite_; }
 
  private:
-  void push(const DetectionPeak& p) {
-    if (count_ < Capacity) {
-      ring_[(head_ + count_) % Capacity] = p;
-      ++count_;
-      return;
-    }
-    ring_[head_] = p;  // the oldest slot becomes the newest
-    head_ = (head_ + 1) % Capacity;
-    sensing::saturating_increment(overwritten_);
-  }
-
-  std::array<DetectionPeak, Capacity> ring_{};
-  std::size_t count_ = 0;
-  std::size_t head_ = 0;
+  OverwritingRing<DetectionPeak, Capacity> ring_;
   bool in_run_ = false;
-  std::uint32_t overwritten_ = 0;
   std::uint32_t rejected_non_finite_ = 0;
 };
 
@@ -111,10 +96,7 @@ bool anchor_to_peak(const DetectionPeaks<Capacity>& peaks, double radius_m, doub
                     hal::Vec2& point_m) {
   DetectionPeak peak{};
   if (!peaks.strongest_within(point_m, radius_m, peak)) return false;
-  point_m = peak.position_m;
-  if (peak.upflow_known) {
-    point_m = point_m + shift_m * hal::Vec2{std::cos(peak.upflow_rad), std::sin(peak.upflow_rad)};
-  }
+  point_m = moved_upflow(peak.position_m, peak.upflow_known, peak.upflow_rad, shift_m);
   return true;
 }
 

@@ -7,13 +7,13 @@
 // plume and are the first ones SIZ_F would discard. Refusing the newest instead would freeze
 // the estimate just when it becomes informative. The queue stays full after an overwrite, so
 // N_all >= N_ini still holds for SizF.
-#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 
 #include "firmware/sensing/angle.hpp"
 #include "firmware/siz/lcdp.hpp"
+#include "firmware/siz/overwriting_ring.hpp"
 #include "hal/status.hpp"
 
 namespace cpt::siz {
@@ -26,8 +26,6 @@ enum class [[nodiscard]] PushResult : std::uint8_t {
 
 template <std::size_t Capacity = 128>
 class LcdpQueue {
-  static_assert(Capacity > 0 && Capacity <= 65535, "capacity must fit a 16-bit count");
-
  public:
   static constexpr std::size_t kCapacity = Capacity;
 
@@ -37,30 +35,19 @@ class LcdpQueue {
       ++rejected_non_finite_;
       return PushResult::kRejectedNonFinite;
     }
-    const Lcdp entry{position_m, time_us, upflow_rad, next_sequence_++};
-    if (count_ < Capacity) {
-      ring_[(head_ + count_) % Capacity] = entry;
-      ++count_;
-      return PushResult::kStored;
-    }
-    ring_[head_] = entry;  // the slot of the oldest becomes the newest
-    head_ = (head_ + 1) % Capacity;
-    ++overwritten_;
-    return PushResult::kStoredOverwroteOldest;
+    const bool overwrote = ring_.push(Lcdp{position_m, time_us, upflow_rad, next_sequence_++});
+    return overwrote ? PushResult::kStoredOverwroteOldest : PushResult::kStored;
   }
 
   // The i-th held LCDP, 0 = oldest. Precondition: i < size() (checked: an out-of-range index
   // returns the newest entry rather than reading outside the ring).
-  const Lcdp& at(std::size_t i) const {
-    if (i >= count_) i = count_ == 0 ? 0 : count_ - 1;
-    return ring_[(head_ + i) % Capacity];
-  }
+  const Lcdp& at(std::size_t i) const { return ring_.at(i); }
 
-  std::size_t size() const { return count_; }
-  bool empty() const { return count_ == 0; }
-  bool full() const { return count_ == Capacity; }
+  std::size_t size() const { return ring_.size(); }
+  bool empty() const { return ring_.empty(); }
+  bool full() const { return ring_.full(); }
   std::uint32_t recorded() const { return next_sequence_; }  // ever stored, since clear()
-  std::uint32_t overwritten() const { return overwritten_; }
+  std::uint32_t overwritten() const { return ring_.overwritten(); }
   std::uint32_t rejected_non_finite() const { return rejected_non_finite_; }
 
   // The circular mean of the up-flow directions recorded with the held LCDPs, in (-pi, pi]:
@@ -71,13 +58,14 @@ class LcdpQueue {
   hal::Status mean_upflow_rad(double& out) const {
     double sx = 0.0;
     double sy = 0.0;
-    for (std::size_t i = 0; i < count_; ++i) {
+    const std::size_t count = size();
+    for (std::size_t i = 0; i < count; ++i) {
       const double a = at(i).upflow_rad;
       sx += std::cos(a);
       sy += std::sin(a);
     }
-    const double n = static_cast<double>(count_);
-    if (count_ == 0 || std::hypot(sx, sy) < kMinMeanResultant * n) return hal::Status::kNoData;
+    const double n = static_cast<double>(count);
+    if (count == 0 || std::hypot(sx, sy) < kMinMeanResultant * n) return hal::Status::kNoData;
     out = sensing::direction_rad(sx, sy);  // folds atan2's -pi onto +pi
     return hal::Status::kOk;
   }
@@ -86,11 +74,8 @@ class LcdpQueue {
   void clear() { *this = LcdpQueue{}; }
 
  private:
-  std::array<Lcdp, Capacity> ring_{};
-  std::size_t head_ = 0;  // index of the oldest entry
-  std::size_t count_ = 0;
+  OverwritingRing<Lcdp, Capacity> ring_;
   std::uint32_t next_sequence_ = 0;
-  std::uint32_t overwritten_ = 0;
   std::uint32_t rejected_non_finite_ = 0;
 };
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "firmware/sensing/counter.hpp"
+#include "firmware/siz/upflow_shift.hpp"
 
 namespace cpt::siz {
 
@@ -39,11 +40,7 @@ bool NearSourceRule::evaluate(double concentration, hal::Vec2 position_m, bool u
   }
   if (above_in_a_row_ < params_.confirm_samples) ++above_in_a_row_;
   if (above_in_a_row_ < params_.confirm_samples) return false;
-  source_m = position_m;
-  if (upflow_known) {
-    source_m = position_m + params_.upflow_shift_m * hal::Vec2{std::cos(upflow_rad),
-                                                               std::sin(upflow_rad)};
-  }
+  source_m = moved_upflow(position_m, upflow_known, upflow_rad, params_.upflow_shift_m);
   return true;
 }
 
