@@ -1,5 +1,11 @@
 #include "host_sim/scenario/firmware_params_json.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <utility>
 
 #include "firmware/app/payload_app.hpp"
 
@@ -167,7 +173,92 @@ void check_cross_field(const JsonReader& r, const app::PayloadParams& p) {
   }
 }
 
+// Finds one numeric key in the visit functions and describes, reads or writes it: the third
+// visitor next to JsonReader and JsonWriter, with their conversions (degrees, seconds).
+class NumericKeyVisitor {
+ public:
+  enum class Op { kDescribe, kGet, kSet };
+  struct Search {
+    std::string_view key;  // "section.key"
+    Op op;
+    double value = 0.0;    // kGet: the value found; kSet: the value to write
+    std::optional<NumericParamKey> found;
+  };
+
+  NumericKeyVisitor(Search& search, std::string prefix)
+      : search_(search), prefix_(std::move(prefix)) {}
+
+  void number(const char* key, double& v, double lo, double hi,
+              Bound lo_bound = Bound::kInclusive) {
+    if (!matches(key, lo, hi, lo_bound == Bound::kExclusive, false)) return;
+    if (search_.op == Op::kGet) search_.value = v;
+    if (search_.op == Op::kSet) v = search_.value;
+  }
+  void degrees(const char* key, double& rad, double lo, double hi) {
+    if (!matches(key, lo, hi, false, false)) return;
+    if (search_.op == Op::kGet) search_.value = rad * 180.0 / std::numbers::pi;
+    if (search_.op == Op::kSet) rad = search_.value * std::numbers::pi / 180.0;
+  }
+  void seconds_as_us(const char* key, std::uint64_t& us, double lo, double hi) {
+    if (!matches(key, lo, hi, false, false)) return;
+    if (search_.op == Op::kGet) search_.value = static_cast<double>(us) * 1e-6;
+    if (search_.op == Op::kSet) us = static_cast<std::uint64_t>(std::llround(search_.value * 1e6));
+  }
+  template <typename Int>
+  void integer(const char* key, Int& v, long long lo, long long hi) {
+    const auto lo_d = static_cast<double>(lo);
+    const auto hi_d = static_cast<double>(hi);
+    if (!matches(key, lo_d, hi_d, false, true)) return;
+    if (search_.op == Op::kGet) search_.value = static_cast<double>(v);
+    if (search_.op == Op::kSet) {
+      v = static_cast<Int>(std::clamp(std::round(search_.value), lo_d, hi_d));
+    }
+  }
+  void boolean(const char*, bool&) {}
+  void point(const char*, double&, double&) {}
+  NumericKeyVisitor child(const char* key) { return {search_, prefix_ + key + "."}; }
+  void finish() const {}
+
+ private:
+  bool matches(const char* key, double lo, double hi, bool lo_exclusive, bool integer) {
+    if (search_.found || prefix_ + key != search_.key) return false;
+    search_.found = NumericParamKey{lo, hi, lo_exclusive, integer};
+    return true;
+  }
+
+  Search& search_;
+  std::string prefix_;
+};
+
+NumericKeyVisitor::Search find_numeric(app::PayloadParams& params, std::string_view key,
+                                       NumericKeyVisitor::Op op, double value) {
+  NumericKeyVisitor::Search search{key, op, value, std::nullopt};
+  NumericKeyVisitor v(search, "");
+  visit_all(v, params);
+  if (op != NumericKeyVisitor::Op::kDescribe && !search.found) {
+    throw ScenarioError(std::string(key) + ": not a numeric firmware parameter");
+  }
+  return search;
+}
+
 }  // namespace
+
+std::optional<NumericParamKey> numeric_param_key(std::string_view key) {
+  app::PayloadParams scratch;
+  return find_numeric(scratch, key, NumericKeyVisitor::Op::kDescribe, 0.0).found;
+}
+
+double numeric_param_value(const app::PayloadParams& params, std::string_view key) {
+  app::PayloadParams copy = params;
+  return find_numeric(copy, key, NumericKeyVisitor::Op::kGet, 0.0).value;
+}
+
+void set_numeric_param(app::PayloadParams& params, std::string_view key, double value) {
+  if (!std::isfinite(value)) {
+    throw ScenarioError(std::string(key) + ": a value must be a finite number");
+  }
+  (void)find_numeric(params, key, NumericKeyVisitor::Op::kSet, value);
+}
 
 void read_firmware_params(JsonReader& reader, app::PayloadParams& params) {
   app::PayloadParams p = params;

@@ -1,7 +1,9 @@
 #pragma once
 // The firmware's parameters (cpt::app::PayloadParams) as JSON: the "firmware" section of a
 // scenario, and on its own a params file (`cpt-sim run --params FILE`, the tuner's output).
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -14,6 +16,27 @@ namespace cpt::sim {
 // checks every cross-field rule; throws ScenarioError naming the key.
 void read_firmware_params(JsonReader& reader, app::PayloadParams& params);
 nlohmann::ordered_json firmware_params_to_json(const app::PayloadParams& params);
+
+// One numeric key of a params file ("siz.eps_f_m"), as read_firmware_params checks it: a
+// value in [lo, hi] (lo itself refused when lo_exclusive), in the file's units (degrees,
+// seconds), a whole number when `integer`. This is how the tuner learns what it may search,
+// so that the params file's visit functions stay the one map from keys to fields.
+struct NumericParamKey {
+  double lo = 0.0;
+  double hi = 0.0;
+  bool lo_exclusive = false;
+  bool integer = false;
+};
+// nullopt unless `key` is a numeric key (not a boolean, a point, a section or unknown).
+std::optional<NumericParamKey> numeric_param_key(std::string_view key);
+// The value of numeric key `key` in the file's units; ScenarioError for any other key.
+double numeric_param_value(const app::PayloadParams& params, std::string_view key);
+// Sets numeric key `key` to `value`, in the file's units, as a params file holding it would:
+// an integer is rounded to the nearest (halves away from zero) and held inside the key's
+// range, so it cannot wrap round its field's type. Nothing else is checked (the caller runs
+// PayloadParams::validate()); ScenarioError for a key that is not numeric or a value that is
+// not finite.
+void set_numeric_param(app::PayloadParams& params, std::string_view key, double value);
 
 // A params file: a JSON object with the firmware keys (as in a scenario's "firmware").
 app::PayloadParams load_params_file(const std::string& path, const app::PayloadParams& base);

@@ -12,6 +12,8 @@ add_library(cpt_tuning STATIC
   tune_trace_csv.cpp
 )
 add_library(cpt::tuning ALIAS cpt_tuning)
-target_link_libraries(cpt_tuning PUBLIC cpt::firmware cpt::campaign PRIVATE NLopt::nlopt_cxx)
+target_link_libraries(cpt_tuning
+  PUBLIC cpt::firmware cpt::scenario_json cpt::campaign
+  PRIVATE NLopt::nlopt_cxx)
 target_include_directories(cpt_tuning PUBLIC ${PROJECT_SOURCE_DIR})
 cpt_host_rules(cpt_tuning)

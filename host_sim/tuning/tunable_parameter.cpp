@@ -3,99 +3,61 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdint>
-#include <limits>
-#include <numbers>
+#include <optional>
 #include <set>
-
-#include "firmware/app/payload_app.hpp"
 
 namespace cpt::sim::tuning {
 namespace {
 
-constexpr double kLcdpCapacity = static_cast<double>(app::PayloadApp::kLcdpCapacity);
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-
-// Nearest integer, held inside the field's type so that no value can wrap around.
-template <typename Int>
-Int to_count(double v) {
-  const double r = std::round(v);
-  const double top = static_cast<double>(std::numeric_limits<Int>::max());
-  return static_cast<Int>(std::clamp(r, 0.0, top));
-}
-
-// The limits are those the params-file reader and validate() accept (an exclusive zero
-// becomes a small positive number); the default bounds are a plausible region around the
-// paper scenario's values (Scenario::default_firmware), not the firmware's limits.
-const std::vector<TunableParameter> kCatalogue = {
-    {"siz.eps_f_m", "m", 2.0, 50.0, 0.1, siz::SizParams::kMaxEpsF_m, false, Scale::kLinear,
-     [](const app::PayloadParams& p) { return p.siz.eps_f_m; },
-     [](app::PayloadParams& p, double v) { p.siz.eps_f_m = v; }},
-    {"siz.n_min", "", 2.0, 12.0, 1.0, kLcdpCapacity, true, Scale::kLinear,
-     [](const app::PayloadParams& p) { return static_cast<double>(p.siz.n_min); },
-     [](app::PayloadParams& p, double v) { p.siz.n_min = to_count<std::uint16_t>(v); }},
-    {"siz.n_ini", "", 2.0, 20.0, 1.0, kLcdpCapacity, true, Scale::kLinear,
-     [](const app::PayloadParams& p) { return static_cast<double>(p.siz.n_ini); },
-     [](app::PayloadParams& p, double v) { p.siz.n_ini = to_count<std::uint16_t>(v); }},
-    {"siz.endpoint_gap_fraction", "", 0.0, 1.0, 0.0, siz::SizParams::kMaxGapFraction, false,
-     Scale::kLinear, [](const app::PayloadParams& p) { return p.siz.endpoint_gap_fraction; },
-     [](app::PayloadParams& p, double v) { p.siz.endpoint_gap_fraction = v; }},
-    {"siz.cross_flow_front_count", "", 1.0, 6.0, 1.0, kLcdpCapacity, true, Scale::kLinear,
-     [](const app::PayloadParams& p) { return static_cast<double>(p.siz.cross_flow_front_count); },
-     [](app::PayloadParams& p, double v) {
-       p.siz.cross_flow_front_count = to_count<std::uint16_t>(v);
-     }},
-    {"siz.anchor_radius_m", "m", 0.0, 10.0, 0.0, siz::SizParams::kMaxAnchorRadius_m, false,
-     Scale::kLinear, [](const app::PayloadParams& p) { return p.siz.anchor_radius_m; },
-     [](app::PayloadParams& p, double v) { p.siz.anchor_radius_m = v; }},
-    {"siz.anchor_shift_m", "m", 0.0, 8.0, 0.0, siz::SizParams::kMaxShift_m, false,
-     Scale::kLinear, [](const app::PayloadParams& p) { return p.siz.anchor_shift_m; },
-     [](app::PayloadParams& p, double v) { p.siz.anchor_shift_m = v; }},
-    {"behaviour.lambda_s", "s", 2.0, 30.0, 0.1, 600.0, false, Scale::kLinear,
-     [](const app::PayloadParams& p) { return p.behaviour.lambda_s; },
-     [](app::PayloadParams& p, double v) { p.behaviour.lambda_s = v; }},
-    {"behaviour.beta_deg", "deg", 0.0, 40.0, 0.0, 89.9, false, Scale::kLinear,
-     [](const app::PayloadParams& p) { return p.behaviour.beta_rad * kDegPerRad; },
-     [](app::PayloadParams& p, double v) { p.behaviour.beta_rad = v / kDegPerRad; }},
-    {"behaviour.track_in_s", "s", 0.5, 15.0, 0.1, 600.0, false, Scale::kLinear,
-     [](const app::PayloadParams& p) { return p.behaviour.track_in_s; },
-     [](app::PayloadParams& p, double v) { p.behaviour.track_in_s = v; }},
-    {"behaviour.cast_deg", "deg", 10.0, 89.0, 0.1, 90.0, false, Scale::kLinear,
-     [](const app::PayloadParams& p) { return p.behaviour.cast_rad * kDegPerRad; },
-     [](app::PayloadParams& p, double v) { p.behaviour.cast_rad = v / kDegPerRad; }},
-    {"near_source.concentration", "sensor units", 1.5e10, 1e11, 1e-3, 1e30, false,
-     Scale::kLog10, [](const app::PayloadParams& p) { return p.near_source.concentration; },
-     [](app::PayloadParams& p, double v) { p.near_source.concentration = v; }},
-    {"near_source.upflow_shift_m", "m", 0.0, 5.0, 0.0, siz::NearSourceParams::kMaxShift_m, false,
-     Scale::kLinear, [](const app::PayloadParams& p) { return p.near_source.upflow_shift_m; },
-     [](app::PayloadParams& p, double v) { p.near_source.upflow_shift_m = v; }},
-    {"near_source.confirm_samples", "", 1.0, 3.0, 1.0,
-     static_cast<double>(siz::NearSourceParams::kMaxConfirmSamples), true, Scale::kLinear,
-     [](const app::PayloadParams& p) { return static_cast<double>(p.near_source.confirm_samples); },
-     [](app::PayloadParams& p, double v) {
-       p.near_source.confirm_samples = to_count<std::uint8_t>(v);
-     }},
-    {"cloverleaf.leaf_length_m", "m", 13.0, 40.0, 0.1, 1000.0, false, Scale::kLinear,
-     [](const app::PayloadParams& p) { return p.cloverleaf.leaf_length_m; },
-     [](app::PayloadParams& p, double v) { p.cloverleaf.leaf_length_m = v; }},
-    {"cloverleaf.repetitions", "", 1.0, 4.0, 1.0, 10.0, true, Scale::kLinear,
-     [](const app::PayloadParams& p) { return static_cast<double>(p.cloverleaf.repetitions); },
-     [](app::PayloadParams& p, double v) { p.cloverleaf.repetitions = to_count<std::uint8_t>(v); }},
-    {"detector.threshold", "sensor units", 1e8, 1e11, 1e-3, 1e30, false, Scale::kLog10,
-     [](const app::PayloadParams& p) { return p.detector.threshold; },
-     [](app::PayloadParams& p, double v) { p.detector.threshold = v; }},
-    {"find_plume.lane_spacing_m", "m", 5.0, 50.0, 0.1, 1000.0, false, Scale::kLinear,
-     [](const app::PayloadParams& p) { return p.find_plume.lane_spacing_m; },
-     [](app::PayloadParams& p, double v) { p.find_plume.lane_spacing_m = v; }},
-    {"find_plume.trace_threshold", "sensor units", 3e8, 5e9, 1e-3, 1e30, false, Scale::kLog10,
-     [](const app::PayloadParams& p) { return p.find_plume.trace_threshold; },
-     [](app::PayloadParams& p, double v) { p.find_plume.trace_threshold = v; }},
-    {"find_plume.focus_half_width_m", "m", 5.0, 50.0, 0.1, 1000.0, false, Scale::kLinear,
-     [](const app::PayloadParams& p) { return p.find_plume.focus_half_width_m; },
-     [](app::PayloadParams& p, double v) { p.find_plume.focus_half_width_m = v; }},
+// The searchable keys with their default search bounds: a plausible region around the paper
+// scenario's values (Scenario::default_firmware), not the firmware's limits. What the firmware
+// accepts, whether a key is an integer and how its value is read and written all come from
+// the params-file map (firmware_params_json.cpp), so that map is the only list of fields.
+struct CatalogueEntry {
+  const char* name;
+  const char* unit;
+  double default_lo;
+  double default_hi;
+  Scale scale;
 };
 
-std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
+constexpr CatalogueEntry kEntries[] = {
+    {"siz.eps_f_m", "m", 2.0, 50.0, Scale::kLinear},
+    {"siz.n_min", "", 2.0, 12.0, Scale::kLinear},
+    {"siz.n_ini", "", 2.0, 20.0, Scale::kLinear},
+    {"siz.endpoint_gap_fraction", "", 0.0, 1.0, Scale::kLinear},
+    {"siz.cross_flow_front_count", "", 1.0, 6.0, Scale::kLinear},
+    {"siz.anchor_radius_m", "m", 0.0, 10.0, Scale::kLinear},
+    {"siz.anchor_shift_m", "m", 0.0, 8.0, Scale::kLinear},
+    {"behaviour.lambda_s", "s", 2.0, 30.0, Scale::kLinear},
+    {"behaviour.beta_deg", "deg", 0.0, 40.0, Scale::kLinear},
+    {"behaviour.track_in_s", "s", 0.5, 15.0, Scale::kLinear},
+    {"behaviour.cast_deg", "deg", 10.0, 89.0, Scale::kLinear},
+    {"near_source.concentration", "sensor units", 1.5e10, 1e11, Scale::kLog10},
+    {"near_source.upflow_shift_m", "m", 0.0, 5.0, Scale::kLinear},
+    {"near_source.confirm_samples", "", 1.0, 3.0, Scale::kLinear},
+    {"cloverleaf.leaf_length_m", "m", 13.0, 40.0, Scale::kLinear},
+    {"cloverleaf.repetitions", "", 1.0, 4.0, Scale::kLinear},
+    {"detector.threshold", "sensor units", 1e8, 1e11, Scale::kLog10},
+    {"find_plume.lane_spacing_m", "m", 5.0, 50.0, Scale::kLinear},
+    {"find_plume.trace_threshold", "sensor units", 3e8, 5e9, Scale::kLog10},
+    {"find_plume.focus_half_width_m", "m", 5.0, 50.0, Scale::kLinear},
+};
+
+std::vector<TunableParameter> build_catalogue() {
+  std::vector<TunableParameter> out;
+  for (const CatalogueEntry& e : kEntries) {
+    const std::optional<NumericParamKey> key = numeric_param_key(e.name);
+    // A programming error, caught by the first test that touches the catalogue.
+    if (!key) throw std::logic_error(std::string("tuning catalogue: ") + e.name +
+                                     " is not a numeric key of a params file");
+    out.push_back({e.name, e.unit, e.default_lo, e.default_hi, key->lo, key->hi,
+                   key->lo_exclusive, key->integer, e.scale});
+  }
+  return out;
+}
+
+std::string in_quotes(std::string_view s) { return "'" + std::string(s) + "'"; }
 
 std::string shortest(double v) {
   char buf[32];
@@ -108,17 +70,29 @@ double parse_bound(std::string_view text, std::string_view spec) {
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, v);
   if (text.empty() || ec != std::errc() || ptr != end) {
-    throw TuningError("--param " + quoted(spec) + ": bound " + quoted(text) + " is not a number");
+    throw TuningError("--param " + in_quotes(spec) + ": bound " + in_quotes(text) +
+                      " is not a number");
   }
   return v;
 }
 
 }  // namespace
 
-const std::vector<TunableParameter>& catalogue() { return kCatalogue; }
+const std::vector<TunableParameter>& catalogue() {
+  static const std::vector<TunableParameter> entries = build_catalogue();
+  return entries;
+}
+
+double TunableParameter::get(const app::PayloadParams& p) const {
+  return numeric_param_value(p, name);
+}
+
+void TunableParameter::set(app::PayloadParams& p, double value) const {
+  set_numeric_param(p, name, value);
+}
 
 const TunableParameter* find_parameter(std::string_view name) {
-  for (const TunableParameter& p : kCatalogue) {
+  for (const TunableParameter& p : catalogue()) {
     if (name == p.name) return &p;
   }
   return nullptr;
@@ -126,7 +100,9 @@ const TunableParameter* find_parameter(std::string_view name) {
 
 std::string catalogue_names() {
   std::string out;
-  for (const TunableParameter& p : kCatalogue) out += (out.empty() ? "" : ", ") + std::string(p.name);
+  for (const TunableParameter& p : catalogue()) {
+    out += (out.empty() ? "" : ", ") + std::string(p.name);
+  }
   return out;
 }
 
@@ -138,9 +114,12 @@ TunedParameter::TunedParameter(const TunableParameter& spec, double lo, double h
     throw TuningError(who + "lower bound " + shortest(lo) + " must be below the upper bound " +
                       shortest(hi));
   }
-  if (lo < spec.limit_lo || hi > spec.limit_hi) {
-    throw TuningError(who + "bounds must lie within [" + shortest(spec.limit_lo) + ", " +
-                      shortest(spec.limit_hi) + "]");
+  // A log10 search needs a positive lower bound even where the key accepts 0 (0: off).
+  const bool lo_exclusive =
+      spec.limit_lo_exclusive || (spec.scale == Scale::kLog10 && spec.limit_lo <= 0.0);
+  if (lo < spec.limit_lo || (lo_exclusive && lo <= spec.limit_lo) || hi > spec.limit_hi) {
+    throw TuningError(who + "bounds must lie within " + (lo_exclusive ? "(" : "[") +
+                      shortest(spec.limit_lo) + ", " + shortest(spec.limit_hi) + "]");
   }
   if (spec.integer && (lo != std::round(lo) || hi != std::round(hi))) {
     throw TuningError(who + "an integer parameter needs integer bounds, not " + shortest(lo) +
@@ -166,21 +145,21 @@ TunedParameter parse_parameter_spec(std::string_view spec) {
   const std::string_view name = spec.substr(0, eq);
   const TunableParameter* p = find_parameter(name);
   if (p == nullptr) {
-    throw TuningError("--param " + quoted(spec) + ": unknown parameter " + quoted(name) +
+    throw TuningError("--param " + in_quotes(spec) + ": unknown parameter " + in_quotes(name) +
                       " (tunable: " + catalogue_names() + ")");
   }
   if (eq == std::string_view::npos) return TunedParameter(*p, p->default_lo, p->default_hi);
   const std::string_view range = spec.substr(eq + 1);
   const std::size_t colon = range.find(':');
   if (colon == std::string_view::npos) {
-    throw TuningError("--param " + quoted(spec) + ": bounds must be written LO:HI");
+    throw TuningError("--param " + in_quotes(spec) + ": bounds must be written LO:HI");
   }
   const double lo = parse_bound(range.substr(0, colon), spec);
   const double hi = parse_bound(range.substr(colon + 1), spec);
   try {
     return TunedParameter(*p, lo, hi);
   } catch (const TuningError& e) {
-    throw TuningError("--param " + quoted(spec) + ": " + e.what());
+    throw TuningError("--param " + in_quotes(spec) + ": " + e.what());
   }
 }
 
@@ -191,7 +170,7 @@ std::vector<TunedParameter> parse_parameter_specs(const std::vector<std::string>
   for (const std::string& s : specs) {
     out.push_back(parse_parameter_spec(s));
     if (!seen.insert(out.back().name()).second) {
-      throw TuningError("--param " + quoted(s) + ": parameter " + quoted(out.back().name()) +
+      throw TuningError("--param " + in_quotes(s) + ": parameter " + in_quotes(out.back().name()) +
                         " is given twice");
     }
   }

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "firmware/app/payload_params.hpp"
+#include "host_sim/scenario/firmware_params_json.hpp"
 
 namespace cpt::sim::tuning {
 
@@ -35,12 +36,17 @@ struct TunableParameter {
   const char* unit;   // for --help, e.g. "m", "deg", "" for a count
   double default_lo;  // default search bounds, in the parameter's units
   double default_hi;
-  double limit_lo;    // what the firmware accepts: user bounds must lie in [limit_lo, limit_hi]
+  // What a params file accepts for the key (firmware_params_json's numeric_param_key): user
+  // bounds must lie in [limit_lo, limit_hi], or (limit_lo, limit_hi] when limit_lo_exclusive.
+  double limit_lo;
   double limit_hi;
+  bool limit_lo_exclusive;
   bool integer;
   Scale scale;
-  double (*get)(const app::PayloadParams&);
-  void (*set)(app::PayloadParams&, double value);  // integers: value is rounded
+
+  // The key's value in `p`, and `p` with it set (integers rounded), as a params file would.
+  double get(const app::PayloadParams& p) const;
+  void set(app::PayloadParams& p, double value) const;
 };
 
 // Every tunable parameter, in a fixed order.
@@ -53,8 +59,9 @@ std::string catalogue_names();
 // A parameter chosen for a tuning run, with its search bounds [lo, hi] (parameter units).
 class TunedParameter {
  public:
-  // Throws TuningError naming the parameter unless limit_lo <= lo < hi <= limit_hi, both
-  // finite, and integers for an integer parameter.
+  // Throws TuningError naming the parameter unless limit_lo <= lo < hi <= limit_hi (lo above
+  // limit_lo where that is excluded, and above 0 for a log10 search), both finite, and
+  // integers for an integer parameter.
   TunedParameter(const TunableParameter& spec, double lo, double hi);
 
   const TunableParameter& spec() const { return *spec_; }

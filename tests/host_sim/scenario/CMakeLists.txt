@@ -1,0 +1,5 @@
+# The params-file map (host_sim/scenario/firmware_params_json): its numeric keys as the tuner
+# sees them. Reading and writing whole files is specified in tests/host_sim/mission.
+cpt_add_test(scenario_json_keys_test
+  SOURCES numeric_param_key_test.cpp
+  LIBS cpt::scenario_json)
