@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "firmware/guidance/angles.hpp"
+#include "firmware/sensing/angle.hpp"
 #include "firmware/guidance/current_compensation.hpp"
 #include "firmware/sensing/counter.hpp"
 #include "hal/clock.hpp"
@@ -324,7 +325,7 @@ void PayloadApp::steer(std::uint64_t now_us) {
     heading = guidance::crab_heading(heading, telemetry_.flow.mean_flow_mps,
                                      params_.mission.cruise_speed_mps);
   }
-  cmd.heading_rad = guidance::wrap_pi(heading);
+  cmd.heading_rad = sensing::normalize_angle_rad(heading);
   cmd.speed_mps = params_.mission.cruise_speed_mps;
   send_command(cmd);
 }

@@ -1,18 +1,12 @@
 #pragma once
-// Angle helpers. Angles are radians, counter-clockwise from +x (east).
+// Angle helpers. Angles are radians, counter-clockwise from +x (east); an angle is wrapped
+// into (-pi, pi] by sensing::normalize_angle_rad (firmware/sensing/angle.hpp), the one
+// implementation the firmware and the simulator share.
 #include <cmath>
-#include <numbers>
 
 #include "hal/vec2.hpp"
 
 namespace cpt::guidance {
-
-// a wrapped into (-pi, pi]. Bounded: fmod, not a loop.
-inline double wrap_pi(double a) {
-  double w = std::fmod(a + std::numbers::pi, 2.0 * std::numbers::pi);
-  if (w <= 0.0) w += 2.0 * std::numbers::pi;
-  return w - std::numbers::pi;
-}
 
 inline hal::Vec2 unit(double angle_rad) { return {std::cos(angle_rad), std::sin(angle_rad)}; }
 

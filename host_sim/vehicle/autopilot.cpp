@@ -4,14 +4,9 @@
 #include <cmath>
 #include <numbers>
 
-namespace cpt::sim {
+#include "firmware/sensing/angle.hpp"
 
-double wrap_angle(double a_rad) {
-  constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  double w = std::remainder(a_rad, kTwoPi);  // [-pi, pi]
-  if (w <= -std::numbers::pi) w += kTwoPi;
-  return w;
-}
+namespace cpt::sim {
 
 HeadingAutopilot::HeadingAutopilot(const VehicleParams& p, const DerivedVehicle& d)
     : kp_(d.heading_kp),
@@ -24,7 +19,7 @@ double HeadingAutopilot::rudder_demand(double setpoint_rad, double heading_rad,
   // Below half of cruise the schedule stops growing: the rudder has little authority there.
   const double u = std::max(surge_mps, 0.5 * cruise_mps_);
   const double schedule = (cruise_mps_ / u) * (cruise_mps_ / u);
-  const double error = wrap_angle(setpoint_rad - heading_rad);
+  const double error = sensing::normalize_angle_rad(setpoint_rad - heading_rad);
   const double demand = schedule * (kp_ * error - kd_ * yaw_rate_rad_s);
   return std::clamp(demand, -max_rudder_rad_, max_rudder_rad_);
 }

@@ -11,9 +11,6 @@
 
 namespace cpt::sim {
 
-// Wraps an angle to (-pi, pi].
-double wrap_angle(double a_rad);
-
 class HeadingAutopilot {
  public:
   HeadingAutopilot(const VehicleParams& p, const DerivedVehicle& d);

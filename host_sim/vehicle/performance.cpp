@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "firmware/sensing/angle.hpp"
 #include "host_sim/vehicle/vehicle.hpp"
 
 namespace cpt::sim {
@@ -109,7 +110,7 @@ TurnMeasurement measure_turn_with_rudder(const VehicleParams& p, double rudder_r
   m.sway_mps = t.sway_mps;
   m.yaw_rate_rad_s = t.yaw_rate_rad_s;
   const double course = std::atan2(t.ground_velocity_mps.y, t.ground_velocity_mps.x);
-  m.drift_angle_rad = wrap_angle(t.heading_rad - course);
+  m.drift_angle_rad = sensing::normalize_angle_rad(t.heading_rad - course);
   m.period_s = period > 0.0 ? period : std::nan("");
   return m;
 }

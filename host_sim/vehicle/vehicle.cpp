@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "firmware/sensing/angle.hpp"
+
 namespace cpt::sim {
 
 Vehicle::Vehicle(const VehicleParams& params, const VehiclePose& initial)
@@ -25,15 +27,15 @@ Vehicle::Vehicle(const VehicleParams& params, const VehiclePose& initial)
   state_(0) = initial.surge_mps;
   state_(3) = initial.position_m.x;
   state_(4) = initial.position_m.y;
-  state_(5) = wrap_angle(initial.heading_rad);
+  state_(5) = sensing::normalize_angle_rad(initial.heading_rad);
   depth_m_ = initial.depth_m;
   // Start in trim: the thrust that holds the initial speed, already spun up.
   thrust_n_ = -params.X_uu_kg_per_m * initial.surge_mps * initial.surge_mps;
-  setpoint_ = {wrap_angle(initial.heading_rad), initial.surge_mps, initial.depth_m};
+  setpoint_ = {sensing::normalize_angle_rad(initial.heading_rad), initial.surge_mps, initial.depth_m};
 }
 
 void Vehicle::set_setpoint(const VehicleSetpoint& sp) {
-  if (std::isfinite(sp.heading_rad)) setpoint_.heading_rad = wrap_angle(sp.heading_rad);
+  if (std::isfinite(sp.heading_rad)) setpoint_.heading_rad = sensing::normalize_angle_rad(sp.heading_rad);
   if (std::isfinite(sp.speed_mps)) {
     setpoint_.speed_mps = std::clamp(sp.speed_mps, 0.0, params_.max_speed_mps);
   }
@@ -76,7 +78,7 @@ void Vehicle::step(double dt_s, const FlowField& flow) {
   const double u = state_(0), r = state_(2), psi = state_(5);
   // Autopilots (or the overrides) decide the actuator demands from the state at the step start.
   const double rudder_demand = rudder_override_.value_or(
-      heading_ap_.rudder_demand(setpoint_.heading_rad, wrap_angle(psi), r, u));
+      heading_ap_.rudder_demand(setpoint_.heading_rad, sensing::normalize_angle_rad(psi), r, u));
   const double thrust_demand =
       thrust_override_.value_or(speed_ap_.thrust_demand(setpoint_.speed_mps, u, dt_s));
   // Actuators: a rate-limited rudder, a first-order thruster (exact discretisation); both are
@@ -105,7 +107,7 @@ void Vehicle::refresh_current(const FlowField& flow) {
 VehicleTruth Vehicle::truth() const {
   VehicleTruth t;
   t.position_m = {state_(3), state_(4)};
-  t.heading_rad = wrap_angle(state_(5));
+  t.heading_rad = sensing::normalize_angle_rad(state_(5));
   t.depth_m = depth_m_;
   t.surge_mps = state_(0);
   t.sway_mps = state_(1);

@@ -11,22 +11,16 @@
 #include "firmware/guidance/find_plume_planner.hpp"
 #include "firmware/guidance/geofence.hpp"
 #include "firmware/guidance/waypoint_follower.hpp"
+#include "firmware/sensing/angle.hpp"
 
 namespace {
 
 using cpt::hal::Status;
 using cpt::hal::Vec2;
 using namespace cpt::guidance;
+using cpt::sensing::normalize_angle_rad;
 
 constexpr double kPi = std::numbers::pi;
-
-TEST(Angles, WrapIntoMinusPiPi) {
-  EXPECT_NEAR(wrap_pi(3 * kPi), kPi, 1e-12);
-  EXPECT_NEAR(wrap_pi(-3 * kPi), kPi, 1e-12);  // -pi is represented as +pi
-  EXPECT_NEAR(wrap_pi(0.5), 0.5, 1e-15);
-  EXPECT_NEAR(wrap_pi(2 * kPi + 0.25), 0.25, 1e-12);
-  EXPECT_NEAR(wrap_pi(-kPi / 2 - 4 * kPi), -kPi / 2, 1e-12);
-}
 
 TEST(Cloverleaf, FirstLeafPointsDownFlowAndEveryLeafIsLongerThanTheTurningRadius) {
   CloverleafPlanner p;
@@ -64,7 +58,7 @@ TEST(Cloverleaf, LeavesAreEvenlySpacedAndThePatternRepeatsNRe) {
   }
   ASSERT_EQ(axes.size(), 4u * 3u);
   for (std::size_t i = 0; i < axes.size(); ++i) {
-    EXPECT_NEAR(wrap_pi(axes[i] - (kPi / 2 + (i % 4) * kPi / 2)), 0.0, 1e-9) << i;
+    EXPECT_NEAR(normalize_angle_rad(axes[i] - (kPi / 2 + (i % 4) * kPi / 2)), 0.0, 1e-9) << i;
   }
   Vec2 none;
   EXPECT_EQ(p.current(none), Status::kNoData);
@@ -87,8 +81,8 @@ TEST(Cloverleaf, FirstLeafChoosesWhereTheCastStartsAndTheDownFlowLeafComesLast) 
     p.advance();  // back to the centre
   }
   ASSERT_EQ(axes.size(), 3u);
-  EXPECT_NEAR(wrap_pi(axes[0] - 2 * kPi / 3), 0.0, 1e-9);  // up-flow diagonal, left
-  EXPECT_NEAR(wrap_pi(axes[1] + 2 * kPi / 3), 0.0, 1e-9);  // up-flow diagonal, right
+  EXPECT_NEAR(normalize_angle_rad(axes[0] - 2 * kPi / 3), 0.0, 1e-9);  // up-flow diagonal, left
+  EXPECT_NEAR(normalize_angle_rad(axes[1] + 2 * kPi / 3), 0.0, 1e-9);  // up-flow diagonal, right
   EXPECT_NEAR(axes[2], 0.0, 1e-9);                         // down-flow, last
 }
 

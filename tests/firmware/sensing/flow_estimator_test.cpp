@@ -591,6 +591,9 @@ TEST(SensingAngle, NormalisationMapsOntoMinusPiExclusiveToPiInclusive) {
   EXPECT_EQ(normalize_angle_rad(kPi), kPi);
   EXPECT_EQ(normalize_angle_rad(-kPi), kPi);  // the same direction, one representation
   EXPECT_EQ(normalize_angle_rad(3 * kPi), kPi);
+  EXPECT_EQ(normalize_angle_rad(-3 * kPi), kPi);
+  EXPECT_NEAR(normalize_angle_rad(-kPi / 2 - 4 * kPi), -kPi / 2, 1e-15);
+  EXPECT_EQ(normalize_angle_rad(0.25), 0.25);  // inside (-pi, pi]: unchanged, bit for bit
   EXPECT_NEAR(normalize_angle_rad(2 * kPi + 0.5), 0.5, 1e-15);
   EXPECT_NEAR(normalize_angle_rad(-2 * kPi - 0.5), -0.5, 1e-15);
   EXPECT_NEAR(normalize_angle_rad(181 * kDeg), -179 * kDeg, 1e-15);

@@ -336,14 +336,6 @@ TEST(Autopilot, SetpointsAreClampedAndNonFiniteOnesIgnored) {
   EXPECT_EQ(v.setpoint().depth_m, 100.0);
 }
 
-TEST(Autopilot, WrapAngleMapsToMinusPiExclusivePiInclusive) {
-  EXPECT_DOUBLE_EQ(wrap_angle(kPi), kPi);
-  EXPECT_DOUBLE_EQ(wrap_angle(-kPi), kPi);
-  EXPECT_NEAR(wrap_angle(3.0 * kPi / 2.0), -kPi / 2.0, 1e-15);
-  EXPECT_NEAR(wrap_angle(-7.0 * kPi / 2.0), kPi / 2.0, 1e-14);
-  EXPECT_EQ(wrap_angle(0.25), 0.25);
-}
-
 // ---------------------------------------------------------------- currents ------------------
 
 TEST(Vehicle, InAUniformCurrentTheGroundTrackIsTheWaterTrackPlusTheCurrent) {
