@@ -5,20 +5,24 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <utility>
 
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "firmware/app/payload_app.hpp"
 #include "firmware/siz/lcdp_queue.hpp"
 #include "firmware/siz/siz_f.hpp"
 #include "host_sim/cli/command_error.hpp"
 #include "host_sim/cli/commands.hpp"
 #include "host_sim/cli/lcdp_csv.hpp"
+#include "host_sim/scenario/firmware_params_json.hpp"
+#include "host_sim/scenario/json_reader.hpp"
 
 namespace cpt::sim {
 namespace {
 
-constexpr std::size_t kQueueCapacity = 128;  // the firmware's default
+// The payload application's own queue, so that a file the vehicle could hold is accepted.
+constexpr std::size_t kQueueCapacity = app::PayloadApp::kLcdpCapacity;
 
 struct SizOptions {
   double eps_f_m = siz::SizParams{}.eps_f_m;
@@ -33,37 +37,50 @@ struct SizOptions {
   std::string file;
 };
 
+// Each option and the params-file key it sets.
+constexpr std::pair<const char*, const char*> kOptionKeys[] = {
+    {"--eps-f", "siz.eps_f_m"},
+    {"--n-min", "siz.n_min"},
+    {"--n-ini", "siz.n_ini"},
+    {"--endpoint-gap-fraction", "siz.endpoint_gap_fraction"},
+    {"--endpoint-max-shift", "siz.endpoint_max_shift_m"},
+    {"--cross-flow-front-count", "siz.cross_flow_front_count"},
+};
+
+// A params-file error ("siz.n_min: must be <= siz.n_ini") in the options' names.
+std::string in_option_names(std::string message) {
+  for (const auto& [option, key] : kOptionKeys) {
+    const std::string k = key;
+    for (std::size_t at = message.find(k); at != std::string::npos; at = message.find(k, at)) {
+      message.replace(at, k.size(), option);
+      at += std::string(option).size();
+    }
+  }
+  return message;
+}
+
+// The options are read as the "siz" section of a params file, so their ranges and the rule
+// N_min <= N_ini are the params-file reader's (the firmware's own limits), not a second copy.
 siz::SizParams to_params(const SizOptions& o) {
-  if (!std::isfinite(o.eps_f_m) || o.eps_f_m <= 0.0 || o.eps_f_m > siz::SizParams::kMaxEpsF_m) {
-    throw CommandError(
-        fmt::format("--eps-f must be a finite number in (0, {}] m", siz::SizParams::kMaxEpsF_m));
-  }
-  if (o.n_ini < 1 || o.n_ini > static_cast<int>(kQueueCapacity)) {
-    throw CommandError(fmt::format("--n-ini must be in [1, {}]", kQueueCapacity));
-  }
-  if (o.n_min < 1 || o.n_min > o.n_ini) throw CommandError("--n-min must be in [1, n-ini]");
   if (!std::isfinite(o.flow_dir_deg)) throw CommandError("--flow-dir-deg must be finite");
-  if (!(o.endpoint_gap_fraction >= 0.0 &&
-        o.endpoint_gap_fraction <= siz::SizParams::kMaxGapFraction)) {
-    throw CommandError(fmt::format("--endpoint-gap-fraction must be in [0, {}]",
-                                   siz::SizParams::kMaxGapFraction));
+  const nlohmann::json file = {{"siz",
+                                {{"eps_f_m", o.eps_f_m},
+                                 {"n_min", o.n_min},
+                                 {"n_ini", o.n_ini},
+                                 {"endpoint_gap_fraction", o.endpoint_gap_fraction},
+                                 {"endpoint_max_shift_m", o.endpoint_max_shift_m},
+                                 {"hold_while_front_advances", o.hold_while_front_advances},
+                                 {"cross_flow_front_count", o.cross_flow_front_count}}}};
+  // The paper's rule otherwise: every other SIZ_F key keeps SizParams' default.
+  app::PayloadParams params;
+  params.siz = siz::SizParams{};
+  try {
+    JsonReader reader(file, "");
+    read_firmware_params(reader, params);
+  } catch (const ScenarioError& e) {
+    throw CommandError(in_option_names(e.what()));
   }
-  if (!(o.endpoint_max_shift_m >= 0.0 && o.endpoint_max_shift_m <= siz::SizParams::kMaxShift_m)) {
-    throw CommandError(
-        fmt::format("--endpoint-max-shift must be in [0, {}] m", siz::SizParams::kMaxShift_m));
-  }
-  if (o.cross_flow_front_count < 1 || o.cross_flow_front_count > static_cast<int>(kQueueCapacity)) {
-    throw CommandError(fmt::format("--cross-flow-front-count must be in [1, {}]", kQueueCapacity));
-  }
-  siz::SizParams p;
-  p.eps_f_m = o.eps_f_m;
-  p.n_min = static_cast<std::uint16_t>(o.n_min);
-  p.n_ini = static_cast<std::uint16_t>(o.n_ini);
-  p.endpoint_gap_fraction = o.endpoint_gap_fraction;
-  p.endpoint_max_shift_m = o.endpoint_max_shift_m;
-  p.hold_while_front_advances = o.hold_while_front_advances;
-  p.cross_flow_front_count = static_cast<std::uint16_t>(o.cross_flow_front_count);
-  return p;
+  return params.siz;
 }
 
 void run_siz(const SizOptions& options) {

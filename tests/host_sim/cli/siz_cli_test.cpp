@@ -193,7 +193,17 @@ TEST(SizCli, ARangeErrorStatesTheBoundAsTheDocsDo) {
     args.emplace_back(a);
   }
   const auto r = run_cpt_sim(args);
-  expect_rejected(r, "--endpoint-max-shift must be in [0, 100] m");  // not "100.000000"
+  // The params-file reader's message, in the option's name (not "100.000000").
+  expect_rejected(r, "--endpoint-max-shift: must be in [0, 100], got 101");
+}
+
+TEST(SizCli, TheRuleBetweenTwoOptionsNamesBoth) {
+  auto args = kParams;  // --n-min 3 --n-ini 5
+  for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+    if (args[i] == "--n-min") args[i + 1] = "6";
+  }
+  args.emplace_back(CPT_EXAMPLES_DIR "/lcdps_paper.csv");
+  expect_rejected(run_cpt_sim(args), "--n-min: must be <= --n-ini");
 }
 
 TEST(SizCli, HelpDocumentsEveryOption) {
