@@ -13,6 +13,8 @@ namespace {
 // scenario's values (Scenario::default_firmware), not the firmware's limits. What the firmware
 // accepts, whether a key is an integer and how its value is read and written all come from
 // the params-file map (firmware_params_json.cpp), so that map is the only list of fields.
+// The detection threshold's default bounds end below the near-source rule's (a detection
+// threshold at or above it is refused), so that no default search wastes evaluations there.
 struct CatalogueEntry {
   const char* name;
   const char* unit;
@@ -38,7 +40,7 @@ constexpr CatalogueEntry kEntries[] = {
     {"near_source.confirm_samples", "", 1.0, 3.0, Scale::kLinear},
     {"cloverleaf.leaf_length_m", "m", 13.0, 40.0, Scale::kLinear},
     {"cloverleaf.repetitions", "", 1.0, 4.0, Scale::kLinear},
-    {"detector.threshold", "sensor units", 1e8, 1e11, Scale::kLog10},
+    {"detector.threshold", "sensor units", 1e8, 1e10, Scale::kLog10},
     {"find_plume.lane_spacing_m", "m", 5.0, 50.0, Scale::kLinear},
     {"find_plume.trace_threshold", "sensor units", 3e8, 5e9, Scale::kLog10},
     {"find_plume.focus_half_width_m", "m", 5.0, 50.0, Scale::kLinear},

@@ -116,7 +116,7 @@ TEST(TuningCatalogue, SearchValuesAreClampedIntoTheBounds) {
 }
 
 TEST(TuningCatalogue, TheThresholdIsSearchedInLog10) {
-  const TunedParameter t = parse_parameter_spec("detector.threshold");
+  const TunedParameter t = parse_parameter_spec("detector.threshold=1e8:1e11");
   EXPECT_DOUBLE_EQ(t.search_lo(), 8.0);
   EXPECT_DOUBLE_EQ(t.search_hi(), 11.0);
   EXPECT_NEAR(t.to_search(6e9), std::log10(6e9), 1e-15);
@@ -124,6 +124,10 @@ TEST(TuningCatalogue, TheThresholdIsSearchedInLog10) {
   EXPECT_NEAR(t.from_search(t.to_search(3.3e9)), 3.3e9, 3.3e9 * 1e-14);
   EXPECT_DOUBLE_EQ(t.initial_step(), 0.75);  // a quarter of three decades
   EXPECT_EQ(t.from_search(11.0 + 1e-12), 1e11);  // never beyond hi
+}
+
+TEST(TuningCatalogue, TheDefaultDetectionThresholdBoundsEndBelowTheNearSourceRulesBounds) {
+  EXPECT_LT(entry("detector.threshold").default_hi, entry("near_source.concentration").default_lo);
 }
 
 TEST(TuningCatalogue, TheInitialStepIsAQuarterOfTheRange) {

@@ -157,7 +157,7 @@ TEST(TuningCli, HelpDocumentsTheObjectiveAndEveryOption) {
                            "cache hit", "log10", "--algorithm", "--param", "--max-evals", "--runs",
                            "--seed", "--jobs", "--time-weight", "--scenario", "--params", "--out",
                            "--trace", "--validate-runs", "--validate-seed", "mpirun",
-                           "detector.threshold [1e+08, 1e+11]"}) {
+                           "detector.threshold [1e+08, 1e+10]"}) {
     EXPECT_NE(r.out.find(text), std::string::npos) << text;
   }
 }
