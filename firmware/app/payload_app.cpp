@@ -5,8 +5,8 @@
 #include <numbers>
 
 #include "firmware/guidance/angles.hpp"
-#include "firmware/sensing/angle.hpp"
 #include "firmware/guidance/current_compensation.hpp"
+#include "firmware/sensing/angle.hpp"
 #include "firmware/sensing/counter.hpp"
 #include "hal/clock.hpp"
 

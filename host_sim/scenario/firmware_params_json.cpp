@@ -202,7 +202,9 @@ class NumericKeyVisitor {
   void seconds_as_us(const char* key, std::uint64_t& us, double lo, double hi) {
     if (!matches(key, lo, hi, false, false)) return;
     if (search_.op == Op::kGet) search_.value = static_cast<double>(us) * 1e-6;
-    if (search_.op == Op::kSet) us = static_cast<std::uint64_t>(std::llround(search_.value * 1e6));
+    if (search_.op == Op::kSet) {
+      us = static_cast<std::uint64_t>(std::llround(std::clamp(search_.value, lo, hi) * 1e6));
+    }
   }
   template <typename Int>
   void integer(const char* key, Int& v, long long lo, long long hi) {

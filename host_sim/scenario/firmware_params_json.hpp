@@ -31,11 +31,12 @@ struct NumericParamKey {
 std::optional<NumericParamKey> numeric_param_key(std::string_view key);
 // The value of numeric key `key` in the file's units; ScenarioError for any other key.
 double numeric_param_value(const app::PayloadParams& params, std::string_view key);
-// Sets numeric key `key` to `value`, in the file's units, as a params file holding it would:
-// an integer is rounded to the nearest (halves away from zero) and held inside the key's
-// range, so it cannot wrap round its field's type. Nothing else is checked (the caller runs
-// PayloadParams::validate()); ScenarioError for a key that is not numeric or a value that is
-// not finite.
+// Sets numeric key `key` to `value`, in the file's units, with the reader's conversions
+// (degrees to radians, seconds to microseconds). Unlike a file, which must hold a whole
+// number for an integer key, an integer is rounded to the nearest (halves away from zero);
+// integers and microseconds are held inside the key's range, so they cannot wrap round their
+// field's type. Nothing else is checked (the caller runs PayloadParams::validate());
+// ScenarioError for a key that is not numeric or a value that is not finite.
 void set_numeric_param(app::PayloadParams& params, std::string_view key, double value);
 
 // A params file: a JSON object with the firmware keys (as in a scenario's "firmware").

@@ -1,17 +1,19 @@
 #include "host_sim/scenario/json_reader.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <numbers>
-#include <sstream>
 
 namespace cpt::sim {
 namespace {
 
+// The shortest text that reads back as v: a value just past a bound is shown as it is
+// (1000.0001, not the 6-digit "1000" that would contradict the bound it broke).
 std::string format(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 }  // namespace

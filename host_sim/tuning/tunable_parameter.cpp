@@ -5,6 +5,8 @@
 #include <cmath>
 #include <optional>
 #include <set>
+#include <stdexcept>
+#include <string>
 
 namespace cpt::sim::tuning {
 namespace {

@@ -151,6 +151,9 @@ TEST(ScenarioJson, WrongTypesAreErrorsNamingTheKey) {
 TEST(ScenarioJson, OutOfRangeValuesAreErrorsNamingTheKey) {
   EXPECT_EQ(error_of(json::parse(R"({"firmware": {"siz": {"eps_f_m": -1}}})")),
             "firmware.siz.eps_f_m: must be in (0, 1000], got -1");
+  // Every digit it takes to show the value that broke the bound.
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"siz": {"eps_f_m": 1000.0001}}})")),
+            "firmware.siz.eps_f_m: must be in (0, 1000], got 1000.0001");
   EXPECT_EQ(error_of(json::parse(R"({"dvl": {"dropout_probability": 1.5}})")).substr(0, 24),
             "dvl.dropout_probability:");
   EXPECT_EQ(error_of(json::parse(R"({"firmware": {"siz": {"n_min": 9, "n_ini": 4}}})")),

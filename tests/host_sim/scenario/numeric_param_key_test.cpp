@@ -81,6 +81,9 @@ TEST(NumericParamKey, ValuesAreReadAndWrittenAsAParamsFileWould) {
   set_numeric_param(p, "detector.max_age_s", 0.25);  // seconds in, microseconds in the struct
   EXPECT_EQ(p.detector.max_age_us, 250'000u);
   EXPECT_EQ(numeric_param_value(p, "detector.max_age_s"), 0.25);
+  set_numeric_param(p, "detector.max_age_s", 0.0035007);  // to the nearest microsecond
+  EXPECT_EQ(p.detector.max_age_us, 3501u);
+  EXPECT_EQ(p.detector.max_age_us, read_file("detector", "max_age_s", 0.0035007).detector.max_age_us);
 }
 
 TEST(NumericParamKey, SettingOneKeyChangesNoOther) {
@@ -91,7 +94,7 @@ TEST(NumericParamKey, SettingOneKeyChangesNoOther) {
   EXPECT_EQ(cpt::sim::firmware_params_to_json(p), cpt::sim::firmware_params_to_json(expected));
 }
 
-TEST(NumericParamKey, IntegersAreRoundedAndHeldInsideTheirRange) {
+TEST(NumericParamKey, IntegersAndMicrosecondsAreRoundedAndHeldInsideTheirRange) {
   PayloadParams p;
   set_numeric_param(p, "siz.n_min", 4.5);
   EXPECT_EQ(p.siz.n_min, 5);  // halves away from zero
@@ -99,6 +102,8 @@ TEST(NumericParamKey, IntegersAreRoundedAndHeldInsideTheirRange) {
   EXPECT_EQ(p.cloverleaf.repetitions, 10);
   set_numeric_param(p, "cloverleaf.repetitions", -3.0);
   EXPECT_EQ(p.cloverleaf.repetitions, 1);
+  set_numeric_param(p, "detector.max_age_s", -1.0);  // microseconds: held at 0.001 s, not wrapped
+  EXPECT_EQ(p.detector.max_age_us, 1'000u);
 }
 
 TEST(NumericParamKey, ANonFiniteValueIsRefusedAndChangesNothing) {

@@ -146,6 +146,10 @@ TEST(TuningCatalogue, BoundsAreChecked) {
   EXPECT_THROW(TunedParameter(entry("siz.n_min"), 2.5, 8), TuningError);
   EXPECT_THROW(TunedParameter(entry("cloverleaf.repetitions"), 1, 11), TuningError);
   EXPECT_THROW(TunedParameter(entry("detector.threshold"), 0, 1e9), TuningError);  // no log10(0)
+  // These two keys accept 0 (the trace focus or the rule off), a log10 search does not.
+  EXPECT_THROW(TunedParameter(entry("find_plume.trace_threshold"), 0, 5e9), TuningError);
+  EXPECT_THROW(TunedParameter(entry("near_source.concentration"), 0, 1e11), TuningError);
+  EXPECT_NO_THROW(TunedParameter(entry("find_plume.trace_threshold"), 1e8, 5e9));
   EXPECT_THROW(TunedParameter(entry("behaviour.beta_deg"), 0, 90), TuningError);
   EXPECT_NO_THROW(TunedParameter(eps, 0.5, 1000));
 }
