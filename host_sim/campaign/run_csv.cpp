@@ -1,19 +1,11 @@
 #include "host_sim/campaign/run_csv.hpp"
 
-#include <charconv>
 #include <fstream>
 #include <stdexcept>
 
+#include "host_sim/text/shortest_number.hpp"
+
 namespace cpt::sim::campaign {
-namespace {
-
-std::string number(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-}  // namespace
 
 void write_runs_csv(std::ostream& out, const CampaignRuns& runs) {
   if (runs.indices.size() != runs.results.size()) {
@@ -25,13 +17,13 @@ void write_runs_csv(std::ostream& out, const CampaignRuns& runs) {
     out << runs.indices[k] << ',' << r.seed << ',' << to_string(r.outcome) << ','
         << (r.declared ? 1 : 0) << ',';
     if (r.declared) {
-      out << number(r.source_m.x) << ',' << number(r.source_m.y) << ',' << number(r.error_m)
-          << ',' << number(r.identification_time_s);
+      out << shortest_number(r.source_m.x) << ',' << shortest_number(r.source_m.y) << ',' << shortest_number(r.error_m)
+          << ',' << shortest_number(r.identification_time_s);
     } else {
       out << ",,,";
     }
-    out << ',' << r.lcdps << ',' << number(r.distance_m) << ',' << (r.home_reached ? 1 : 0)
-        << ',' << number(r.mission_time_s) << ','
+    out << ',' << r.lcdps << ',' << shortest_number(r.distance_m) << ',' << (r.home_reached ? 1 : 0)
+        << ',' << shortest_number(r.mission_time_s) << ','
         << (r.declared ? app::to_string(r.declared_by) : "") << '\n';
   }
 }

@@ -1,22 +1,12 @@
 #include "host_sim/scenario/json_reader.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <numbers>
 
+#include "host_sim/text/shortest_number.hpp"
+
 namespace cpt::sim {
-namespace {
-
-// The shortest text that reads back as v: a value just past a bound is shown as it is
-// (1000.0001, not the 6-digit "1000" that would contradict the bound it broke).
-std::string format(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-}  // namespace
 
 nlohmann::json parse_json_file(const std::string& path) {
   std::ifstream in(path);
@@ -64,8 +54,10 @@ void JsonReader::number(const char* key, double& out, double lo, double hi, Boun
   const double x = v.get<double>();
   const bool low_ok = lo_bound == Bound::kInclusive ? x >= lo : x > lo;
   if (!std::isfinite(x) || !low_ok || x > hi) {
+    // Every digit of the value: 1000.0001 shown as "1000" would contradict the bound it broke.
     fail(key, "must be in " + std::string(lo_bound == Bound::kInclusive ? "[" : "(") +
-                  format(lo) + ", " + format(hi) + "], got " + format(x));
+                  shortest_number(lo) + ", " + shortest_number(hi) + "], got " +
+                  shortest_number(x));
   }
   out = x;
 }

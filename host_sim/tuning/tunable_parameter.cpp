@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "host_sim/text/shortest_number.hpp"
+
 namespace cpt::sim::tuning {
 namespace {
 
@@ -63,12 +65,6 @@ std::vector<TunableParameter> build_catalogue() {
 
 std::string in_quotes(std::string_view s) { return "'" + std::string(s) + "'"; }
 
-std::string shortest(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 double parse_bound(std::string_view text, std::string_view spec) {
   double v = 0.0;
   const char* end = text.data() + text.size();
@@ -115,19 +111,19 @@ TunedParameter::TunedParameter(const TunableParameter& spec, double lo, double h
   const std::string who = std::string(spec.name) + ": ";
   if (!std::isfinite(lo) || !std::isfinite(hi)) throw TuningError(who + "bounds must be finite");
   if (!(lo < hi)) {
-    throw TuningError(who + "lower bound " + shortest(lo) + " must be below the upper bound " +
-                      shortest(hi));
+    throw TuningError(who + "lower bound " + shortest_number(lo) + " must be below the upper bound " +
+                      shortest_number(hi));
   }
   // A log10 search needs a positive lower bound even where the key accepts 0 (0: off).
   const bool lo_exclusive =
       spec.limit_lo_exclusive || (spec.scale == Scale::kLog10 && spec.limit_lo <= 0.0);
   if (lo < spec.limit_lo || (lo_exclusive && lo <= spec.limit_lo) || hi > spec.limit_hi) {
     throw TuningError(who + "bounds must lie within " + (lo_exclusive ? "(" : "[") +
-                      shortest(spec.limit_lo) + ", " + shortest(spec.limit_hi) + "]");
+                      shortest_number(spec.limit_lo) + ", " + shortest_number(spec.limit_hi) + "]");
   }
   if (spec.integer && (lo != std::round(lo) || hi != std::round(hi))) {
-    throw TuningError(who + "an integer parameter needs integer bounds, not " + shortest(lo) +
-                      ":" + shortest(hi));
+    throw TuningError(who + "an integer parameter needs integer bounds, not " + shortest_number(lo) +
+                      ":" + shortest_number(hi));
   }
 }
 

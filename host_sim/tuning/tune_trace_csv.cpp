@@ -1,18 +1,15 @@
 #include "host_sim/tuning/tune_trace_csv.hpp"
 
-#include <charconv>
 #include <optional>
+
+#include "host_sim/text/shortest_number.hpp"
 
 namespace cpt::sim::tuning {
 namespace {
 
-std::string number(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
+std::string number(const std::optional<double>& v) {
+  return v ? shortest_number(*v) : std::string();
 }
-
-std::string number(const std::optional<double>& v) { return v ? number(*v) : std::string(); }
 
 }  // namespace
 
