@@ -17,8 +17,8 @@ void write_runs_csv(std::ostream& out, const CampaignRuns& runs) {
     out << runs.indices[k] << ',' << r.seed << ',' << to_string(r.outcome) << ','
         << (r.declared ? 1 : 0) << ',';
     if (r.declared) {
-      out << shortest_number(r.source_m.x) << ',' << shortest_number(r.source_m.y) << ',' << shortest_number(r.error_m)
-          << ',' << shortest_number(r.identification_time_s);
+      out << shortest_number(r.source_m.x) << ',' << shortest_number(r.source_m.y) << ','
+          << shortest_number(r.error_m) << ',' << shortest_number(r.identification_time_s);
     } else {
       out << ",,,";
     }

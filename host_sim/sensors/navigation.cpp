@@ -58,7 +58,7 @@ void NavigationModel::update(std::uint64_t now_us, const VehicleTruth& vehicle) 
   s.position_m = vehicle.position_m + drift_m_ +
                  params_.position_noise_std_m * hal::Vec2{px, py};
   s.heading_rad = sensing::normalize_angle_rad(vehicle.heading_rad + params_.heading_bias_rad +
-                             params_.heading_noise_std_rad * ph);
+                                               params_.heading_noise_std_rad * ph);
   s.depth_m = vehicle.depth_m + params_.depth_noise_std_m * pz;
   if (lost) {
     constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();

@@ -111,8 +111,8 @@ TunedParameter::TunedParameter(const TunableParameter& spec, double lo, double h
   const std::string who = std::string(spec.name) + ": ";
   if (!std::isfinite(lo) || !std::isfinite(hi)) throw TuningError(who + "bounds must be finite");
   if (!(lo < hi)) {
-    throw TuningError(who + "lower bound " + shortest_number(lo) + " must be below the upper bound " +
-                      shortest_number(hi));
+    throw TuningError(who + "lower bound " + shortest_number(lo) +
+                      " must be below the upper bound " + shortest_number(hi));
   }
   // A log10 search needs a positive lower bound even where the key accepts 0 (0: off).
   const bool lo_exclusive =
@@ -122,8 +122,8 @@ TunedParameter::TunedParameter(const TunableParameter& spec, double lo, double h
                       shortest_number(spec.limit_lo) + ", " + shortest_number(spec.limit_hi) + "]");
   }
   if (spec.integer && (lo != std::round(lo) || hi != std::round(hi))) {
-    throw TuningError(who + "an integer parameter needs integer bounds, not " + shortest_number(lo) +
-                      ":" + shortest_number(hi));
+    throw TuningError(who + "an integer parameter needs integer bounds, not " +
+                      shortest_number(lo) + ":" + shortest_number(hi));
   }
 }
 

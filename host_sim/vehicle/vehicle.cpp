@@ -31,11 +31,13 @@ Vehicle::Vehicle(const VehicleParams& params, const VehiclePose& initial)
   depth_m_ = initial.depth_m;
   // Start in trim: the thrust that holds the initial speed, already spun up.
   thrust_n_ = -params.X_uu_kg_per_m * initial.surge_mps * initial.surge_mps;
-  setpoint_ = {sensing::normalize_angle_rad(initial.heading_rad), initial.surge_mps, initial.depth_m};
+  setpoint_ = {state_(5), initial.surge_mps, initial.depth_m};
 }
 
 void Vehicle::set_setpoint(const VehicleSetpoint& sp) {
-  if (std::isfinite(sp.heading_rad)) setpoint_.heading_rad = sensing::normalize_angle_rad(sp.heading_rad);
+  if (std::isfinite(sp.heading_rad)) {
+    setpoint_.heading_rad = sensing::normalize_angle_rad(sp.heading_rad);
+  }
   if (std::isfinite(sp.speed_mps)) {
     setpoint_.speed_mps = std::clamp(sp.speed_mps, 0.0, params_.max_speed_mps);
   }

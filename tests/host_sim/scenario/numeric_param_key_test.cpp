@@ -83,7 +83,8 @@ TEST(NumericParamKey, ValuesAreReadAndWrittenAsAParamsFileWould) {
   EXPECT_EQ(numeric_param_value(p, "detector.max_age_s"), 0.25);
   set_numeric_param(p, "detector.max_age_s", 0.0035007);  // to the nearest microsecond
   EXPECT_EQ(p.detector.max_age_us, 3501u);
-  EXPECT_EQ(p.detector.max_age_us, read_file("detector", "max_age_s", 0.0035007).detector.max_age_us);
+  EXPECT_EQ(p.detector.max_age_us,
+            read_file("detector", "max_age_s", 0.0035007).detector.max_age_us);
 }
 
 TEST(NumericParamKey, SettingOneKeyChangesNoOther) {
@@ -111,7 +112,8 @@ TEST(NumericParamKey, ANonFiniteValueIsRefusedAndChangesNothing) {
   EXPECT_THROW(set_numeric_param(p, "siz.n_min", std::nan("")), ScenarioError);
   EXPECT_THROW(set_numeric_param(p, "siz.eps_f_m", std::numeric_limits<double>::infinity()),
                ScenarioError);
-  EXPECT_EQ(cpt::sim::firmware_params_to_json(p), cpt::sim::firmware_params_to_json(PayloadParams{}));
+  EXPECT_EQ(cpt::sim::firmware_params_to_json(p),
+            cpt::sim::firmware_params_to_json(PayloadParams{}));
 }
 
 }  // namespace
