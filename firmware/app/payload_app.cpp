@@ -154,6 +154,7 @@ void PayloadApp::control_task(PayloadApp& app, std::uint64_t now_us) {
   in.navigation_ok = nav_ok;
   in.new_detection = app.pending_detection_;
   in.goal_reached = app.goal_reached_;
+  app.check_deadline(now_us);
   in.reacquire_done = app.machine_.behaviour == Behaviour::kReacquire && app.cloverleaf_.done();
   in.source_declared = app.telemetry_.source_declared;
   app.pending_detection_ = false;
@@ -229,14 +230,7 @@ void PayloadApp::record_lcdp(std::uint64_t now_us) {
   log(hal::LogEvent::kLcdp, d.position_m.x, d.position_m.y, upflow,
       static_cast<double>(lcdps_.recorded()));
 
-  // The ranking frame (SizParams::mean_flow_frame); directions that cancel out give no mean
-  // axis, and the current up-flow direction ranks instead.
-  double frame_upflow = upflow;
-  if (params_.siz.mean_flow_frame) {
-    double mean = 0.0;
-    if (hal::ok(lcdps_.mean_upflow_rad(mean))) frame_upflow = mean;
-  }
-  const siz::SizResult result = siz_.evaluate(lcdps_, frame_upflow - std::numbers::pi);
+  const siz::SizResult result = siz_.evaluate(lcdps_, siz_flow_dir(upflow));
   telemetry_.last_siz = result;
   if (!result.declared || telemetry_.source_declared) return;
   hal::Vec2 source = result.source_m;
@@ -246,6 +240,35 @@ void PayloadApp::record_lcdp(std::uint64_t now_us) {
         siz::anchor_to_peak(detection_peaks_, sp.anchor_radius_m, sp.anchor_shift_m, source);
   }
   declare_source(source, DeclaredBy::kSizF, now_us);
+}
+
+double PayloadApp::siz_flow_dir(double upflow_rad) const {
+  // Directions that cancel out give no mean axis; the current up-flow direction ranks then.
+  double frame_upflow = upflow_rad;
+  if (params_.siz.mean_flow_frame) {
+    double mean = 0.0;
+    if (hal::ok(lcdps_.mean_upflow_rad(mean))) frame_upflow = mean;
+  }
+  return frame_upflow - std::numbers::pi;
+}
+
+void PayloadApp::check_deadline(std::uint64_t now_us) {
+  const siz::DeadlineParams& d = params_.deadline;
+  if (!d.enabled() || telemetry_.source_declared || !telemetry_.mission_started ||
+      !behaviour::has_transition(machine_.behaviour, behaviour::Event::kSourceDeclared)) {
+    return;
+  }
+  // validate() keeps lead_s < t_max_s, so the difference is positive.
+  const std::uint64_t due_us = seconds_to_us(params_.behaviour.t_max_s - d.lead_s);
+  const std::uint64_t start_us = telemetry_.mission_start_us;
+  if (now_us < start_us || now_us - start_us < due_us) return;
+  hal::Vec2 source{};
+  // The last valid up-flow direction, as the LCDPs' own (none yet: the vehicle's heading).
+  const double upflow = has_upflow_ ? upflow_rad_ : navigation_.heading_rad;
+  const siz::DeadlineBasis basis =
+      siz::deadline_estimate(d, siz_, lcdps_, detection_peaks_, siz_flow_dir(upflow), source);
+  telemetry_.deadline_basis = basis;
+  if (basis != siz::DeadlineBasis::kNone) declare_source(source, DeclaredBy::kDeadline, now_us);
 }
 
 hal::Vec2 PayloadApp::goal_for_behaviour(hal::Vec2 p, bool& waypoint_goal) const {

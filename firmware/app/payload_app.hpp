@@ -23,6 +23,7 @@
 #include "firmware/sensing/chemical_detector.hpp"
 #include "firmware/sensing/flow_estimator.hpp"
 #include "firmware/sensing/sensor_health.hpp"
+#include "firmware/siz/deadline_rule.hpp"
 #include "firmware/siz/detection_peaks.hpp"
 #include "firmware/siz/lcdp_queue.hpp"
 #include "firmware/siz/siz_f.hpp"
@@ -70,6 +71,7 @@ struct Telemetry {
   std::uint64_t declared_at_us = 0;
   DeclaredBy declared_by = DeclaredBy::kNone;
   bool siz_anchored = false;  // SIZ_F's point was moved to a detection peak (anchor_radius_m)
+  siz::DeadlineBasis deadline_basis = siz::DeadlineBasis::kNone;  // what the deadline rule used
   std::uint32_t near_source_rejected_non_finite = 0;  // samples the rule could not place
   // counted troubles
   std::uint32_t commands_rejected = 0;
@@ -129,6 +131,12 @@ class PayloadApp {
   // A sample strong enough for the near-source rule (siz::NearSourceRule) declares the source
   // upflow_shift_m up-flow of where it was taken; only while searching.
   void check_near_source(std::uint64_t now_us);
+  // lead_s before T_max with no source declared, the deadline rule's estimate
+  // (siz/deadline_rule.hpp); only while searching.
+  void check_deadline(std::uint64_t now_us);
+  // The direction SIZ_F ranks the LCDPs in (SizParams::mean_flow_frame), from the current
+  // up-flow direction.
+  double siz_flow_dir(double upflow_rad) const;
   // The first declaration stands; later ones (SIZ_F after the rule, say) change nothing.
   void declare_source(hal::Vec2 source_m, DeclaredBy rule, std::uint64_t now_us);
   void steer(std::uint64_t now_us);

@@ -11,6 +11,7 @@
 #include "firmware/guidance/waypoint_follower.hpp"
 #include "firmware/sensing/chemical_detector_params.hpp"
 #include "firmware/sensing/flow_estimator_params.hpp"
+#include "firmware/siz/deadline_rule.hpp"
 #include "firmware/siz/near_source_rule.hpp"
 #include "firmware/siz/siz_params.hpp"
 #include "hal/status.hpp"
@@ -60,6 +61,7 @@ struct PayloadParams {
   behaviour::BehaviourParams behaviour;
   siz::SizParams siz;
   siz::NearSourceParams near_source;
+  siz::DeadlineParams deadline;
   guidance::CloverleafParams cloverleaf;
   guidance::FindPlumeParams find_plume;
   guidance::WaypointParams waypoint;
@@ -68,12 +70,12 @@ struct PayloadParams {
     const hal::Status parts[] = {mission.validate(),   detector.validate(),
                                  flow.validate(),      behaviour.validate(),
                                  siz.validate(),       near_source.validate(),
-                                 cloverleaf.validate(), find_plume.validate(),
-                                 waypoint.validate()};
+                                 deadline.validate(),  cloverleaf.validate(),
+                                 find_plume.validate(), waypoint.validate()};
     for (const hal::Status s : parts) {
       if (!hal::ok(s)) return s;
     }
-    if (!trace_threshold_fits() || !near_source_threshold_fits()) {
+    if (!trace_threshold_fits() || !near_source_threshold_fits() || !deadline_fits()) {
       return hal::Status::kInvalidArgument;
     }
     return hal::Status::kOk;
@@ -91,6 +93,9 @@ struct PayloadParams {
   bool near_source_threshold_fits() const {
     return !near_source.enabled() || near_source.concentration > detector.threshold;
   }
+  // The deadline rule declares lead_s before T_max, so within the mission: a lead of T_max or
+  // more would declare at the start.
+  bool deadline_fits() const { return deadline.lead_s < behaviour.t_max_s; }
 };
 
 }  // namespace cpt::app

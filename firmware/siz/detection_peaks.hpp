@@ -78,6 +78,15 @@ class DetectionPeaks {
     return found;
   }
 
+  // The strongest held peak (ties: the older); false when none is held.
+  bool strongest(DetectionPeak& out) const {
+    for (std::size_t i = 0; i < ring_.size(); ++i) {
+      const DetectionPeak& p = ring_.at(i);
+      if (i == 0 || p.concentration > out.concentration) out = p;
+    }
+    return ring_.size() > 0;
+  }
+
   std::size_t size() const { return ring_.size(); }
   std::uint32_t overwritten() const { return ring_.overwritten(); }
   std::uint32_t rejected_non_finite() const { return rejected_non_finite_; }

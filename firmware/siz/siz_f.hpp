@@ -90,16 +90,19 @@ class SizF {
 
   // flow_dir_rad: where the water currently moves toward, counter-clockwise from +x.
   SizResult evaluate(const LcdpQueue<Capacity>& queue, double flow_dir_rad) {
-    const std::size_t n = queue.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const Lcdp& l = queue.at(i);
-      workspace_[i] = RankedLcdp{0.0, l.position_m, l.sequence};
-    }
-    ++evaluations_;
-    const SizResult result =
-        rank_and_cluster(std::span<RankedLcdp>(workspace_.data(), n), flow_dir_rad, params_);
-    if (result.outcome == SizOutcome::kInvalidFlowDirection) ++rejected_inputs_;
-    return result;
+    return evaluate_with(queue, flow_dir_rad, params_);
+  }
+
+  // The same evaluation as if N_ini = N_min = 1 and hold_while_front_advances were off: the
+  // cluster and its point from however few LCDPs there are (one LCDP is its own cluster).
+  // The deadline rule's (deadline_rule.hpp); declares whenever the queue holds an LCDP and
+  // the direction is finite.
+  SizResult evaluate_relaxed(const LcdpQueue<Capacity>& queue, double flow_dir_rad) {
+    SizParams relaxed = params_;
+    relaxed.n_ini = 1;
+    relaxed.n_min = 1;
+    relaxed.hold_while_front_advances = false;
+    return evaluate_with(queue, flow_dir_rad, relaxed);
   }
 
   const SizParams& params() const { return params_; }
@@ -107,6 +110,20 @@ class SizF {
   std::uint32_t rejected_inputs() const { return rejected_inputs_; }
 
  private:
+  SizResult evaluate_with(const LcdpQueue<Capacity>& queue, double flow_dir_rad,
+                          const SizParams& params) {
+    const std::size_t n = queue.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Lcdp& l = queue.at(i);
+      workspace_[i] = RankedLcdp{0.0, l.position_m, l.sequence};
+    }
+    ++evaluations_;
+    const SizResult result =
+        rank_and_cluster(std::span<RankedLcdp>(workspace_.data(), n), flow_dir_rad, params);
+    if (result.outcome == SizOutcome::kInvalidFlowDirection) ++rejected_inputs_;
+    return result;
+  }
+
   SizParams params_{};
   std::array<RankedLcdp, Capacity> workspace_{};
   std::uint32_t evaluations_ = 0;

@@ -41,7 +41,7 @@ RunRecord decode(const RecordWords& w) {
   if (w[10] != check_word(w)) throw std::runtime_error("campaign record: bad check word");
   const std::uint64_t flags = w[2];
   if ((flags & 0xFF) > static_cast<std::uint64_t>(Outcome::kAborted) ||
-      (flags >> 10) > static_cast<std::uint64_t>(app::DeclaredBy::kNearSource) ||
+      (flags >> 10) > static_cast<std::uint64_t>(app::DeclaredBy::kDeadline) ||
       w[7] > 0xFFFF'FFFFull) {
     throw std::runtime_error("campaign record: field out of range");
   }

@@ -87,6 +87,10 @@ CampaignSummary summarize(const std::vector<MissionResult>& results, std::size_t
     if (r.declared) {
       ++s.declared;
       if (r.declared_by == app::DeclaredBy::kNearSource) ++s.declared_near_source;
+      if (r.declared_by == app::DeclaredBy::kDeadline) {
+        ++s.declared_deadline;
+        if (r.outcome == Outcome::kSuccess) ++s.deadline_successes;
+      }
       errors.push_back(r.error_m);
     }
     if (r.home_reached) ++s.home_reached;
@@ -136,6 +140,8 @@ nlohmann::ordered_json to_json(const CampaignSummary& s) {
   j["aborted"] = s.aborted;
   j["declared"] = s.declared;
   j["declared_near_source"] = s.declared_near_source;
+  j["declared_deadline"] = s.declared_deadline;
+  j["deadline_successes"] = s.deadline_successes;
   j["home_reached"] = s.home_reached;
   j["mean_time_s"] = or_null(s.time_s.mean);
   j["median_time_s"] = or_null(s.time_s.median);
@@ -171,8 +177,11 @@ std::string to_text(const CampaignSummary& s) {
   t += "over time         " + std::to_string(s.over_time) + "\n";
   t += "aborted           " + std::to_string(s.aborted) + "\n";
   t += "home reached      " + std::to_string(s.home_reached) + "\n";
-  t += "declared by       SIZ_F " + std::to_string(s.declared - s.declared_near_source) +
-       ", near-source rule " + std::to_string(s.declared_near_source) + "\n";
+  t += "declared by       SIZ_F " +
+       std::to_string(s.declared - s.declared_near_source - s.declared_deadline) +
+       ", near-source rule " + std::to_string(s.declared_near_source) + ", deadline rule " +
+       std::to_string(s.declared_deadline) + " (" + std::to_string(s.deadline_successes) +
+       " of them successes)\n";
   t += "identification time of the " + std::to_string(s.time_s.count) +
        " successes: mean " + fixed(s.time_s.mean, 1, " s") + ", median " +
        fixed(s.time_s.median, 1, " s") + ", p90 " + fixed(s.time_s.p90, 1, " s") + "\n";

@@ -67,6 +67,8 @@ struct CampaignSummary {
   std::size_t aborted = 0;
   std::size_t declared = 0;      // runs with a declared source (the error statistics' count)
   std::size_t declared_near_source = 0;  // of those, declared by the near-source rule
+  std::size_t declared_deadline = 0;     // of those, by the deadline rule (just before T_max)
+  std::size_t deadline_successes = 0;    // of the successes, declared by the deadline rule
   std::size_t home_reached = 0;
   std::optional<double> success_rate;
   std::optional<Interval> success_ci95;

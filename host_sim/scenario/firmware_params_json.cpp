@@ -84,6 +84,12 @@ void visit(V& v, siz::NearSourceParams& p) {
 }
 
 template <typename V>
+void visit(V& v, siz::DeadlineParams& p) {
+  v.number("lead_s", p.lead_s, 0, siz::DeadlineParams::kMaxLead_s);
+  v.number("min_concentration", p.min_concentration, 0, 1e30);
+}
+
+template <typename V>
 void visit(V& v, guidance::CloverleafParams& p) {
   v.number("leaf_length_m", p.leaf_length_m, 0, 1000, Bound::kExclusive);
   v.integer("leaves", p.leaves, 2, 8);
@@ -125,6 +131,7 @@ void visit_all(V& v, app::PayloadParams& p) {
   section(v, "behaviour", p.behaviour);
   section(v, "siz", p.siz);
   section(v, "near_source", p.near_source);
+  section(v, "deadline", p.deadline);
   section(v, "cloverleaf", p.cloverleaf);
   section(v, "find_plume", p.find_plume);
   section(v, "waypoint", p.waypoint);
@@ -161,6 +168,7 @@ void check_cross_field(const JsonReader& r, const app::PayloadParams& p) {
   if (!p.near_source_threshold_fits()) {
     r.fail("near_source.concentration", "must be above detector.threshold (or 0: off)");
   }
+  if (!p.deadline_fits()) r.fail("deadline.lead_s", "must be below behaviour.t_max_s");
   if (p.waypoint.passing_radius_m < p.waypoint.acceptance_radius_m) {
     r.fail("waypoint.passing_radius_m", "must be >= waypoint.acceptance_radius_m");
   }

@@ -55,6 +55,20 @@ TEST(DetectionPeaks, LooksOnlyWithinTheRadiusAndPrefersTheOlderOfEqualPeaks) {
   EXPECT_FALSE(peaks.strongest_within({5, 0}, 4.9, p));
 }
 
+TEST(DetectionPeaks, TheStrongestOfAllIsTheOlderOfEqualPeaksAndNoneWhenEmpty) {
+  DetectionPeaks<8> peaks;
+  DetectionPeak p{};
+  EXPECT_FALSE(peaks.strongest(p));
+  peaks.note(true, sample({0, 0}, 3.0));
+  peaks.note(false, sample({0, 0}, 0.0));
+  peaks.note(true, sample({5, 0}, 7.0));
+  peaks.note(false, sample({0, 0}, 0.0));
+  peaks.note(true, sample({9, 0}, 7.0));
+  ASSERT_TRUE(peaks.strongest(p));
+  EXPECT_EQ(p.position_m, (Vec2{5, 0}));
+  EXPECT_EQ(p.concentration, 7.0);
+}
+
 TEST(DetectionPeaks, WhenFullTheOldestIsOverwrittenAndCounted) {
   DetectionPeaks<2> peaks;
   for (int i = 0; i < 3; ++i) {

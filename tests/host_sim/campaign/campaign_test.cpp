@@ -360,6 +360,7 @@ TEST(CampaignSummary, OnAHandBuiltCampaign) {
   std::vector<MissionResult> by_rule = runs;
   by_rule[1].declared_by = cpt::app::DeclaredBy::kNearSource;  // a success
   by_rule[2].declared_by = cpt::app::DeclaredBy::kNearSource;  // the wrong one
+  by_rule[4].declared_by = cpt::app::DeclaredBy::kDeadline;    // a success
   const CampaignSummary s = summarize(by_rule);
   EXPECT_EQ(s.requested, 7u);
   EXPECT_EQ(s.runs, 7u);
@@ -370,6 +371,8 @@ TEST(CampaignSummary, OnAHandBuiltCampaign) {
   EXPECT_EQ(s.aborted, 1u);
   EXPECT_EQ(s.declared, 5u);
   EXPECT_EQ(s.declared_near_source, 2u);
+  EXPECT_EQ(s.declared_deadline, 1u);
+  EXPECT_EQ(s.deadline_successes, 1u);
   EXPECT_EQ(s.home_reached, 6u);
   EXPECT_DOUBLE_EQ(*s.success_rate, 4.0 / 7.0);
   EXPECT_EQ(*s.success_ci95, *wilson_interval(4, 7));
@@ -393,6 +396,8 @@ TEST(CampaignSummary, OnAHandBuiltCampaign) {
   }
   EXPECT_EQ(j["runs"], 7);
   EXPECT_EQ(j["declared_near_source"], 2);
+  EXPECT_EQ(j["declared_deadline"], 1);
+  EXPECT_EQ(j["deadline_successes"], 1);
   EXPECT_EQ(j["success_ci95"].size(), 2u);
   EXPECT_DOUBLE_EQ(j["success_ci95"][0].get<double>(), s.success_ci95->lo);
   EXPECT_DOUBLE_EQ(j["p90_time_s"].get<double>(), 470.0);
@@ -401,7 +406,9 @@ TEST(CampaignSummary, OnAHandBuiltCampaign) {
   const std::string text = to_text(s);
   EXPECT_NE(text.find("4 / 7 = 57.1 %"), std::string::npos) << text;
   EXPECT_NE(text.find("mean 300.0 s, median 300.0 s, p90 470.0 s"), std::string::npos) << text;
-  EXPECT_NE(text.find("declared by       SIZ_F 3, near-source rule 2"), std::string::npos)
+  EXPECT_NE(text.find("declared by       SIZ_F 2, near-source rule 2, deadline rule 1 (1 of "
+                      "them successes)"),
+            std::string::npos)
       << text;
   EXPECT_EQ(text.find("INTERRUPTED"), std::string::npos);
 }
@@ -469,7 +476,7 @@ TEST(CampaignRunCsv, HasAHeaderAndOneRowPerRun) {
       EXPECT_EQ(std::stod(f[6]), r.error_m);  // shortest round-trip form
       EXPECT_EQ(std::stod(f[7]), r.identification_time_s);
       EXPECT_EQ(f[12], cpt::app::to_string(r.declared_by));
-      EXPECT_TRUE(f[12] == "siz_f" || f[12] == "near_source") << lines[k];
+      EXPECT_TRUE(f[12] == "siz_f" || f[12] == "near_source" || f[12] == "deadline") << lines[k];
       by_near_source += f[12] == "near_source" ? 1 : 0;
     } else {
       ++undeclared;
@@ -600,7 +607,7 @@ TEST(CampaignRecordCodec, RefusesARuleThatDoesNotExist) {
   RunRecord r;
   r.result = cpt::test::synthetic_mission(5, 0);
   r.result.declared = true;
-  r.result.declared_by = static_cast<cpt::app::DeclaredBy>(3);  // one past kNearSource
+  r.result.declared_by = static_cast<cpt::app::DeclaredBy>(4);  // one past kDeadline
   EXPECT_THROW((void)decode(encode(r)), std::runtime_error);
   r.result.declared_by = cpt::app::DeclaredBy::kNone;  // declared, but by no rule
   EXPECT_THROW((void)decode(encode(r)), std::runtime_error);

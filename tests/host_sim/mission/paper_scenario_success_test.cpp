@@ -129,10 +129,11 @@ TEST(PaperScenario, ThePeakAnchorMovesSizFsPointsNeverTheirTimeAndBringsThemClos
     // Until a declaration the two missions are the same mission.
     ASSERT_EQ(a.declared_by, b.declared_by) << "seed " << a.seed;
     ASSERT_EQ(a.identification_time_s, b.identification_time_s) << "seed " << a.seed;
-    if (a.declared_by != cpt::app::DeclaredBy::kSizF) {
+    if (a.declared_by == cpt::app::DeclaredBy::kNearSource) {
       EXPECT_EQ(a.error_m, b.error_m) << "seed " << a.seed;  // the near-source rule's own
       continue;
     }
+    if (a.declared_by != cpt::app::DeclaredBy::kSizF) continue;  // the deadline's is anchored too
     ++by_siz;
     error_with += a.error_m;
     error_without += b.error_m;

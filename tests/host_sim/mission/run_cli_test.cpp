@@ -27,7 +27,7 @@ TEST(RunCli, JsonHasEveryDocumentedKey) {
   EXPECT_EQ(j["source"].is_null(), j["declared_by"].is_null());
   if (!j["declared_by"].is_null()) {
     const std::string by = j["declared_by"];
-    EXPECT_TRUE(by == "siz_f" || by == "near_source") << by;
+    EXPECT_TRUE(by == "siz_f" || by == "near_source" || by == "deadline") << by;
   }
 }
 

@@ -127,6 +127,30 @@ TEST(ScenarioJson, TheNearSourceRuleIsASectionOfItsOwn) {
             "firmware.near_source.shift: unknown key");
 }
 
+TEST(ScenarioJson, TheDeadlineRuleIsASectionOfItsOwn) {
+  const Scenario d;
+  ASSERT_DOUBLE_EQ(d.firmware.deadline.lead_s, 10.0);  // the paper scenario's
+  ASSERT_DOUBLE_EQ(d.firmware.deadline.min_concentration, 1.5e10);
+  EXPECT_FALSE(cpt::app::PayloadParams{}.deadline.enabled());  // the firmware's: off
+  const Scenario off =
+      cpt::sim::scenario_from_json(json::parse(R"({"firmware": {"deadline": {"lead_s": 0}}})"));
+  EXPECT_FALSE(off.firmware.deadline.enabled());
+  const Scenario s = cpt::sim::scenario_from_json(json::parse(
+      R"({"firmware": {"deadline": {"lead_s": 30, "min_concentration": 2e10}}})"));
+  EXPECT_DOUBLE_EQ(s.firmware.deadline.lead_s, 30.0);
+  EXPECT_DOUBLE_EQ(s.firmware.deadline.min_concentration, 2e10);
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"deadline": {"lead_s": -1}}})")),
+            "firmware.deadline.lead_s: must be in [0, 3600], got -1");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"deadline": {"min_concentration": -1}}})")),
+            "firmware.deadline.min_concentration: must be in [0, 1e+30], got -1");
+  // The lead must leave some of the mission: T_max is 1000 s.
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"deadline": {"lead_s": 1000}}})")),
+            "firmware.deadline.lead_s: must be below behaviour.t_max_s");
+  EXPECT_EQ(error_of(json::parse(
+                R"({"firmware": {"deadline": {"lead_s": 100}, "behaviour": {"t_max_s": 90}}})")),
+            "firmware.deadline.lead_s: must be below behaviour.t_max_s");
+}
+
 TEST(ScenarioJson, UnknownKeysAreErrorsNamingThem) {
   EXPECT_EQ(error_of(json::parse(R"({"dtt_s": 0.01})")), "dtt_s: unknown key");
   EXPECT_EQ(error_of(json::parse(R"({"firmware": {"siz": {"epsf": 1}}})")),

@@ -1,0 +1,130 @@
+// The payload application's deadline rule (siz/deadline_rule.hpp): lead_s before T_max, a
+// mission that has declared nothing reports its best estimate, marked as the deadline's, and
+// goes home; a mission whose contacts were all faint, or that has not yet reached the
+// deadline, declares nothing.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "fake_hal.hpp"
+#include "firmware/app/payload_app.hpp"
+
+namespace {
+
+using cpt::app::DeclaredBy;
+using cpt::app::PayloadApp;
+using cpt::app::PayloadParams;
+using cpt::behaviour::Behaviour;
+using cpt::hal::Vec2;
+
+constexpr double kContact = 1e6;  // a detection for the firmware's default threshold (100)
+
+struct DeadlineAppTest : ::testing::Test {
+  cpt::test::FakeHal hal;
+  std::unique_ptr<PayloadApp> app = std::make_unique<PayloadApp>(hal.payload_hal());
+  PayloadParams params;
+
+  void SetUp() override {
+    params.behaviour.t_max_s = 60.0;
+    params.deadline.lead_s = 5.0;
+    params.deadline.min_concentration = 1e5;
+  }
+  void configure() { ASSERT_EQ(app->configure(params), cpt::hal::Status::kOk); }
+
+  // Runs the main loop every 10 ms for `seconds` with the vehicle held at p.
+  void run(double seconds, Vec2 p, double concentration = 0.0) {
+    const int steps = static_cast<int>(seconds * 100 + 0.5);
+    for (int i = 0; i < steps; ++i) {
+      hal.now += 10'000;
+      hal.sense(p, 0.0, concentration);
+      app->run_once(hal.now);
+    }
+  }
+  // Seconds since the mission started.
+  double mission_time_s() const {
+    return static_cast<double>(hal.now - app->telemetry().mission_start_us) * 1e-6;
+  }
+  // One contact at `p`, lost: an LCDP there, and the vehicle casting (held at (45, 3)).
+  void one_lcdp_at(Vec2 p, double concentration) {
+    run(0.2, p, concentration);
+    run(params.behaviour.lambda_s + 0.5, {45, 3});
+    ASSERT_EQ(app->telemetry().behaviour, Behaviour::kReacquire);
+  }
+  void run_until_mission_time(double t_s, Vec2 p) {
+    while (mission_time_s() < t_s) run(0.01, p);
+  }
+};
+
+TEST_F(DeadlineAppTest, DeclaresTheLoneLcdpLeadSecondsBeforeTMaxAndGoesHome) {
+  configure();
+  run(0.5, params.mission.home_m);
+  one_lcdp_at({40, 3}, kContact);
+  ASSERT_LT(static_cast<int>(app->lcdps().size()), params.siz.n_ini);  // SIZ_F waits
+
+  run_until_mission_time(params.behaviour.t_max_s - params.deadline.lead_s - 0.2, {45, 3});
+  EXPECT_FALSE(app->telemetry().source_declared);  // not yet
+
+  run(0.5, {45, 3});
+  const auto& t = app->telemetry();
+  ASSERT_TRUE(t.source_declared);
+  EXPECT_EQ(t.declared_by, DeclaredBy::kDeadline);
+  EXPECT_EQ(t.deadline_basis, cpt::siz::DeadlineBasis::kLcdps);
+  EXPECT_EQ(t.source_m, (Vec2{40, 3}));  // the LCDP itself: no shifts in these parameters
+  const double declared_at_s = static_cast<double>(t.declared_at_us - t.mission_start_us) * 1e-6;
+  EXPECT_GE(declared_at_s, params.behaviour.t_max_s - params.deadline.lead_s);
+  EXPECT_LT(declared_at_s, params.behaviour.t_max_s - params.deadline.lead_s + 0.2);
+  EXPECT_EQ(t.behaviour, Behaviour::kReturnHome);
+  EXPECT_FALSE(t.over_time);  // declared in time: not an over-time run
+
+  bool logged = false;
+  for (const auto& r : hal.records) {
+    if (r.event != cpt::hal::LogEvent::kSourceDeclared) continue;
+    logged = true;
+    EXPECT_EQ(r.values[2], static_cast<double>(DeclaredBy::kDeadline));
+  }
+  EXPECT_TRUE(logged);
+}
+
+TEST_F(DeadlineAppTest, FaintContactsAloneDeclareNothingAndTheRunEndsOverTime) {
+  params.deadline.min_concentration = 10.0 * kContact;
+  configure();
+  run(0.5, params.mission.home_m);
+  one_lcdp_at({40, 3}, kContact);
+  run_until_mission_time(params.behaviour.t_max_s + 0.5, {45, 3});
+  const auto& t = app->telemetry();
+  EXPECT_FALSE(t.source_declared);
+  EXPECT_EQ(t.deadline_basis, cpt::siz::DeadlineBasis::kNone);
+  EXPECT_TRUE(t.over_time);
+  EXPECT_EQ(t.behaviour, Behaviour::kReturnHome);
+}
+
+TEST_F(DeadlineAppTest, IsOffWithALeadOfZero) {
+  params.deadline.lead_s = 0.0;
+  configure();
+  run(0.5, params.mission.home_m);
+  one_lcdp_at({40, 3}, kContact);
+  run_until_mission_time(params.behaviour.t_max_s + 0.5, {45, 3});
+  EXPECT_FALSE(app->telemetry().source_declared);
+  EXPECT_TRUE(app->telemetry().over_time);
+}
+
+TEST_F(DeadlineAppTest, NeverDeclaresBeforeTheStart) {
+  params.mission.auto_start = false;
+  configure();
+  run(params.behaviour.t_max_s + 1.0, {40, 3}, 100.0 * kContact);
+  EXPECT_EQ(app->telemetry().behaviour, Behaviour::kIdle);
+  EXPECT_FALSE(app->telemetry().source_declared);
+}
+
+TEST(DeadlineAppParams, ALeadOfTMaxOrMoreIsRejected) {
+  cpt::test::FakeHal hal;
+  PayloadApp app(hal.payload_hal());
+  PayloadParams p;
+  p.behaviour.t_max_s = 60.0;
+  p.deadline.lead_s = 60.0;
+  EXPECT_EQ(app.configure(p), cpt::hal::Status::kInvalidArgument);
+  p.deadline.lead_s = 59.0;
+  EXPECT_EQ(app.configure(p), cpt::hal::Status::kOk);
+}
+
+}  // namespace
