@@ -42,6 +42,7 @@ constexpr CatalogueEntry kEntries[] = {
     {"near_source.concentration", "sensor units", 1.5e10, 1e11, Scale::kLog10},
     {"near_source.upflow_shift_m", "m", 0.0, 5.0, Scale::kLinear},
     {"near_source.confirm_samples", "", 1.0, 3.0, Scale::kLinear},
+    {"deadline.min_concentration", "sensor units", 6e9, 5e10, Scale::kLog10},
     {"cloverleaf.leaf_length_m", "m", 13.0, 40.0, Scale::kLinear},
     {"cloverleaf.repetitions", "", 1.0, 4.0, Scale::kLinear},
     {"detector.threshold", "sensor units", 1e8, 1e10, Scale::kLog10},

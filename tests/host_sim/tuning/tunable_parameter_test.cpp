@@ -50,7 +50,8 @@ TEST(TuningCatalogue, HoldsTheDocumentedParameters) {
             "siz.cross_flow_front_count, siz.anchor_radius_m, siz.anchor_shift_m, "
             "behaviour.lambda_s, behaviour.beta_deg, "
             "behaviour.track_in_s, behaviour.cast_deg, near_source.concentration, "
-            "near_source.upflow_shift_m, near_source.confirm_samples, cloverleaf.leaf_length_m, "
+            "near_source.upflow_shift_m, near_source.confirm_samples, deadline.min_concentration, "
+            "cloverleaf.leaf_length_m, "
             "cloverleaf.repetitions, detector.threshold, find_plume.lane_spacing_m, "
             "find_plume.trace_threshold, find_plume.focus_half_width_m");
   for (const char* n :
