@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "firmware/guidance/angles.hpp"
+#include "firmware/sensing/counter.hpp"
 
 namespace cpt::guidance {
 
@@ -73,10 +74,10 @@ void FindPlumePlanner::start(hal::Vec2 from_m, double upflow_rad) {
 
 void FindPlumePlanner::focus(hal::Vec2 trace_m) {
   if (!hal::is_finite(trace_m)) {
-    ++traces_rejected_non_finite_;
+    sensing::saturating_increment(traces_rejected_non_finite_);
     return;
   }
-  ++traces_;
+  sensing::saturating_increment(traces_);
   focused_ = true;
   focus_centre_ = std::clamp(hal::dot(trace_m, across_), across_min_, across_max_);
   focus_half_width_ = params_.focus_half_width_m;
@@ -112,7 +113,7 @@ hal::Vec2 FindPlumePlanner::current() const {
 }
 
 void FindPlumePlanner::advance() {
-  ++legs_;
+  sensing::saturating_increment(legs_);
   if (!at_far_end_) {
     at_far_end_ = true;
     return;

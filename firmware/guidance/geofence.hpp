@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "firmware/sensing/counter.hpp"
 #include "hal/status.hpp"
 #include "hal/vec2.hpp"
 
@@ -43,7 +44,7 @@ class Geofence {
   hal::Vec2 clamp(hal::Vec2 p) {
     const hal::Vec2 q{std::clamp(p.x, fence_.min_m.x, fence_.max_m.x),
                       std::clamp(p.y, fence_.min_m.y, fence_.max_m.y)};
-    if (!(q == p)) ++clamps_;
+    if (!(q == p)) sensing::saturating_increment(clamps_);
     return q;
   }
 

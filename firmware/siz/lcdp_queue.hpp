@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "firmware/sensing/angle.hpp"
+#include "firmware/sensing/counter.hpp"
 #include "firmware/siz/lcdp.hpp"
 #include "firmware/siz/overwriting_ring.hpp"
 #include "hal/status.hpp"
@@ -32,7 +33,7 @@ class LcdpQueue {
   // Records an LCDP; the queue assigns its sequence number.
   PushResult push(hal::Vec2 position_m, std::uint64_t time_us, double upflow_rad) {
     if (!hal::is_finite(position_m) || !std::isfinite(upflow_rad)) {
-      ++rejected_non_finite_;
+      sensing::saturating_increment(rejected_non_finite_);
       return PushResult::kRejectedNonFinite;
     }
     const bool overwrote = ring_.push(Lcdp{position_m, time_us, upflow_rad, next_sequence_++});

@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <span>
 
+#include "firmware/sensing/counter.hpp"
 #include "firmware/siz/lcdp_queue.hpp"
 #include "firmware/siz/siz_params.hpp"
 #include "hal/status.hpp"
@@ -117,10 +118,12 @@ class SizF {
       const Lcdp& l = queue.at(i);
       workspace_[i] = RankedLcdp{0.0, l.position_m, l.sequence};
     }
-    ++evaluations_;
+    sensing::saturating_increment(evaluations_);
     const SizResult result =
         rank_and_cluster(std::span<RankedLcdp>(workspace_.data(), n), flow_dir_rad, params);
-    if (result.outcome == SizOutcome::kInvalidFlowDirection) ++rejected_inputs_;
+    if (result.outcome == SizOutcome::kInvalidFlowDirection) {
+      sensing::saturating_increment(rejected_inputs_);
+    }
     return result;
   }
 
