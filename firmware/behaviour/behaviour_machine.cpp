@@ -49,14 +49,16 @@ Event derive_event(const MachineState& state, const BehaviourInputs& in,
   const bool detection_gap_lambda =
       s.has_detection && elapsed_at_least(s.last_detection_us, in.now_us, p.lambda_s);
 
-  // In priority order; the first that applies to the current behaviour fires.
+  // In priority order; the first that applies to the current behaviour fires. A source
+  // declared before this step outranks T_max: it was declared in time (a declaration made
+  // between the last control step and T_max would otherwise never be reported).
   const std::array<std::pair<Event, bool>, 10> candidates{{
       {Event::kNavigationLost,
        s.navigation_lost &&
            elapsed_at_least(s.navigation_lost_since_us, in.now_us, p.navigation_timeout_s)},
+      {Event::kSourceDeclared, in.source_declared},
       {Event::kTimeUp,
        mission_running && elapsed_at_least(s.mission_start_us, in.now_us, p.t_max_s)},
-      {Event::kSourceDeclared, in.source_declared},
       {Event::kDetection, in.new_detection},
       {Event::kTrackInExpired, detection_gap_in},
       {Event::kContactLost, detection_gap_lambda},

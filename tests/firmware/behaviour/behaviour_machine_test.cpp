@@ -176,6 +176,22 @@ TEST(BehaviourMachine, PastTMaxTheRunGoesHomeAsOverTime) {
   EXPECT_EQ(s.state.behaviour, Behaviour::kReturnHome);
 }
 
+TEST(BehaviourMachine, ASourceDeclaredBeforeTMaxIsReportedEvenOnTheTMaxStep) {
+  Script s;
+  s.params.t_max_s = 30;
+  s.start_and_reach_area();
+  s.run_for(29.8);  // the mission started one step before the area was reached: 29.9 s
+  ASSERT_EQ(s.state.behaviour, Behaviour::kFindPlume);
+  BehaviourInputs declared;
+  declared.source_declared = true;  // declared since the last step, which was before T_max
+  (void)s.tick(declared);           // this step is at T_max
+  EXPECT_EQ(s.state.behaviour, Behaviour::kDeclareSource);
+  EXPECT_FALSE(s.state.over_time);
+  s.run_for(0.1);
+  EXPECT_EQ(s.state.behaviour, Behaviour::kReturnHome);
+  EXPECT_FALSE(s.state.over_time);
+}
+
 TEST(BehaviourMachine, LostNavigationAbortsAfterItsTimeout) {
   Script s;
   s.start_and_reach_area();
