@@ -148,13 +148,13 @@ void PayloadApp::acquire_flow(std::uint64_t now_us) {
 void PayloadApp::control_task(PayloadApp& app, std::uint64_t now_us) {
   const bool nav_ok = app.navigation_health_.is_fresh(
       now_us, seconds_to_us(app.params_.mission.navigation_max_age_s));
+  app.check_deadline(now_us);  // before the inputs: its declaration is this step's
   behaviour::BehaviourInputs in;
   in.now_us = now_us;
   in.start_command = app.start_requested_;
   in.navigation_ok = nav_ok;
   in.new_detection = app.pending_detection_;
   in.goal_reached = app.goal_reached_;
-  app.check_deadline(now_us);
   in.reacquire_done = app.machine_.behaviour == Behaviour::kReacquire && app.cloverleaf_.done();
   in.source_declared = app.telemetry_.source_declared;
   app.pending_detection_ = false;
@@ -254,21 +254,25 @@ double PayloadApp::siz_flow_dir(double upflow_rad) const {
 
 void PayloadApp::check_deadline(std::uint64_t now_us) {
   const siz::DeadlineParams& d = params_.deadline;
-  if (!d.enabled() || telemetry_.source_declared || !telemetry_.mission_started ||
+  // Only while searching: the states in which the behaviour machine takes a declaration
+  // (never before the start, in transit or on the way home).
+  if (!d.enabled() || telemetry_.source_declared ||
       !behaviour::has_transition(machine_.behaviour, behaviour::Event::kSourceDeclared)) {
     return;
   }
-  // validate() keeps lead_s < t_max_s, so the difference is positive.
+  // validate() keeps lead_s < t_max_s, so the difference is positive. The machine's own
+  // start time, the one T_max is counted from.
   const std::uint64_t due_us = seconds_to_us(params_.behaviour.t_max_s - d.lead_s);
-  const std::uint64_t start_us = telemetry_.mission_start_us;
+  const std::uint64_t start_us = machine_.mission_start_us;
   if (now_us < start_us || now_us - start_us < due_us) return;
-  hal::Vec2 source{};
   // The last valid up-flow direction, as the LCDPs' own (none yet: the vehicle's heading).
   const double upflow = has_upflow_ ? upflow_rad_ : navigation_.heading_rad;
-  const siz::DeadlineBasis basis =
-      siz::deadline_estimate(d, siz_, lcdps_, detection_peaks_, siz_flow_dir(upflow), source);
-  telemetry_.deadline_basis = basis;
-  if (basis != siz::DeadlineBasis::kNone) declare_source(source, DeclaredBy::kDeadline, now_us);
+  const siz::DeadlineEstimate e =
+      siz::deadline_estimate(d, siz_, lcdps_, detection_peaks_, siz_flow_dir(upflow));
+  telemetry_.deadline_basis = e.basis;
+  if (e.basis == siz::DeadlineBasis::kNone) return;
+  telemetry_.siz_anchored = e.anchored;
+  declare_source(e.source_m, DeclaredBy::kDeadline, now_us);
 }
 
 hal::Vec2 PayloadApp::goal_for_behaviour(hal::Vec2 p, bool& waypoint_goal) const {

@@ -70,7 +70,8 @@ struct Telemetry {
   hal::Vec2 source_m{};
   std::uint64_t declared_at_us = 0;
   DeclaredBy declared_by = DeclaredBy::kNone;
-  bool siz_anchored = false;  // SIZ_F's point was moved to a detection peak (anchor_radius_m)
+  bool siz_anchored = false;  // SIZ_F's point (or the deadline rule's) was moved to a detection
+                              // peak (anchor_radius_m)
   siz::DeadlineBasis deadline_basis = siz::DeadlineBasis::kNone;  // what the deadline rule used
   std::uint32_t near_source_rejected_non_finite = 0;  // samples the rule could not place
   // counted troubles

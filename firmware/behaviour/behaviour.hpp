@@ -11,7 +11,7 @@ enum class Behaviour : std::uint8_t {
   kTrackIn,        // in contact: head up-flow with an offset beta
   kTrackOut,       // contact lost: counter-turn across the flow for up to lambda seconds
   kReacquire,      // cloverleaf cast around the LCDP, N_re times
-  kDeclareSource,  // a source was declared (SIZ_F or the near-source rule): report it (one step)
+  kDeclareSource,  // a source was declared (SIZ_F, the near-source or the deadline rule): report it (one step)
   kReturnHome,     // to home, after a declaration or past T_max
   kAtHome,         // mission over (terminal)
   kAbort,          // a fault: stop and surface (terminal)
@@ -26,7 +26,7 @@ enum class Event : std::uint8_t {
   kTrackInExpired,   // no detection for the Track-In time
   kContactLost,      // no detection for lambda seconds: an LCDP
   kReacquireDone,    // the cloverleaf finished its N_re repetitions
-  kSourceDeclared,   // a source was declared (SIZ_F or the near-source rule)
+  kSourceDeclared,   // a source was declared (SIZ_F, the near-source or the deadline rule)
   kReported,         // the declaration was reported
   kTimeUp,           // mission time past T_max
   kNavigationLost,   // no valid navigation for longer than its timeout

@@ -21,7 +21,7 @@ struct BehaviourInputs {
   bool new_detection = false;    // a new sample above the detection threshold this step
   bool goal_reached = false;     // guidance: the current goal (entry point, home) is reached
   bool reacquire_done = false;   // guidance: the cloverleaf completed its N_re repetitions
-  bool source_declared = false;  // SIZ_F or the near-source rule declared a source
+  bool source_declared = false;  // SIZ_F, the near-source or the deadline rule declared one
 };
 
 struct MachineState {

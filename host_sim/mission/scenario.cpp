@@ -145,12 +145,14 @@ app::PayloadParams Scenario::default_firmware() {
   f.near_source.confirm_samples = 2;
   // The deadline rule (siz/deadline_rule.hpp): 10 s before T_max (time enough to report over
   // the bus before the deadline), a mission with no source declared reports SIZ_F's point from
-  // the LCDPs it holds, if it ever had a detection above 1.5e10: a filament about 5 s old,
-  // from within ~7 m of the source (the lagged peak ~1e11/(1 + age in s), see the threshold
-  // above). 400 runs of campaign seed 3: 372 successes against 362, 18 declared wrong against
-  // 16, 10 over-time against 22. With no such condition: 372 and 25 wrong; above 2e10: 371
-  // and 16; above 2.5e10: 366. Held out (1000 runs of campaign seed 2): 905 against 868, 65
-  // wrong against 56 (with no condition: 910 and 84).
+  // the LCDPs it holds where a detection above 1.5e10 lies within the anchor's 6 m of it, or
+  // else its strongest detection if that was above 1.5e10 (a filament about 5 s old, from
+  // within ~7 m of the source: the lagged peak ~1e11/(1 + age in s), see the threshold above).
+  // 400 runs of campaign seed 3: 371 successes against 362, 19 declared wrong against 16, 10
+  // over-time against 22. Held out (1000 runs of campaign seed 2): 911 against 868, 59 wrong
+  // against 56. An earlier form, in which one such detection anywhere let any LCDP cluster be
+  // declared: 372 and 18 wrong (seed 2: 905 and 65); with no concentration condition at all,
+  // 372 and 25 (910 and 84); above 2e10, 371 and 16; above 2.5e10, 366 and 16.
   f.deadline.lead_s = 10.0;
   f.deadline.min_concentration = 1.5e10;
   return f;

@@ -86,7 +86,8 @@ void visit(V& v, siz::NearSourceParams& p) {
 template <typename V>
 void visit(V& v, siz::DeadlineParams& p) {
   v.number("lead_s", p.lead_s, 0, siz::DeadlineParams::kMaxLead_s);
-  v.number("min_concentration", p.min_concentration, 0, 1e30);
+  v.number("min_concentration", p.min_concentration, 0,
+           siz::DeadlineParams::kMaxConcentration);
 }
 
 template <typename V>

@@ -50,8 +50,8 @@ struct DeadlineAppTest : ::testing::Test {
     run(params.behaviour.lambda_s + 0.5, {45, 3});
     ASSERT_EQ(app->telemetry().behaviour, Behaviour::kReacquire);
   }
-  void run_until_mission_time(double t_s, Vec2 p) {
-    while (mission_time_s() < t_s) run(0.01, p);
+  void run_until_mission_time(double t_s, Vec2 p, double concentration = 0.0) {
+    while (mission_time_s() < t_s) run(0.01, p, concentration);
   }
 };
 
@@ -83,6 +83,67 @@ TEST_F(DeadlineAppTest, DeclaresTheLoneLcdpLeadSecondsBeforeTMaxAndGoesHome) {
     EXPECT_EQ(r.values[2], static_cast<double>(DeclaredBy::kDeadline));
   }
   EXPECT_TRUE(logged);
+}
+
+TEST_F(DeadlineAppTest, RanksTheLcdpsAlongTheFlowAndAnchorsAsSizFDoes) {
+  params.siz.anchor_radius_m = 3.0;
+  params.siz.anchor_shift_m = 2.0;
+  configure();
+  run(0.5, params.mission.home_m);
+  one_lcdp_at({30, 3}, kContact);
+  one_lcdp_at({20, 3}, 2.0 * kContact);  // up-flow of the first: the flow runs toward +x
+  run_until_mission_time(params.behaviour.t_max_s - params.deadline.lead_s + 0.2, {45, 3});
+  const auto& t = app->telemetry();
+  ASSERT_TRUE(t.source_declared);
+  EXPECT_EQ(t.declared_by, DeclaredBy::kDeadline);
+  EXPECT_EQ(t.deadline_basis, cpt::siz::DeadlineBasis::kLcdps);
+  EXPECT_TRUE(t.siz_anchored);
+  EXPECT_NEAR(t.source_m.x, 18.0, 1e-9);  // the front LCDP's detection, 2 m up-flow
+  EXPECT_NEAR(t.source_m.y, 3.0, 1e-9);
+}
+
+TEST_F(DeadlineAppTest, WithoutAnLcdpTheStrongestDetectionIsDeclared) {
+  configure();
+  run(0.5, params.mission.home_m);
+  run(0.2, {40, 3}, kContact);  // a contact, held: Track-In, Track-Out, no LCDP yet
+  run(0.5, {41, 3}, 3.0 * kContact);
+  run_until_mission_time(params.behaviour.t_max_s - params.deadline.lead_s + 0.2, {41, 3},
+                         3.0 * kContact);
+  const auto& t = app->telemetry();
+  ASSERT_EQ(app->lcdps().size(), 0u);
+  ASSERT_TRUE(t.source_declared);
+  EXPECT_EQ(t.deadline_basis, cpt::siz::DeadlineBasis::kPeakOnly);
+  EXPECT_EQ(t.source_m, (Vec2{41, 3}));  // no anchor shift in these parameters
+}
+
+TEST_F(DeadlineAppTest, ALeadShorterThanTheControlPeriodStillDeclaresInTime) {
+  params.deadline.lead_s = 0.05;  // the first control step at or after T_max - lead is T_max
+  configure();
+  run(0.5, params.mission.home_m);
+  one_lcdp_at({40, 3}, kContact);
+  run_until_mission_time(params.behaviour.t_max_s + 0.5, {45, 3});
+  const auto& t = app->telemetry();
+  ASSERT_TRUE(t.source_declared);
+  EXPECT_EQ(t.declared_by, DeclaredBy::kDeadline);
+  EXPECT_FALSE(t.over_time);  // the declaration outranked T_max: reported, then home
+  EXPECT_EQ(t.behaviour, Behaviour::kReturnHome);
+  bool logged = false;
+  for (const auto& r : hal.records) logged |= r.event == cpt::hal::LogEvent::kSourceDeclared;
+  EXPECT_TRUE(logged);
+}
+
+TEST_F(DeadlineAppTest, NothingIsDeclaredOnTheWayHomeAfterTMax) {
+  params.deadline.min_concentration = 10.0 * kContact;
+  configure();
+  run(0.5, params.mission.home_m);
+  one_lcdp_at({40, 3}, kContact);  // too faint for the rule
+  run_until_mission_time(params.behaviour.t_max_s + 0.5, {45, 3});
+  ASSERT_TRUE(app->telemetry().over_time);
+  ASSERT_EQ(app->telemetry().behaviour, Behaviour::kReturnHome);
+  // A strong contact on the way home: ReturnHome takes no declaration, so the rule is off.
+  run(1.0, {60, 20}, 100.0 * kContact);
+  EXPECT_FALSE(app->telemetry().source_declared);
+  EXPECT_EQ(app->telemetry().behaviour, Behaviour::kReturnHome);
 }
 
 TEST_F(DeadlineAppTest, FaintContactsAloneDeclareNothingAndTheRunEndsOverTime) {
