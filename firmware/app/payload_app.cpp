@@ -187,8 +187,7 @@ double PayloadApp::current_upflow(std::uint64_t now_us) {
   } else {
     sensing::saturating_increment(telemetry_.control_steps_without_flow);
   }
-  // Never a valid flow yet: assume the vehicle points up-flow (it keeps its heading).
-  return has_upflow_ ? upflow_rad_ : navigation_.heading_rad;
+  return last_upflow();
 }
 
 void PayloadApp::handle_actions(std::uint8_t actions, std::uint64_t now_us) {
@@ -265,10 +264,9 @@ void PayloadApp::check_deadline(std::uint64_t now_us) {
   const std::uint64_t due_us = seconds_to_us(params_.behaviour.t_max_s - d.lead_s);
   const std::uint64_t start_us = machine_.mission_start_us;
   if (now_us < start_us || now_us - start_us < due_us) return;
-  // The last valid up-flow direction, as the LCDPs' own (none yet: the vehicle's heading).
-  const double upflow = has_upflow_ ? upflow_rad_ : navigation_.heading_rad;
+  // The LCDPs' own direction: the last valid estimate, not refreshed (steer() does that).
   const siz::DeadlineEstimate e =
-      siz::deadline_estimate(d, siz_, lcdps_, detection_peaks_, siz_flow_dir(upflow));
+      siz::deadline_estimate(d, siz_, lcdps_, detection_peaks_, siz_flow_dir(last_upflow()));
   telemetry_.deadline_basis = e.basis;
   if (e.basis == siz::DeadlineBasis::kNone) return;
   telemetry_.siz_anchored = e.anchored;

@@ -145,6 +145,9 @@ class PayloadApp {
   void send_command(const hal::VehicleCommand& command);
   void log(hal::LogEvent event, double a, double b = 0.0, double c = 0.0, double d = 0.0);
   double current_upflow(std::uint64_t now_us);
+  // The last valid up-flow direction; never a valid flow yet: the vehicle's heading (assume it
+  // points up-flow, as it keeps its heading).
+  double last_upflow() const { return has_upflow_ ? upflow_rad_ : navigation_.heading_rad; }
 
   static constexpr std::array<sched::TaskSpec<PayloadApp>, kTaskCount> kTasks{{
       {"acquire", 20'000, 2'000, 0, &PayloadApp::acquire_task},

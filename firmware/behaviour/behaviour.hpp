@@ -11,7 +11,7 @@ enum class Behaviour : std::uint8_t {
   kTrackIn,        // in contact: head up-flow with an offset beta
   kTrackOut,       // contact lost: counter-turn across the flow for up to lambda seconds
   kReacquire,      // cloverleaf cast around the LCDP, N_re times
-  kDeclareSource,  // a source was declared (SIZ_F, the near-source or the deadline rule): report it (one step)
+  kDeclareSource,  // a source was declared (SIZ_F, near-source or deadline rule): report it
   kReturnHome,     // to home, after a declaration or past T_max
   kAtHome,         // mission over (terminal)
   kAbort,          // a fault: stop and surface (terminal)

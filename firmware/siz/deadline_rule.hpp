@@ -26,14 +26,12 @@
 // the behaviour machine still takes (a declaration outranks T_max). The application tries the
 // rule at every control step from T_max - lead_s until something is declared or the search
 // ends.
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
 #include "firmware/siz/detection_peaks.hpp"
 #include "firmware/siz/lcdp_queue.hpp"
 #include "firmware/siz/siz_f.hpp"
-#include "firmware/siz/upflow_shift.hpp"
 #include "hal/status.hpp"
 #include "hal/vec2.hpp"
 
@@ -41,9 +39,9 @@ namespace cpt::siz {
 
 struct DeadlineParams {
   double lead_s = 0.0;  // declare this long before T_max; 0 turns the rule off
-  // Declare only when the strongest detection held is above this (detector units): a mission
-  // whose every contact was faint never came near the source's young plume, and its LCDPs
-  // lie wherever it lost an old one. 0: no such condition.
+  // Declare only on a detection above this (detector units): near SIZ_F's point, or else the
+  // strongest held. A mission whose every contact was faint never came near the source's
+  // young plume, and its LCDPs lie wherever it lost an old one. 0: any detection.
   double min_concentration = 0.0;
 
   static constexpr double kMaxLead_s = 3600.0;
@@ -111,15 +109,13 @@ DeadlineEstimate deadline_estimate(const DeadlineParams& params, SizF<QueueCapac
     e.source_m = r.source_m;
     if (anchor_on) {
       // The anchor's own rule: the strongest detection within its radius, moved up-flow.
-      e.source_m = moved_upflow(support.position_m, support.upflow_known, support.upflow_rad,
-                                p.anchor_shift_m);
+      e.source_m = moved_upflow(support, p.anchor_shift_m);
       e.anchored = true;
     }
     return e;
   }
   e.basis = DeadlineBasis::kPeakOnly;
-  e.source_m = moved_upflow(strongest.position_m, strongest.upflow_known, strongest.upflow_rad,
-                            p.anchor_shift_m);
+  e.source_m = moved_upflow(strongest, p.anchor_shift_m);
   return e;
 }
 

@@ -67,24 +67,15 @@ class DetectionPeaks {
 
   // The strongest held peak within radius_m of point_m (ties: the older); false when none.
   bool strongest_within(hal::Vec2 point_m, double radius_m, DetectionPeak& out) const {
-    bool found = false;
-    for (std::size_t i = 0; i < ring_.size(); ++i) {
-      const DetectionPeak& p = ring_.at(i);
-      // Written so that a NaN point or radius finds nothing rather than everything.
-      if (!(hal::norm(p.position_m - point_m) <= radius_m)) continue;
-      if (!found || p.concentration > out.concentration) out = p;
-      found = true;
-    }
-    return found;
+    // Written so that a NaN point or radius finds nothing rather than everything.
+    return strongest_where(
+        [&](const DetectionPeak& p) { return hal::norm(p.position_m - point_m) <= radius_m; },
+        out);
   }
 
   // The strongest held peak (ties: the older); false when none is held.
   bool strongest(DetectionPeak& out) const {
-    for (std::size_t i = 0; i < ring_.size(); ++i) {
-      const DetectionPeak& p = ring_.at(i);
-      if (i == 0 || p.concentration > out.concentration) out = p;
-    }
-    return ring_.size() > 0;
+    return strongest_where([](const DetectionPeak&) { return true; }, out);
   }
 
   std::size_t size() const { return ring_.size(); }
@@ -92,10 +83,29 @@ class DetectionPeaks {
   std::uint32_t rejected_non_finite() const { return rejected_non_finite_; }
 
  private:
+  // The strongest held peak that `eligible` accepts (ties: the older); false when none.
+  template <typename Eligible>
+  bool strongest_where(Eligible eligible, DetectionPeak& out) const {
+    bool found = false;
+    for (std::size_t i = 0; i < ring_.size(); ++i) {
+      const DetectionPeak& p = ring_.at(i);
+      if (!eligible(p)) continue;
+      if (!found || p.concentration > out.concentration) out = p;
+      found = true;
+    }
+    return found;
+  }
+
   OverwritingRing<DetectionPeak, Capacity> ring_;
   bool in_run_ = false;
   std::uint32_t rejected_non_finite_ = 0;
 };
+
+// Where a peak puts the source: its position moved shift_m along the up-flow direction of its
+// time (not moved when it had none). The peak anchor's and the deadline rule's rule.
+inline hal::Vec2 moved_upflow(const DetectionPeak& peak, double shift_m) {
+  return moved_upflow(peak.position_m, peak.upflow_known, peak.upflow_rad, shift_m);
+}
 
 // SIZ_F's declared point anchored to the strongest detection within radius_m of it, moved
 // shift_m along that detection's up-flow direction (not moved when it had none). The point
@@ -105,7 +115,7 @@ bool anchor_to_peak(const DetectionPeaks<Capacity>& peaks, double radius_m, doub
                     hal::Vec2& point_m) {
   DetectionPeak peak{};
   if (!peaks.strongest_within(point_m, radius_m, peak)) return false;
-  point_m = moved_upflow(peak.position_m, peak.upflow_known, peak.upflow_rad, shift_m);
+  point_m = moved_upflow(peak, shift_m);
   return true;
 }
 
