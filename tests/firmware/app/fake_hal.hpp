@@ -63,6 +63,18 @@ struct FakeHal final : hal::Clock,
     chemical = {now, concentration, true};
     have_chemical = true;
   }
+
+  // Runs `app`'s main loop every 10 ms for `seconds`, the samples fresh at each step as
+  // sense() makes them: the vehicle held at `p`.
+  void run(app::PayloadApp& app, double seconds, hal::Vec2 p, double heading,
+           double concentration) {
+    const int steps = static_cast<int>(seconds * 100 + 0.5);
+    for (int i = 0; i < steps; ++i) {
+      now += 10'000;
+      sense(p, heading, concentration);
+      app.run_once(now);
+    }
+  }
 };
 
 }  // namespace cpt::test

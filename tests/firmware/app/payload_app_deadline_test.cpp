@@ -33,12 +33,7 @@ struct DeadlineAppTest : ::testing::Test {
 
   // Runs the main loop every 10 ms for `seconds` with the vehicle held at p.
   void run(double seconds, Vec2 p, double concentration = 0.0) {
-    const int steps = static_cast<int>(seconds * 100 + 0.5);
-    for (int i = 0; i < steps; ++i) {
-      hal.now += 10'000;
-      hal.sense(p, 0.0, concentration);
-      app->run_once(hal.now);
-    }
+    hal.run(*app, seconds, p, 0.0, concentration);
   }
   // Seconds since the mission started.
   double mission_time_s() const {
