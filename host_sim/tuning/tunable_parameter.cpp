@@ -139,6 +139,14 @@ double TunedParameter::from_search(double x) const {
   return spec_->integer ? std::round(inside) : inside;
 }
 
+double TunedParameter::initial_step(double start_x) const {
+  const double range = search_hi() - search_lo();
+  const double quarter = 0.25 * range;
+  const double to_bound = std::min(start_x - search_lo(), search_hi() - start_x);
+  if (!(to_bound > 0.0)) return quarter;  // on a bound (or outside): BOBYQA keeps it
+  return std::max(0.01 * range, std::min(quarter, to_bound));
+}
+
 double TunedParameter::clamp(double value) const { return std::clamp(value, lo_, hi_); }
 
 TunedParameter parse_parameter_spec(std::string_view spec) {

@@ -75,9 +75,14 @@ class TunedParameter {
   double from_search(double x) const;  // clamped into [lo, hi], rounded for an integer
   double search_lo() const { return to_search(lo_); }
   double search_hi() const { return to_search(hi_); }
-  // NLopt's first step: a quarter of the search range (its own default is poor at these
-  // scales, e.g. a step of 1 across [1e8, 1e11]).
-  double initial_step() const { return 0.25 * (search_hi() - search_lo()); }
+  // NLopt's first step from `start_x` (a search variable): a quarter of the search range
+  // (NLopt's own default is poor at these scales, e.g. a step of 1 across [1e8, 1e11]), but
+  // no more than the start's distance to the nearer bound when it lies strictly inside.
+  // BOBYQA moves a start that lies closer than one step to a bound (onto the bound or one
+  // step from it), so its first evaluation would not be the start the user gave; a start on
+  // a bound is kept. The step is at least 1 % of the range, so a start closer than that to
+  // a bound may still be moved, by less than 1 % of the range.
+  double initial_step(double start_x) const;
 
   double clamp(double value) const;
 

@@ -62,7 +62,8 @@ class Loop {
   double objective(const double* x);
   EvalResult evaluate_values(const std::vector<double>& values, bool& cached);
   void record(std::vector<double> values, bool cached, const EvalResult& r);
-  nlopt::opt make_optimiser();
+  // The optimiser with its bounds, tolerances and first steps from the start `start_x`.
+  nlopt::opt make_optimiser(const std::vector<double>& start_x);
 
   const app::PayloadParams& start_;
   const std::vector<TunedParameter>& params_;
@@ -136,14 +137,14 @@ void Loop::record(std::vector<double> values, bool cached, const EvalResult& r) 
   if (options_.on_eval) options_.on_eval(result_.trace.back());
 }
 
-nlopt::opt Loop::make_optimiser() {
+nlopt::opt Loop::make_optimiser(const std::vector<double>& start_x) {
   const auto n = static_cast<unsigned>(params_.size());
   nlopt::opt opt(nlopt_algorithm(options_.algorithm), n);
   std::vector<double> lo(n), hi(n), step(n), xtol(n);
   for (unsigned k = 0; k < n; ++k) {
     lo[k] = params_[k].search_lo();
     hi[k] = params_[k].search_hi();
-    step[k] = params_[k].initial_step();
+    step[k] = params_[k].initial_step(start_x[k]);
     xtol[k] = step_tolerance(params_[k]);
   }
   opt.set_lower_bounds(lo);
@@ -159,7 +160,7 @@ TuneResult Loop::run() {
   std::vector<double> x(params_.size());
   for (std::size_t k = 0; k < params_.size(); ++k) x[k] = params_[k].to_search(result_.start_values[k]);
 
-  nlopt::opt opt = make_optimiser();
+  nlopt::opt opt = make_optimiser(x);
   opt_ = &opt;
   opt.set_min_objective(&Loop::callback, this);
   nlopt::srand(options_.rng_seed);  // CRS2's draws: the same on every run and every rank

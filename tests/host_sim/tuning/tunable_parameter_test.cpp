@@ -123,7 +123,7 @@ TEST(TuningCatalogue, TheThresholdIsSearchedInLog10) {
   EXPECT_NEAR(t.to_search(6e9), std::log10(6e9), 1e-15);
   EXPECT_NEAR(t.from_search(10.0), 1e10, 1e10 * 1e-14);
   EXPECT_NEAR(t.from_search(t.to_search(3.3e9)), 3.3e9, 3.3e9 * 1e-14);
-  EXPECT_DOUBLE_EQ(t.initial_step(), 0.75);  // a quarter of three decades
+  EXPECT_DOUBLE_EQ(t.initial_step(9.5), 0.75);  // a quarter of three decades
   EXPECT_EQ(t.from_search(11.0 + 1e-12), 1e11);  // never beyond hi
 }
 
@@ -131,9 +131,23 @@ TEST(TuningCatalogue, TheDefaultDetectionThresholdBoundsEndBelowTheNearSourceRul
   EXPECT_LT(entry("detector.threshold").default_hi, entry("near_source.concentration").default_lo);
 }
 
-TEST(TuningCatalogue, TheInitialStepIsAQuarterOfTheRange) {
-  EXPECT_DOUBLE_EQ(parse_parameter_spec("siz.eps_f_m=2:50").initial_step(), 12.0);
-  EXPECT_DOUBLE_EQ(parse_parameter_spec("siz.n_min=3:8").initial_step(), 1.25);
+TEST(TuningCatalogue, TheInitialStepIsAQuarterOfTheRangeFromAStartWellInside) {
+  EXPECT_DOUBLE_EQ(parse_parameter_spec("siz.eps_f_m=2:50").initial_step(26.0), 12.0);
+  EXPECT_DOUBLE_EQ(parse_parameter_spec("siz.n_min=3:8").initial_step(5.0), 1.25);
+}
+
+TEST(TuningCatalogue, AStartOnABoundKeepsTheQuarterStep) {
+  const TunedParameter eps = parse_parameter_spec("siz.eps_f_m=2:50");
+  EXPECT_DOUBLE_EQ(eps.initial_step(2.0), 12.0);
+  EXPECT_DOUBLE_EQ(eps.initial_step(50.0), 12.0);
+}
+
+// BOBYQA would move a start that lies closer than one step to a bound.
+TEST(TuningCatalogue, AStartNearABoundStepsNoFartherThanThatBound) {
+  const TunedParameter leaf = parse_parameter_spec("cloverleaf.leaf_length_m=13:20");
+  EXPECT_DOUBLE_EQ(leaf.initial_step(14.0), 1.0);   // 1 m above the lower bound
+  EXPECT_DOUBLE_EQ(leaf.initial_step(19.5), 0.5);   // 0.5 m below the upper one
+  EXPECT_DOUBLE_EQ(leaf.initial_step(13.01), 0.07);  // but at least 1 % of the range
 }
 
 TEST(TuningCatalogue, BoundsAreChecked) {

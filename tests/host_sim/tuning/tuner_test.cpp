@@ -96,6 +96,27 @@ TEST_P(TuningLoopFindsTheOptimum, FromABadStartOnABowlWithAnIntegerParameter) {
 INSTANTIATE_TEST_SUITE_P(Algorithms, TuningLoopFindsTheOptimum,
                          ::testing::Values(Algorithm::kBobyqa, Algorithm::kSbplx), name_of);
 
+// The first evaluation of a local optimiser is the start the user gave, even one that lies
+// closer to a bound than a quarter of the range (BOBYQA moved such a start by itself).
+class TheFirstEvaluationIsTheStart : public ::testing::TestWithParam<Algorithm> {};
+
+TEST_P(TheFirstEvaluationIsTheStart, WhenItLiesNearABound) {
+  PayloadParams start = bad_start();
+  start.siz.eps_f_m = 3.5;  // 1.5 m above the lower bound of [2, 50]
+  start.siz.n_min = 11;     // 1 below the upper bound of [2, 12]
+  CountingEval eval;
+  const TuneResult r = tune(start, eps_and_n_min(), eval.fn(bowl), with(GetParam(), 10));
+  ASSERT_FALSE(r.trace.empty());
+  EXPECT_EQ(r.trace.front().values, (std::vector<double>{3.5, 11.0}));
+  ASSERT_FALSE(eval.seen.empty());
+  EXPECT_EQ(eval.seen.front().siz.eps_f_m, 3.5);
+}
+
+INSTANTIATE_TEST_SUITE_P(LocalAlgorithms, TheFirstEvaluationIsTheStart,
+                         ::testing::Values(Algorithm::kBobyqa, Algorithm::kCobyla,
+                                           Algorithm::kSbplx, Algorithm::kNelderMead),
+                         name_of);
+
 // Every algorithm at least improves the bad start tenfold within the same budget (the
 // simplex methods and COBYLA may settle on the neighbouring integer).
 class TuningLoopImproves : public ::testing::TestWithParam<Algorithm> {};
