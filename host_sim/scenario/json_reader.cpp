@@ -63,17 +63,17 @@ void JsonReader::number(const char* key, double& out, double lo, double hi, Boun
 }
 
 void JsonReader::degrees(const char* key, double& out_rad, double lo_deg, double hi_deg) {
-  double deg = out_rad * 180.0 / std::numbers::pi;
+  double deg = config::rad_to_degrees(out_rad);
   if (!has(key)) return;
   number(key, deg, lo_deg, hi_deg);
-  out_rad = deg * std::numbers::pi / 180.0;
+  out_rad = config::degrees_to_rad(deg);
 }
 
 void JsonReader::seconds_as_us(const char* key, std::uint64_t& out_us, double lo_s, double hi_s) {
-  double s = static_cast<double>(out_us) * 1e-6;
+  double s = config::us_to_seconds(out_us);
   if (!has(key)) return;
   number(key, s, lo_s, hi_s);
-  out_us = static_cast<std::uint64_t>(std::llround(s * 1e6));
+  out_us = config::seconds_to_us(s);
 }
 
 void JsonReader::boolean(const char* key, bool& out) {

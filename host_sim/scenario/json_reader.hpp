@@ -11,13 +11,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "firmware/config/key_units.hpp"
+
 namespace cpt::sim {
 
 struct ScenarioError : std::runtime_error {
   explicit ScenarioError(const std::string& what) : std::runtime_error(what) {}
 };
 
-enum class Bound { kInclusive, kExclusive };
+using config::Bound;
 
 // The JSON in file `path`; ScenarioError "PATH: cannot open file" / "PATH: not valid JSON: ...".
 nlohmann::json parse_json_file(const std::string& path);

@@ -22,10 +22,10 @@ class JsonWriter {
     object_[key] = v;
   }
   void degrees(const char* key, double& rad, double, double) {
-    object_[key] = rad * 180.0 / std::numbers::pi;
+    object_[key] = config::rad_to_degrees(rad);
   }
   void seconds_as_us(const char* key, std::uint64_t& us, double, double) {
-    object_[key] = static_cast<double>(us) * 1e-6;
+    object_[key] = config::us_to_seconds(us);
   }
   void boolean(const char* key, bool& v) { object_[key] = v; }
   template <typename Int>
