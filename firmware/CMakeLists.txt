@@ -9,6 +9,10 @@ add_library(cpt_firmware STATIC
   guidance/cloverleaf_planner.cpp
   guidance/find_plume_planner.cpp
   app/payload_app.cpp
+  config/params_error.cpp
+  config/json_document.cpp
+  config/params_text_reader.cpp
+  config/params_blob.cpp
 )
 add_library(cpt::firmware ALIAS cpt_firmware)
 target_link_libraries(cpt_firmware PUBLIC cpt::hal)

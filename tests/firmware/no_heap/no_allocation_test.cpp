@@ -1,5 +1,6 @@
 // The scheduler and SIZ_F allocate nothing: 100,000 ticks of a task table that records an
-// LCDP and evaluates SIZ_F on a full queue every tick, with the allocator counting.
+// LCDP and evaluates SIZ_F on a full queue every tick, with the allocator counting; nor does
+// reading a params file or a stored parameter blob.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -7,6 +8,8 @@
 #include <vector>
 
 #include "counting_allocator.hpp"
+#include "firmware/config/params_blob.hpp"
+#include "firmware/config/params_text_reader.hpp"
 #include "firmware/scheduler/scheduler.hpp"
 #include "firmware/siz/siz_f.hpp"
 
@@ -69,6 +72,46 @@ TEST(NoAllocation, SchedulerAndSizFRun100000TicksOnAFullQueueWithoutAllocating) 
   EXPECT_TRUE(payload.queue.full());
   EXPECT_GT(payload.queue.overwritten(), 0u);
   EXPECT_GT(payload.declared, 0u);
+}
+
+// Reading a params file and loading a stored blob, accepted and refused, allocate nothing
+// (the numbers go through std::from_chars).
+class OneBlobStore final : public cpt::hal::ParameterStore {
+ public:
+  cpt::hal::Status load(std::span<std::byte> out, std::size_t& length) override {
+    if (size > out.size()) return cpt::hal::Status::kCapacity;
+    for (std::size_t i = 0; i < size; ++i) out[i] = bytes[i];
+    length = size;
+    return cpt::hal::Status::kOk;
+  }
+  cpt::hal::Status store(std::span<const std::byte>) override {
+    return cpt::hal::Status::kIoError;
+  }
+  std::array<std::byte, 512> bytes{};
+  std::size_t size = 0;
+};
+
+TEST(NoAllocation, ReadingParamsFilesAndBlobsAllocatesNothing) {
+  static cpt::config::ParamsTextReader reader;
+  static OneBlobStore store;
+  static std::array<std::byte, 1024> scratch;
+  constexpr std::string_view good =
+      R"({"siz": {"eps_f_m": 20.05, "n_min": 4}, "mission": {"home_m": [110, 4e1]},)"
+      R"( "behaviour": {"cast_deg": 45.5}, "detector": {"max_age_s": 0.75}})";
+  constexpr std::string_view bad = R"({"siz": {"eps_f_m": 1e999, "x": [[{"y": null}]]}})";
+  ASSERT_EQ(cpt::config::encode_params_blob(good, store.bytes, store.size),
+            cpt::hal::Status::kOk);
+  cpt::app::PayloadParams params;
+  const std::size_t before = cpt::test::allocation_count();
+  const bool read_good = reader.read(good, params).ok();
+  const bool read_bad = reader.read(bad, params).ok();
+  const bool loaded = cpt::config::load_stored_params(store, scratch, reader, params).ok();
+  const std::size_t allocations = cpt::test::allocation_count() - before;
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_TRUE(read_good);
+  EXPECT_FALSE(read_bad);
+  EXPECT_TRUE(loaded);
+  EXPECT_EQ(params.siz.eps_f_m, 20.05);
 }
 
 }  // namespace

@@ -1,0 +1,172 @@
+#include "firmware/config/params_text_reader.hpp"
+
+#include <cmath>
+
+#include "firmware/config/params_keys.hpp"
+#include "firmware/sensing/counter.hpp"
+
+namespace cpt::config {
+namespace {
+
+// The visitor of one section ("siz"): each call looks its key up among the section's entries,
+// checks it and stores it, as the simulator's JsonReader does; after the first error every
+// call does nothing.
+class SectionReader {
+ public:
+  SectionReader(std::span<JsonEntry> entries, std::string_view section, ParamsReadResult& result)
+      : entries_(entries), section_(section), result_(result) {}
+
+  void number(const char* key, double& out, double lo, double hi,
+              Bound lo_bound = Bound::kInclusive) {
+    const JsonEntry* e = find(key);
+    if (e == nullptr) return;
+    if (e->kind != ValueKind::kNumber && e->kind != ValueKind::kInteger) {
+      return fail(ParamsError::kNotANumber, *e);
+    }
+    const double x = e->x;
+    const bool low_ok = lo_bound == Bound::kInclusive ? x >= lo : x > lo;
+    if (!std::isfinite(x) || !low_ok || x > hi) return fail(ParamsError::kOutOfRange, *e);
+    out = x;
+  }
+  void degrees(const char* key, double& out_rad, double lo_deg, double hi_deg) {
+    double deg = rad_to_degrees(out_rad);
+    if (!has(key)) return;
+    number(key, deg, lo_deg, hi_deg);
+    out_rad = degrees_to_rad(deg);
+  }
+  void seconds_as_us(const char* key, std::uint64_t& out_us, double lo_s, double hi_s) {
+    double s = us_to_seconds(out_us);
+    if (!has(key)) return;
+    number(key, s, lo_s, hi_s);
+    out_us = seconds_to_us(s);
+  }
+  void boolean(const char* key, bool& out) {
+    const JsonEntry* e = find(key);
+    if (e == nullptr) return;
+    if (e->kind != ValueKind::kBoolean) return fail(ParamsError::kNotABoolean, *e);
+    out = e->boolean;
+  }
+  template <typename Int>
+  void integer(const char* key, Int& out, long long lo, long long hi) {
+    const JsonEntry* e = find(key);
+    if (e == nullptr) return;
+    if (e->kind != ValueKind::kInteger) return fail(ParamsError::kNotAnInteger, *e);
+    if (!e->integer_fits || e->integer < lo || e->integer > hi) {
+      return fail(ParamsError::kOutOfRange, *e);
+    }
+    out = static_cast<Int>(e->integer);
+  }
+  void point(const char* key, double& x, double& y) {
+    const JsonEntry* e = find(key);
+    if (e == nullptr) return;
+    if (e->kind != ValueKind::kPoint || !std::isfinite(e->x) || !std::isfinite(e->y)) {
+      return fail(ParamsError::kNotAPoint, *e);
+    }
+    x = e->x;
+    y = e->y;
+  }
+
+  // The section is done: a key in it that nobody read is unknown.
+  void finish() {
+    for (const JsonEntry& e : entries_) {
+      if (e.section == section_ && !e.key.empty() && !e.read) {
+        return fail(ParamsError::kUnknownKey, e);
+      }
+    }
+  }
+
+ private:
+  bool has(const char* key) const {
+    for (const JsonEntry& e : entries_) {
+      if (e.section == section_ && e.key == key) return true;
+    }
+    return false;
+  }
+  // The entry of `key` in this section, marked read; nullptr when absent or after an error.
+  JsonEntry* find(const char* key) {
+    if (!result_.ok()) return nullptr;
+    for (JsonEntry& e : entries_) {
+      if (e.section == section_ && e.key == key) {
+        e.read = true;
+        return &e;
+      }
+    }
+    return nullptr;
+  }
+  void fail(ParamsError error, const JsonEntry& at) {
+    if (!result_.ok()) return;
+    result_.error = error;
+    result_.offset = at.offset;
+    result_.key.set(at.section, at.key);
+  }
+
+  std::span<JsonEntry> entries_;
+  std::string_view section_;
+  ParamsReadResult& result_;
+};
+
+// The visitor of the whole file: hands out the sections, then reports what nobody read.
+class RootReader {
+ public:
+  RootReader(std::span<JsonEntry> entries, ParamsReadResult& result)
+      : entries_(entries), result_(result) {}
+
+  SectionReader child(const char* section) {
+    for (JsonEntry& e : entries_) {
+      if (e.section != section || !e.key.empty()) continue;
+      e.read = true;
+      if (e.kind != ValueKind::kObject) fail(ParamsError::kNotAnObject, e);
+    }
+    return {entries_, section, result_};
+  }
+
+  // An unread top-level value is an unknown section (its own keys are then not looked at).
+  void finish() {
+    for (const JsonEntry& e : entries_) {
+      if (e.key.empty() && !e.read) return fail(ParamsError::kUnknownKey, e);
+    }
+  }
+
+ private:
+  void fail(ParamsError error, const JsonEntry& at) {
+    if (!result_.ok()) return;
+    result_.error = error;
+    result_.offset = at.offset;
+    result_.key.set(at.section, {});
+  }
+
+  std::span<JsonEntry> entries_;
+  ParamsReadResult& result_;
+};
+
+ParamsReadResult check_rules(const app::PayloadParams& p) {
+  ParamsReadResult result;
+  if (const CrossFieldRule* broken = first_broken_rule(p)) {
+    result.error = ParamsError::kInconsistent;
+    result.key.set(broken->key, {});
+    result.detail = broken->message;
+  }
+  return result;
+}
+
+}  // namespace
+
+ParamsReadResult ParamsTextReader::read(std::string_view text, app::PayloadParams& params) {
+  ParamsReadResult result = document_.parse(text);
+  app::PayloadParams candidate = params;
+  if (result.ok()) {
+    RootReader root(document_.entries(), result);
+    visit_all(root, candidate);
+    root.finish();
+  }
+  if (result.ok()) result = check_rules(candidate);
+  if (!result.ok()) {
+    sensing::saturating_increment(rejected_);
+    return result;
+  }
+  params = candidate;
+  sensing::saturating_increment(accepted_);
+  return result;
+}
+
+}  // namespace cpt::config

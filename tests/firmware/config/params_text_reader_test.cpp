@@ -1,0 +1,253 @@
+// The board's params-file reader: the file `cpt-sim tune --out` writes, read over the
+// firmware's parameters with the simulator's keys, units and ranges; every bad file is
+// refused with the key and the place, counted, and leaves the parameters as they were.
+#include "firmware/config/params_text_reader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <string>
+#include <string_view>
+
+namespace {
+
+using cpt::app::PayloadParams;
+using cpt::config::JsonDocument;
+using cpt::config::ParamsError;
+using cpt::config::ParamsReadResult;
+using cpt::config::ParamsTextReader;
+
+// A params file as the tuner writes one (abridged: every key is optional).
+constexpr std::string_view kTunedFile = R"({
+  "mission": { "area_min_m": [0.0, -50.0], "area_max_m": [100.0, 50.0], "home_m": [110, 40],
+               "cruise_speed_mps": 2.5, "auto_start": true },
+  "detector": { "threshold": 6000000000.0, "max_age_s": 1.0 },
+  "flow": { "window_samples": 10, "window_max_age_s": 8.0 },
+  "behaviour": { "track_in_s": 4.0, "lambda_s": 10.5, "cast_deg": 45.0, "t_max_s": 1000.0 },
+  "siz": { "eps_f_m": 20.05, "n_ini": 6, "n_min": 5, "mean_flow_frame": true },
+  "near_source": { "concentration": 3.5e10, "upflow_shift_m": 2.5 },
+  "cloverleaf": { "leaf_length_m": 15.25, "repetitions": 2 },
+  "find_plume": { "trace_threshold": 2094277149.304005 }
+})";
+
+// The reader is a few kilobytes: one per test binary, as on the board.
+ParamsTextReader& reader() {
+  static ParamsTextReader r;
+  return r;
+}
+
+ParamsReadResult read(std::string_view text, PayloadParams& p) { return reader().read(text, p); }
+
+// The verdict on `text` read over the defaults.
+ParamsReadResult verdict(std::string_view text) {
+  PayloadParams p;
+  return read(text, p);
+}
+
+TEST(ParamsTextReader, ReadsATunedFileWithItsUnits) {
+  PayloadParams p;
+  ASSERT_TRUE(read(kTunedFile, p).ok());
+  EXPECT_EQ(p.siz.eps_f_m, 20.05);
+  EXPECT_EQ(p.siz.n_ini, 6);
+  EXPECT_EQ(p.siz.n_min, 5);
+  EXPECT_TRUE(p.siz.mean_flow_frame);
+  EXPECT_EQ(p.behaviour.lambda_s, 10.5);
+  EXPECT_EQ(p.behaviour.cast_rad, 45.0 * std::numbers::pi / 180.0);  // degrees in the file
+  EXPECT_EQ(p.detector.max_age_us, 1'000'000u);                      // seconds in the file
+  EXPECT_EQ(p.flow.window_max_age_us, 8'000'000u);
+  EXPECT_EQ(p.mission.home_m.x, 110.0);  // integer literals are numbers too
+  EXPECT_EQ(p.mission.home_m.y, 40.0);
+  EXPECT_EQ(p.mission.operation_area.min_m.y, -50.0);
+  EXPECT_EQ(p.near_source.concentration, 3.5e10);
+  EXPECT_EQ(p.find_plume.trace_threshold, 2094277149.304005);
+  EXPECT_EQ(p.cloverleaf.leaf_length_m, 15.25);
+}
+
+TEST(ParamsTextReader, KeysAbsentKeepTheirValues) {
+  PayloadParams p;
+  p.siz.eps_f_m = 31.0;
+  p.waypoint.acceptance_radius_m = 3.0;
+  ASSERT_TRUE(read(R"({"siz": {"n_min": 4}})", p).ok());
+  EXPECT_EQ(p.siz.eps_f_m, 31.0);
+  EXPECT_EQ(p.siz.n_min, 4);
+  EXPECT_EQ(p.waypoint.acceptance_radius_m, 3.0);
+}
+
+TEST(ParamsTextReader, AnEmptyObjectIsAValidFileThatChangesNothing) {
+  EXPECT_TRUE(verdict("{}").ok());
+  EXPECT_TRUE(verdict(" \n\t{ \r\n}\n").ok());
+  EXPECT_TRUE(verdict("\xEF\xBB\xBF{}").ok());  // a UTF-8 byte-order mark is allowed
+  EXPECT_TRUE(verdict(R"({"siz": {}})").ok());
+}
+
+TEST(ParamsTextReader, ARejectedFileLeavesTheParametersAsTheyWereAndIsCounted) {
+  PayloadParams p;
+  p.siz.eps_f_m = 31.0;
+  const PayloadParams before = p;
+  const auto rejected = reader().rejected();
+  const auto accepted = reader().accepted();
+  // The first key is good, the second is not: nothing is applied.
+  EXPECT_FALSE(read(R"({"siz": {"eps_f_m": 12, "n_min": 0}})", p).ok());
+  EXPECT_EQ(p.siz.eps_f_m, before.siz.eps_f_m);
+  EXPECT_EQ(p.siz.n_min, before.siz.n_min);
+  EXPECT_EQ(reader().rejected(), rejected + 1);
+  EXPECT_EQ(reader().accepted(), accepted);
+  EXPECT_TRUE(read("{}", p).ok());
+  EXPECT_EQ(reader().accepted(), accepted + 1);
+}
+
+struct Refusal {
+  const char* text;
+  ParamsError error;
+  const char* key;
+};
+
+// Each bad file, the error and the key it names (the simulator's reader names the same key).
+class ParamsTextReaderRefuses : public ::testing::TestWithParam<Refusal> {};
+
+TEST_P(ParamsTextReaderRefuses, NamingTheKey) {
+  const Refusal& r = GetParam();
+  const ParamsReadResult result = verdict(r.text);
+  EXPECT_EQ(result.error, r.error) << r.text << ": " << to_string(result.error);
+  EXPECT_EQ(result.key.view(), r.key) << r.text;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    BadFiles, ParamsTextReaderRefuses,
+    ::testing::Values(
+        Refusal{R"({"siz": {"eps_f_m": -1}})", ParamsError::kOutOfRange, "siz.eps_f_m"},
+        Refusal{R"({"siz": {"eps_f_m": 0}})", ParamsError::kOutOfRange, "siz.eps_f_m"},
+        Refusal{R"({"siz": {"eps_f_m": "25"}})", ParamsError::kNotANumber, "siz.eps_f_m"},
+        Refusal{R"({"siz": {"eps_f_m": null}})", ParamsError::kNotANumber, "siz.eps_f_m"},
+        Refusal{R"({"siz": {"eps_f_m": true}})", ParamsError::kNotANumber, "siz.eps_f_m"},
+        Refusal{R"({"siz": {"n_min": 4.0}})", ParamsError::kNotAnInteger, "siz.n_min"},
+        Refusal{R"({"siz": {"n_min": 4e0}})", ParamsError::kNotAnInteger, "siz.n_min"},
+        Refusal{R"({"siz": {"n_ini": 99999999999999999999}})", ParamsError::kOutOfRange,
+                "siz.n_ini"},
+        Refusal{R"({"cloverleaf": {"leaves": 9}})", ParamsError::kOutOfRange,
+                "cloverleaf.leaves"},
+        Refusal{R"({"siz": {"mean_flow_frame": 1}})", ParamsError::kNotABoolean,
+                "siz.mean_flow_frame"},
+        Refusal{R"({"mission": {"home_m": [1, 2, 3]}})", ParamsError::kNotAPoint,
+                "mission.home_m"},
+        Refusal{R"({"mission": {"home_m": [1, "2"]}})", ParamsError::kNotAPoint,
+                "mission.home_m"},
+        Refusal{R"({"mission": {"home_m": 5}})", ParamsError::kNotAPoint, "mission.home_m"},
+        Refusal{R"({"behaviour": {"cast_deg": 91}})", ParamsError::kOutOfRange,
+                "behaviour.cast_deg"},
+        Refusal{R"({"detector": {"max_age_s": 0}})", ParamsError::kOutOfRange,
+                "detector.max_age_s"},
+        Refusal{R"({"siz": {"eps_f": 25}})", ParamsError::kUnknownKey, "siz.eps_f"},
+        Refusal{R"({"siz": {"eps_f_m": 25, "extra": {"deep": [1, {"x": 2}]}}})",
+                ParamsError::kUnknownKey, "siz.extra"},
+        Refusal{R"({"sizz": {"eps_f_m": 25}})", ParamsError::kUnknownKey, "sizz"},
+        Refusal{R"({"version": 1})", ParamsError::kUnknownKey, "version"},
+        Refusal{R"({"siz": 25})", ParamsError::kNotAnObject, "siz"},
+        Refusal{R"({"siz": [25]})", ParamsError::kNotAnObject, "siz"},
+        Refusal{R"({"siz": {"n_min": 4, "n_min": 5}})", ParamsError::kDuplicateKey,
+                "siz.n_min"},
+        Refusal{R"({"siz": {}, "siz": {}})", ParamsError::kDuplicateKey, "siz"},
+        Refusal{R"({"siz": {"n_min": 6, "n_ini": 5}})", ParamsError::kInconsistent,
+                "siz.n_min"},
+        Refusal{R"({"behaviour": {"track_in_s": 5, "lambda_s": 4}})", ParamsError::kInconsistent,
+                "behaviour.lambda_s"},
+        Refusal{R"({"deadline": {"lead_s": 1000}})", ParamsError::kInconsistent,
+                "deadline.lead_s"},
+        Refusal{R"({"cloverleaf": {"leaf_length_m": 5}})", ParamsError::kInconsistent,
+                "cloverleaf"},
+        Refusal{"[1, 2]", ParamsError::kNotAnObject, ""},
+        Refusal{"25", ParamsError::kNotAnObject, ""},
+        Refusal{"", ParamsError::kSyntax, ""},
+        Refusal{"{", ParamsError::kSyntax, ""},
+        Refusal{"{} {}", ParamsError::kSyntax, ""},
+        Refusal{R"({"siz": {"eps_f_m": 25,}})", ParamsError::kSyntax, ""},
+        Refusal{R"({"siz": {"eps_f_m": 025}})", ParamsError::kSyntax, ""},
+        Refusal{R"({"siz": {"eps_f_m": .5}})", ParamsError::kSyntax, ""},
+        Refusal{R"({"siz": {"eps_f_m": 1.}})", ParamsError::kSyntax, ""},
+        Refusal{R"({"siz": {"eps_f_m": NaN}})", ParamsError::kSyntax, ""},
+        Refusal{R"({"siz": {"eps_f_m": 1e400}})", ParamsError::kOutOfRange, ""},
+        Refusal{R"({'siz': {}})", ParamsError::kSyntax, ""},
+        Refusal{"{\"si\tz\": {}}", ParamsError::kSyntax, ""},  // a raw control character
+        Refusal{R"({"s\q": {}})", ParamsError::kSyntax, ""},
+        Refusal{R"({"siz": {"eps_f_m": tru}})", ParamsError::kSyntax, ""}));
+
+TEST(ParamsTextReader, ASyntaxErrorSaysWhere) {
+  const std::string_view text = R"({"siz": {"eps_f_m": 25 "n_min": 4}})";
+  const ParamsReadResult r = verdict(text);
+  EXPECT_EQ(r.error, ParamsError::kSyntax);
+  EXPECT_EQ(r.offset, text.find("\"n_min\""));
+}
+
+TEST(ParamsTextReader, AValueErrorPointsAtTheValue) {
+  const std::string_view text = R"({"siz": {"eps_f_m": -1}})";
+  EXPECT_EQ(verdict(text).offset, text.find("-1"));
+}
+
+TEST(ParamsTextReader, ARuleBetweenKeysSaysWhichRule) {
+  const ParamsReadResult r = verdict(R"({"siz": {"n_min": 6, "n_ini": 5}})");
+  EXPECT_EQ(std::string_view(r.detail), "must be <= siz.n_ini");
+}
+
+TEST(ParamsTextReader, EscapedStringsAreValidJsonButMatchNoKey) {
+  EXPECT_EQ(verdict(R"({"siz": {"eps\u005ff_m": 25}})").error, ParamsError::kUnknownKey);
+  EXPECT_EQ(verdict(R"({"siz": {"a\"b\\c\/\n": 1}})").error, ParamsError::kUnknownKey);
+}
+
+TEST(ParamsTextReader, NestingBeyondItsStackIsRefusedNotFollowed) {
+  std::string deep = R"({"siz": {"x": )";
+  for (std::size_t i = 0; i < JsonDocument::kMaxDepth + 1; ++i) deep += "[";
+  for (std::size_t i = 0; i < JsonDocument::kMaxDepth + 1; ++i) deep += "]";
+  deep += "}}";
+  EXPECT_EQ(verdict(deep).error, ParamsError::kTooDeep);
+  std::string fits = R"({"siz": {"x": )";
+  for (std::size_t i = 0; i < JsonDocument::kMaxDepth; ++i) fits += "[";
+  for (std::size_t i = 0; i < JsonDocument::kMaxDepth; ++i) fits += "]";
+  fits += "}}";
+  EXPECT_EQ(verdict(fits).error, ParamsError::kUnknownKey);  // valid JSON, but not a key
+}
+
+TEST(ParamsTextReader, MoreValuesThanItHoldsIsACountedRefusal) {
+  std::string many = R"({"siz": {)";
+  for (std::size_t i = 0; i <= JsonDocument::kMaxEntries; ++i) {
+    many += (i == 0 ? "" : ", ") + std::string("\"k") + std::to_string(i) + "\": 1";
+  }
+  many += "}}";
+  EXPECT_EQ(verdict(many).error, ParamsError::kTooManyKeys);
+}
+
+TEST(ParamsTextReader, AnUnknownKeyLongerThanTheKeyBufferIsCutShort) {
+  const std::string key(200, 'k');
+  const ParamsReadResult r = verdict(R"({"siz": {")" + key + R"(": 1}})");
+  EXPECT_EQ(r.error, ParamsError::kUnknownKey);
+  EXPECT_EQ(r.key.view().size(), cpt::config::KeyPath::kCapacity - 1);
+  EXPECT_EQ(r.key.view().substr(0, 6), "siz.kk");
+}
+
+// A file cut short anywhere (a write interrupted, a transfer lost) is never taken.
+TEST(ParamsTextReader, EveryTruncationOfAValidFileIsRefused) {
+  ASSERT_TRUE(verdict(kTunedFile).ok());
+  const std::size_t end = kTunedFile.rfind('}');
+  for (std::size_t n = 0; n < end; ++n) {
+    EXPECT_FALSE(verdict(kTunedFile.substr(0, n)).ok()) << "accepted the first " << n << " bytes";
+  }
+}
+
+// Any single corrupted byte gives a verdict, never a crash; a refusal changes nothing.
+TEST(ParamsTextReader, EveryCorruptedByteGivesAVerdictAndARefusalChangesNothing) {
+  std::string text(kTunedFile);
+  const PayloadParams defaults;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    for (const char bad : {'\0', '"', '}', '9', '\xff'}) {
+      const char kept = text[i];
+      text[i] = bad;
+      PayloadParams p = defaults;
+      if (!read(text, p).ok()) {
+        EXPECT_EQ(p.siz.eps_f_m, defaults.siz.eps_f_m);
+        EXPECT_EQ(p.siz.n_min, defaults.siz.n_min);
+      }
+      text[i] = kept;
+    }
+  }
+}
+
+}  // namespace
