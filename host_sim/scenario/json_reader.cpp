@@ -2,19 +2,65 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <numbers>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "host_sim/text/shortest_number.hpp"
 
 namespace cpt::sim {
 
+namespace {
+
+// nlohmann keeps the last of two equal keys; a file that gives a key twice is refused instead
+// (as the board's reader refuses it), since one of the two values would be lost silently.
+class DuplicateKeyCheck {
+ public:
+  explicit DuplicateKeyCheck(std::string name) : name_(std::move(name)) {}
+
+  bool operator()(int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    const auto level = static_cast<std::size_t>(depth);
+    if (event == Event::object_start) {
+      keys_.resize(level + 1);
+      path_.resize(level + 1);
+      keys_[level].clear();
+    } else if (event == Event::key && level >= 1 && level <= keys_.size()) {
+      const std::string& key = parsed.get_ref<const std::string&>();
+      path_[level - 1] = key;
+      if (!keys_[level - 1].insert(key).second) {
+        std::string path;
+        for (std::size_t i = 0; i < level; ++i) path += (i == 0 ? "" : ".") + path_[i];
+        throw ScenarioError(name_ + ": " + path + ": given twice");
+      }
+    }
+    return true;
+  }
+
+ private:
+  std::string name_;
+  std::vector<std::set<std::string>> keys_;  // the keys seen so far in each open object
+  std::vector<std::string> path_;            // the current key at each level
+};
+
+}  // namespace
+
 nlohmann::json parse_json_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ScenarioError(path + ": cannot open file");
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw ScenarioError(path + ": cannot read file");
+  return parse_json_text(text, path);
+}
+
+nlohmann::json parse_json_text(std::string_view text, const std::string& name) {
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(text, DuplicateKeyCheck(name));
   } catch (const nlohmann::json::parse_error& e) {
-    throw ScenarioError(path + ": not valid JSON: " + e.what());
+    throw ScenarioError(name + ": not valid JSON: " + e.what());
   }
 }
 

@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -22,7 +23,10 @@ struct ScenarioError : std::runtime_error {
 using config::Bound;
 
 // The JSON in file `path`; ScenarioError "PATH: cannot open file" / "PATH: not valid JSON: ...".
+// A key given twice in one object is refused ("PATH: siz.n_min: given twice").
 nlohmann::json parse_json_file(const std::string& path);
+// The same for `text`, named `name` in messages.
+nlohmann::json parse_json_text(std::string_view text, const std::string& name);
 
 class JsonReader {
  public:

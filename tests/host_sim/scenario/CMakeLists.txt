@@ -3,3 +3,8 @@
 cpt_add_test(scenario_json_keys_test
   SOURCES numeric_param_key_test.cpp
   LIBS cpt::scenario_json)
+
+# The board's reader (firmware/config) against this one, on good, bad and damaged files.
+cpt_add_test(board_reader_agreement_test
+  SOURCES board_reader_agreement_test.cpp
+  LIBS cpt::scenario_json cpt::firmware)

@@ -1,0 +1,203 @@
+// The board's params-file reader (firmware/config, no heap) and the simulator's (nlohmann) are
+// two readers of one file format: on every file, good or bad, they must give the same
+// verdict, the same parameters when they accept it and the same key when they refuse it, so
+// that a file tuned and flown in the simulator is what the vehicle flies.
+#include <gtest/gtest.h>
+
+#include <cstddef>
+#include <random>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "firmware/app/payload_params.hpp"
+#include "firmware/config/params_text_reader.hpp"
+#include "host_sim/scenario/firmware_params_json.hpp"
+#include "host_sim/scenario/json_reader.hpp"
+
+namespace {
+
+using cpt::app::PayloadParams;
+using nlohmann::ordered_json;
+
+struct Verdict {
+  bool ok = false;
+  std::string params;  // the parameters read, as a full params file
+  std::string key;     // the key refused ("" for the file as a whole)
+};
+
+std::string dump(const PayloadParams& p) { return cpt::sim::firmware_params_to_json(p).dump(); }
+
+Verdict host_verdict(const std::string& text) {
+  try {
+    const nlohmann::json j = cpt::sim::parse_json_text(text, "f");
+    cpt::sim::JsonReader reader(j, "");
+    PayloadParams p;
+    cpt::sim::read_firmware_params(reader, p);
+    return {true, dump(p), ""};
+  } catch (const cpt::sim::ScenarioError& e) {
+    // "f: not valid JSON: ...", "f: siz.n_min: given twice", "siz.eps_f_m: must be ..."
+    std::string what = e.what();
+    if (what.starts_with("f: ")) what.erase(0, 3);
+    const std::string key = what.substr(0, what.find(": "));
+    return {false, "", key == "not valid JSON" || key == "scenario" ? "" : key};
+  }
+}
+
+Verdict board_verdict(const std::string& text) {
+  static cpt::config::ParamsTextReader reader;
+  PayloadParams p;
+  const cpt::config::ParamsReadResult r = reader.read(text, p);
+  if (!r.ok()) return {false, "", std::string(r.key.view())};
+  return {true, dump(p), ""};
+}
+
+// A full params file: every key, as the tuner writes it.
+ordered_json full_file() { return cpt::sim::firmware_params_to_json(PayloadParams{}); }
+
+struct KeyRef {
+  std::string section;
+  std::string key;
+};
+
+std::vector<KeyRef> keys_of(const ordered_json& file) {
+  std::vector<KeyRef> keys;
+  for (const auto& [section, body] : file.items()) {
+    for (const auto& [key, value] : body.items()) keys.push_back({section, key});
+  }
+  return keys;
+}
+
+// A value for a key: mostly numbers near and beyond its range, sometimes the wrong type.
+ordered_json random_value(std::mt19937_64& rng, const KeyRef& k) {
+  const auto range = cpt::sim::numeric_param_key(k.section + "." + k.key);
+  const double span = range ? std::max(1.0, std::abs(range->hi - range->lo)) : 10.0;
+  std::uniform_int_distribution<int> pick(0, 11);
+  std::uniform_real_distribution<double> near(-0.2, 1.2);
+  switch (pick(rng)) {
+    case 0: return nullptr;
+    case 1: return "5";
+    case 2: return true;
+    case 3: return ordered_json::array({1, 2});
+    case 4: return ordered_json::object();
+    case 5: return range ? range->lo : 0.0;
+    case 6: return range ? range->hi : 1.0;
+    case 7: return static_cast<long long>(std::llround(near(rng) * 10.0));
+    case 8: return std::llround(near(rng) * 10.0) + 0.0;  // an integer written as 4.0
+    default: return (range ? range->lo : 0.0) + near(rng) * span;
+  }
+}
+
+// One change to the file's structure, of one key or one section.
+void mutate_structure(std::mt19937_64& rng, ordered_json& file, const std::vector<KeyRef>& keys) {
+  const KeyRef& k = keys[std::uniform_int_distribution<std::size_t>(0, keys.size() - 1)(rng)];
+  if (!file[k.section].is_object()) {  // an earlier change made it something else
+    file[k.section] = ordered_json::object();
+    return;
+  }
+  switch (std::uniform_int_distribution<int>(0, 9)(rng)) {
+    case 0: file[k.section].erase(k.key); break;
+    case 1: file[k.section][k.key + "x"] = 1; break;                // an unknown key
+    case 2: file[k.section + "x"] = ordered_json::object(); break;  // an unknown section
+    case 3: file[k.section] = 7; break;                             // not a section
+    default: file[k.section][k.key] = random_value(rng, k); break;
+  }
+}
+
+// One change to the text: a byte deleted, inserted or replaced.
+void mutate_text(std::mt19937_64& rng, std::string& text) {
+  constexpr std::string_view kBytes = "{}[]\",:.-+eE0123456789 \ntrufalsn\\";
+  const std::size_t at = std::uniform_int_distribution<std::size_t>(0, text.size() - 1)(rng);
+  const char c = kBytes[std::uniform_int_distribution<std::size_t>(0, kBytes.size() - 1)(rng)];
+  switch (std::uniform_int_distribution<int>(0, 2)(rng)) {
+    case 0: text.erase(at, 1); break;
+    case 1: text.insert(at, 1, c); break;
+    default: text[at] = c; break;
+  }
+}
+
+// Whether the file was accepted (by both; a disagreement fails the test).
+bool expect_agreement(const std::string& text, bool compare_keys) {
+  const Verdict host = host_verdict(text);
+  const Verdict board = board_verdict(text);
+  EXPECT_EQ(host.ok, board.ok) << text << "\nhost key: " << host.key
+                               << "\nboard key: " << board.key;
+  EXPECT_EQ(host.params, board.params) << text;
+  if (compare_keys) {
+    EXPECT_EQ(host.key, board.key) << text;
+  }
+  return host.ok;
+}
+
+// Both verdicts occur often enough for the agreement to mean something (at least 1 % of the
+// files each: most damaged files are refused, but a digit or a space changed is still good).
+void expect_both_verdicts(int accepted, int total) {
+  EXPECT_GT(accepted, total / 100);
+  EXPECT_LT(accepted, total - total / 100);
+}
+
+TEST(BoardReaderAgreement, AFullFileGivesTheSameParameters) {
+  const std::string text = full_file().dump(2);
+  const Verdict board = board_verdict(text);
+  ASSERT_TRUE(board.ok);
+  EXPECT_EQ(board.params, host_verdict(text).params);
+}
+
+TEST(BoardReaderAgreement, OnFilesWithOneBadKeyBothNameIt) {
+  std::mt19937_64 rng(20261216);
+  const ordered_json base = full_file();
+  const std::vector<KeyRef> keys = keys_of(base);
+  int accepted = 0;
+  for (int i = 0; i < 3000; ++i) {
+    ordered_json file = base;
+    mutate_structure(rng, file, keys);
+    accepted += expect_agreement(file.dump(i % 2 == 0 ? -1 : 2), true) ? 1 : 0;
+  }
+  expect_both_verdicts(accepted, 3000);
+}
+
+TEST(BoardReaderAgreement, OnFilesWithSeveralChangesBothGiveTheSameVerdict) {
+  std::mt19937_64 rng(7);
+  const ordered_json base = full_file();
+  const std::vector<KeyRef> keys = keys_of(base);
+  int accepted = 0;
+  for (int i = 0; i < 2000; ++i) {
+    ordered_json file = base;
+    const int changes = std::uniform_int_distribution<int>(2, 5)(rng);
+    for (int c = 0; c < changes; ++c) mutate_structure(rng, file, keys);
+    accepted += expect_agreement(file.dump(), false) ? 1 : 0;
+  }
+  expect_both_verdicts(accepted, 2000);
+}
+
+TEST(BoardReaderAgreement, OnDamagedTextBothGiveTheSameVerdict) {
+  std::mt19937_64 rng(11);
+  const std::string base = full_file().dump(1);
+  int accepted = 0;
+  for (int i = 0; i < 3000; ++i) {
+    std::string text = base;
+    const int changes = std::uniform_int_distribution<int>(1, 3)(rng);
+    for (int c = 0; c < changes; ++c) mutate_text(rng, text);
+    accepted += expect_agreement(text, false) ? 1 : 0;
+  }
+  expect_both_verdicts(accepted, 3000);
+}
+
+TEST(BoardReaderAgreement, OnHandWrittenEdgeCases) {
+  for (const char* text : {
+           "{}", "[]", "5", "", " ", "{\"siz\": {}}", "\xEF\xBB\xBF{}",
+           R"({"siz": {"eps_f_m": 25, "eps_f_m": 25}})",
+           R"({"siz": {"eps_f_m": -0}})", R"({"siz": {"endpoint_gap_fraction": -0.0}})",
+           R"({"siz": {"eps_f_m": 1E1}})", R"({"siz": {"eps_f_m": 2.5e+1}})",
+           R"({"siz": {"n_min": 18446744073709551616}})", R"({"siz": {"n_min": -3}})",
+           R"({"mission": {"home_m": [1e2, -4E1]}})", R"({"mission": {"home_m": []}})",
+           R"({"behaviour": {"beta_deg": 89.9}})", R"({"behaviour": {"beta_deg": 89.90001}})",
+           R"({"detector": {"max_age_s": 0.0000004}})", "{\"siz\": {\"eps_f_m\": 25}}\n\n",
+       }) {
+    expect_agreement(text, true);
+  }
+}
+
+}  // namespace
