@@ -9,6 +9,7 @@ add_executable(cpt-sim
   plume_command.cpp
   vehicle_command.cpp
   tune_command.cpp
+  params_blob_command.cpp
 )
 target_link_libraries(cpt-sim PRIVATE cpt::firmware cpt::mission CLI11::CLI11 nlohmann_json::nlohmann_json
   fmt::fmt)

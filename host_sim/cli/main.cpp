@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   cpt::sim::add_plume_command(app);
   cpt::sim::add_vehicle_check_command(app);
   cpt::sim::add_tune_command(app);
+  cpt::sim::add_params_blob_command(app);
 
   try {
     app.parse(argc, argv);

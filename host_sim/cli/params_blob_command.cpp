@@ -1,0 +1,126 @@
+// `cpt-sim params-blob`: a params file made ready for the board. The file is read with the
+// firmware's own reader (firmware/config, what the payload computer runs at boot), refused
+// as the board would refuse it, and written as the parameter blob its ParameterStore keeps:
+// the file's text behind a header with a version and a CRC. `--check` reads a blob back as
+// the board does.
+#include <cstddef>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "firmware/config/params_blob.hpp"
+#include "firmware/config/params_text_reader.hpp"
+#include "host_sim/cli/command_error.hpp"
+#include "host_sim/cli/command_support.hpp"
+#include "host_sim/cli/commands.hpp"
+#include "host_sim/scenario/firmware_params_json.hpp"
+#include "host_sim/sim_hal/sim_devices.hpp"
+
+namespace cpt::sim {
+namespace {
+
+struct ParamsBlobOptions {
+  std::string file;
+  std::string out;
+  bool check = false;
+};
+
+std::vector<std::byte> read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CommandError(path + ": cannot open file");
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw CommandError(path + ": cannot read file");
+  const auto bytes = std::as_bytes(std::span(text.data(), text.size()));
+  return {bytes.begin(), bytes.end()};
+}
+
+// "siz.eps_f_m: out of range (byte 23)", as the board would log it.
+std::string describe(const config::ParamsReadResult& r) {
+  std::string what = r.key.view().empty() ? "" : std::string(r.key.view()) + ": ";
+  what += r.error == config::ParamsError::kInconsistent ? r.detail : to_string(r.error);
+  return what + " (byte " + std::to_string(r.offset) + ")";
+}
+
+// The board's verdict on `text`; the simulator's reader must agree (they share every key).
+void check_as_the_board_does(const std::string& name, std::string_view text) {
+  static config::ParamsTextReader reader;
+  app::PayloadParams params;
+  const config::ParamsReadResult r = reader.read(text, params);
+  if (!r.ok()) throw CommandError(name + ": " + describe(r));
+  const app::PayloadParams host = load_params_file(name, app::PayloadParams{});
+  if (firmware_params_to_json(host) != firmware_params_to_json(params)) {
+    throw std::runtime_error(name + ": the board's and the simulator's readers disagree");
+  }
+}
+
+void check_blob(const ParamsBlobOptions& o) {
+  MemoryParameterStore store(config::kMaxParamsBlobSize);
+  const std::vector<std::byte> blob = read_bytes(o.file);
+  if (blob.size() > config::kMaxParamsBlobSize) {
+    throw CommandError(o.file + ": " + std::to_string(blob.size()) +
+                       " bytes, more than the board loads (" +
+                       std::to_string(config::kMaxParamsBlobSize) + ")");
+  }
+  if (!hal::ok(store.store(blob))) throw CommandError(o.file + ": cannot store the blob");
+  static config::ParamsTextReader reader;
+  static std::array<std::byte, config::kMaxParamsBlobSize> scratch;
+  app::PayloadParams params;
+  const config::StoredParamsResult r = config::load_stored_params(store, scratch, reader, params);
+  if (r.error == config::BlobError::kBadText) throw CommandError(o.file + ": " + describe(r.text));
+  if (!r.ok()) throw CommandError(o.file + ": " + to_string(r.error));
+  std::cout << o.file << ": a valid parameter blob (" << blob.size() << " bytes)\n";
+}
+
+void write_blob(const ParamsBlobOptions& o) {
+  const std::vector<std::byte> file = read_bytes(o.file);
+  const std::string_view text(reinterpret_cast<const char*>(file.data()), file.size());
+  check_as_the_board_does(o.file, text);
+  std::vector<std::byte> blob(config::kMaxParamsBlobSize);
+  std::size_t length = 0;
+  if (!hal::ok(config::encode_params_blob(text, blob, length))) {
+    throw CommandError(o.file + ": " + std::to_string(file.size()) +
+                       " bytes, too large for a parameter blob (at most " +
+                       std::to_string(config::kMaxParamsBlobSize -
+                                      config::kParamsBlobHeaderSize) + ")");
+  }
+  const auto out = open_output(o.out, "--out");
+  out->write(reinterpret_cast<const char*>(blob.data()), static_cast<std::streamsize>(length));
+  finish_output(*out, o.out);
+  char crc[16];
+  std::snprintf(crc, sizeof crc, "%08x", config::crc32(std::span(blob).subspan(16, file.size())));
+  std::cout << "wrote " << o.out << " (" << length << " bytes, CRC-32 " << crc << ")\n";
+}
+
+}  // namespace
+
+void add_params_blob_command(CLI::App& app) {
+  auto options = std::make_shared<ParamsBlobOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "params-blob",
+      "Make a params file (as `tune --out` writes and `run --params` reads) into the parameter\n"
+      "blob the payload board keeps in its ParameterStore. FILE is read with the firmware's own\n"
+      "reader, the one the board runs at boot, and refused as the board would refuse it (the\n"
+      "key, the reason and the byte); the blob is a 16-byte header (magic CPTP, version 1,\n"
+      "text length, CRC-32 of the text) then the file's text. With --check, FILE is a blob,\n"
+      "read back as the board reads it. Bad input exits with status 2.");
+  cmd->add_option("FILE", options->file, "the params file (or, with --check, the blob)")
+      ->required();
+  cmd->add_option("--out", options->out, "the blob to write");
+  cmd->add_flag("--check", options->check, "FILE is a blob: check it as the board would");
+  cmd->callback([options] {
+    if (options->check == !options->out.empty()) {
+      throw CommandError("params-blob: give --out BLOB, or --check for a blob");
+    }
+    if (options->check) {
+      check_blob(*options);
+    } else {
+      write_blob(*options);
+    }
+  });
+}
+
+}  // namespace cpt::sim
