@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -30,6 +31,7 @@
 #include "host_sim/mission/mission_runner.hpp"
 #include "host_sim/mission/scenario_json.hpp"
 #include "host_sim/scenario/firmware_params_json.hpp"
+#include "host_sim/scenario/json_reader.hpp"
 #include "host_sim/tuning/objective.hpp"
 #include "host_sim/tuning/tunable_parameter.hpp"
 #include "host_sim/tuning/tune_trace_csv.hpp"
@@ -205,6 +207,32 @@ void write_params(std::ofstream& f, const std::string& path, const app::PayloadP
   finish_output(f, path);
 }
 
+// Why `p` fails PayloadParams::validate(), in the params-file reader's words (which name the
+// key, e.g. "behaviour.lambda_s: must exceed behaviour.track_in_s"): validate() only says no.
+std::string validation_failure(const app::PayloadParams& p) {
+  const nlohmann::json j = nlohmann::json::parse(firmware_params_to_json(p).dump());
+  try {
+    JsonReader reader(j, "");
+    app::PayloadParams copy;
+    read_firmware_params(reader, copy);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "PayloadParams::validate() fails";
+}
+
+// The error when no evaluation found a candidate the firmware accepts (so best_params is the
+// first candidate, or the start when nothing was evaluated): a params file of it would be
+// refused by `cpt-sim run/campaign --params`, so none is written.
+std::string no_valid_candidate(const tu::TuneResult& r, const TunePlan& plan) {
+  const std::string which = r.trace.empty() ? "nothing was evaluated and the start, "
+                                            : "every evaluation was invalid; the first, ";
+  return "no candidate within the bounds passed the firmware's validation: " + which +
+         assignments(plan.params, r.best_values) + ", fails it (" +
+         validation_failure(r.best_params) + "). No params file written; widen the bounds or "
+         "change the parameters held fixed (--params, --scenario)";
+}
+
 std::string summary_line(const cg::CampaignSummary& s) {
   std::string t = "success " + std::to_string(s.successes) + "/" + std::to_string(s.runs);
   if (s.success_rate) {
@@ -307,6 +335,13 @@ void run_tune(const TuneArgs& args) {
   }
   const tu::TuneResult result = tu::tune(scenario.firmware, plan.params, evaluate, options);
   if (files.trace) finish_output(*files.trace, args.trace);
+  if (!hal::ok(result.best_params.validate())) {
+    if (files.out) {  // opened (so created) before the first evaluation: take it back
+      files.out.reset();
+      std::filesystem::remove(args.out);
+    }
+    throw CommandError(no_valid_candidate(result, plan));
+  }
   if (root) {
     write_params(*files.out, args.out, result.best_params);
     print_result(result, plan, args.out);
@@ -341,7 +376,8 @@ void add_tune_command(CLI::App& app) {
       "identification time of the successful runs (the time term is 1 when no run succeeds),\n"
       "T_max the firmware's behaviour.t_max_s and w_time --time-weight. A candidate that fails\n"
       "the firmware's validate() (e.g. siz.n_min > siz.n_ini, behaviour.lambda_s <=\n"
-      "behaviour.track_in_s) is not flown and scores J = 2 + w_time.\n"
+      "behaviour.track_in_s) is not flown and scores J = 2 + w_time. When no candidate\n"
+      "passes, no params file is written and the exit status is 2.\n"
       "Every evaluation flies the same K runs (run i seeded from (S, i), as in a campaign):\n"
       "common random numbers. Integer parameters are searched as continuous variables and\n"
       "rounded to the nearest integer before flying; a candidate whose applied values were\n"

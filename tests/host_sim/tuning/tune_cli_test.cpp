@@ -144,6 +144,34 @@ TEST(TuningCli, BadInputIsRefusedBeforeAnythingFlies) {
   expect_rejected({}, "--param");  // at least one parameter
 }
 
+// The paper scenario's behaviour.track_in_s is 4 s and lambda_s must exceed it: no lambda_s
+// in [2, 3] is valid, so nothing is flown and nothing can be written.
+TEST(TuningCli, WhenNoCandidateIsValidNoParamsFileIsWrittenAndTheStatusIs2) {
+  for (const char* validate_runs : {"0", "1"}) {
+    const std::string out =
+        (std::filesystem::temp_directory_path() / "cpt_tune_no_valid_candidate.json").string();
+    std::filesystem::remove(out);
+    const std::string trace = write_temp_file("no_valid_trace.csv", "");
+    const auto r = run_cpt_sim(tune({"--param", "behaviour.lambda_s=2:3", "--runs", "1",
+                                     "--max-evals", "3", "--validate-runs", validate_runs,
+                                     "--out", out, "--trace", trace}));
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << "an invalid params file was written";
+    EXPECT_EQ(r.out.find("wrote"), std::string::npos) << r.out;
+    for (const char* why : {"no candidate within the bounds passed the firmware's validation",
+                            "behaviour.lambda_s=3",
+                            "behaviour.lambda_s: must exceed behaviour.track_in_s",
+                            "No params file written"}) {
+      EXPECT_NE(r.err.find(why), std::string::npos) << why << "\n" << r.err;
+    }
+    EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+    // The trace still shows what was tried: every row invalid.
+    const auto rows = lines_of(read_text_file(trace));
+    ASSERT_EQ(rows.size(), 4u) << read_text_file(trace);
+    for (std::size_t k = 1; k < rows.size(); ++k) EXPECT_EQ(fields_of(rows[k])[2], "0") << rows[k];
+  }
+}
+
 TEST(TuningCli, OutIsRequired) {
   const auto r = run_cpt_sim(tune({"--param", "siz.n_min"}));
   EXPECT_EQ(r.status, 2);
@@ -157,6 +185,7 @@ TEST(TuningCli, HelpDocumentsTheObjectiveAndEveryOption) {
                            "cache hit", "log10", "--algorithm", "--param", "--max-evals", "--runs",
                            "--seed", "--jobs", "--time-weight", "--scenario", "--params", "--out",
                            "--trace", "--validate-runs", "--validate-seed", "mpirun",
+                           "no params file is written",
                            "detector.threshold [1e+08, 1e+10]"}) {
     EXPECT_NE(r.out.find(text), std::string::npos) << text;
   }
