@@ -59,7 +59,12 @@ void run_campaign_command(const CampaignOptions& o, const MissionFactory& factor
   const std::uint64_t seed = parse_u64(o.seed, "--seed");
   const cg::ProgressStyle style = parse_style(o.progress);
   const bool json_to_stdout = o.json == "-";
-  if (!o.csv.empty() && o.csv == o.json) throw CommandError("--csv and --json name the same file");
+  // --json - is stdout, no file; as both, "-" is refused all the same (the CSV would go to a
+  // file named "-").
+  const bool json_to_file = !o.json.empty() && !json_to_stdout;
+  if (!o.csv.empty() && (o.csv == o.json || (json_to_file && same_output_file(o.csv, o.json)))) {
+    throw CommandError("--csv and --json name the same file");
+  }
 
   cg::Cluster* cluster = &process_cluster_or_error();
   const bool root = cluster->rank() == 0;

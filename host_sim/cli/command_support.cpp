@@ -1,6 +1,9 @@
 #include "host_sim/cli/command_support.hpp"
 
 #include <charconv>
+#include <filesystem>
+#include <optional>
+#include <system_error>
 
 #include "host_sim/cli/command_error.hpp"
 
@@ -21,6 +24,33 @@ std::unique_ptr<std::ofstream> open_output(const std::string& path, const char* 
   auto f = std::make_unique<std::ofstream>(path);
   if (!*f) throw CommandError(std::string(option) + ": cannot open '" + path + "' for writing");
   return f;
+}
+
+namespace {
+
+// `path` absolute, with its existing part resolved (symbolic links, "..") and the rest
+// normalised; nullopt when that fails. absolute() first: weakly_canonical() leaves a relative
+// path of which nothing exists relative ("x.csv") but makes "./x.csv" absolute.
+std::optional<std::filesystem::path> resolved(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::path abs = std::filesystem::absolute(path, ec);
+  if (ec) return std::nullopt;
+  std::filesystem::path canonical = std::filesystem::weakly_canonical(abs, ec);
+  if (ec) return std::nullopt;
+  return canonical;
+}
+
+}  // namespace
+
+bool same_output_file(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  std::error_code ec;
+  if (std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec)) {
+    const bool same = std::filesystem::equivalent(a, b, ec);
+    if (!ec) return same;  // hard links too
+  }
+  const auto ra = resolved(a), rb = resolved(b);
+  return ra && rb && *ra == *rb;  // unresolvable: open_output() reports the path
 }
 
 void finish_output(std::ofstream& f, const std::string& path) {

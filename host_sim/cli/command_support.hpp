@@ -17,6 +17,11 @@ std::uint64_t parse_u64(const std::string& text, const char* option);
 // An output file, opened (and so checked) before the command spends its time.
 std::unique_ptr<std::ofstream> open_output(const std::string& path, const char* option);
 
+// Whether two output paths name the same file, however spelt ("x.csv", "./x.csv",
+// "d/../x.csv", a symbolic link to it): equivalent() when both exist, otherwise their weakly
+// canonical absolute forms compared. Writing both would leave only the second in it.
+bool same_output_file(const std::string& a, const std::string& b);
+
 // Flushes `f` and checks that everything written to `path` got there.
 void finish_output(std::ofstream& f, const std::string& path);
 

@@ -116,7 +116,9 @@ TunePlan make_plan(const TuneArgs& a) {
   }
   p.time_weight = a.time_weight;
   if (a.out.empty()) throw CommandError("--out is required");
-  if (!a.trace.empty() && a.trace == a.out) throw CommandError("--out and --trace name the same file");
+  if (!a.trace.empty() && same_output_file(a.trace, a.out)) {
+    throw CommandError("--out and --trace name the same file");
+  }
   return p;
 }
 

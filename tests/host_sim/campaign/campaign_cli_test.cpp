@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -14,6 +15,7 @@ namespace {
 
 using cpt::test::read_text_file;
 using cpt::test::run_cpt_sim;
+using cpt::test::run_cpt_sim_in;
 using cpt::test::write_temp_file;
 
 std::vector<std::string> campaign(std::vector<std::string> extra) {
@@ -111,6 +113,29 @@ TEST(CampaignCli, BadArgumentsAreRejected) {
   expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--params", "/nonexistent/params.json"})),
                   "/nonexistent/params.json");
   expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--bogus"})), "--bogus");
+}
+
+TEST(CampaignCli, CsvAndJsonSpellingOneFileAreRefused) {
+  const std::string dir = cpt::test::temp_dir_path();
+  const auto with_json = [&](const std::string& json) {
+    return run_cpt_sim_in(dir, campaign({"--runs", "2", "--csv", "one.csv", "--json", json}));
+  };
+  std::filesystem::create_directories(dir + "/d");
+  std::filesystem::remove(dir + "/one.csv");
+  const std::vector<std::string> spellings = {"./one.csv", "d/../one.csv", dir + "/one.csv"};
+  for (const std::string& json : spellings) {  // the file does not exist yet
+    expect_rejected(with_json(json), "--csv and --json name the same file");
+  }
+  std::ofstream(dir + "/one.csv") << "kept\n";
+  std::filesystem::remove(dir + "/link.csv");
+  std::filesystem::create_symlink("one.csv", dir + "/link.csv");
+  for (const std::string& json : {spellings[0], spellings[1], std::string("link.csv")}) {
+    expect_rejected(with_json(json), "--csv and --json name the same file");
+  }
+  EXPECT_EQ(read_text_file(dir + "/one.csv"), "kept\n");
+  // Two files in one directory are two files.
+  const auto r = with_json("./two.json");
+  EXPECT_EQ(r.status, 0) << r.err;
 }
 
 TEST(CampaignCli, TheLargestSeedIsAccepted) {

@@ -36,10 +36,13 @@ std::string read_text_file(const std::string& path) {
   return ss.str();
 }
 
-CommandResult run_cpt_sim(const std::vector<std::string>& args) {
+CommandResult run_cpt_sim(const std::vector<std::string>& args) { return run_cpt_sim_in("", args); }
+
+CommandResult run_cpt_sim_in(const std::string& dir, const std::vector<std::string>& args) {
   const auto out_path = temp_dir() / "stdout.txt";
   const auto err_path = temp_dir() / "stderr.txt";
-  std::string cmd = quote(CPT_SIM_PATH);
+  std::string cmd = dir.empty() ? "" : "cd " + quote(dir) + " && ";
+  cmd += quote(CPT_SIM_PATH);
   for (const auto& a : args) cmd += " " + quote(a);
   cmd += " >" + quote(out_path.string()) + " 2>" + quote(err_path.string()) + " </dev/null";
   const int raw = std::system(cmd.c_str());
@@ -49,6 +52,8 @@ CommandResult run_cpt_sim(const std::vector<std::string>& args) {
   r.err = read_text_file(err_path);
   return r;
 }
+
+std::string temp_dir_path() { return temp_dir().string(); }
 
 std::string write_temp_file(const std::string& name, const std::string& text) {
   const auto p = temp_dir() / name;

@@ -13,6 +13,11 @@ struct CommandResult {
 
 // args are passed to the shell single-quoted.
 CommandResult run_cpt_sim(const std::vector<std::string>& args);
+// The same, run from directory `dir` (for relative paths among the args).
+CommandResult run_cpt_sim_in(const std::string& dir, const std::vector<std::string>& args);
+
+// The test's temporary directory, where write_temp_file() writes.
+std::string temp_dir_path();
 
 // The whole content of a file ("" when it cannot be read: the caller's checks then fail).
 std::string read_text_file(const std::string& path);

@@ -17,6 +17,7 @@ namespace {
 
 using cpt::test::read_text_file;
 using cpt::test::run_cpt_sim;
+using cpt::test::run_cpt_sim_in;
 using cpt::test::write_temp_file;
 
 std::vector<std::string> lines_of(const std::string& text) {
@@ -169,6 +170,23 @@ TEST(TuningCli, WhenNoCandidateIsValidNoParamsFileIsWrittenAndTheStatusIs2) {
     const auto rows = lines_of(read_text_file(trace));
     ASSERT_EQ(rows.size(), 4u) << read_text_file(trace);
     for (std::size_t k = 1; k < rows.size(); ++k) EXPECT_EQ(fields_of(rows[k])[2], "0") << rows[k];
+  }
+}
+
+TEST(TuningCli, OutAndTraceSpellingOneFileAreRefused) {
+  const std::string dir = cpt::test::temp_dir_path();
+  std::filesystem::create_directories(dir + "/d");
+  for (bool exists : {false, true}) {
+    std::filesystem::remove(dir + "/spelt.json");
+    if (exists) std::ofstream(dir + "/spelt.json") << "{}\n";
+    for (const std::string& trace : {std::string("./spelt.json"), std::string("d/../spelt.json"),
+                                     dir + "/spelt.json"}) {
+      const auto r = run_cpt_sim_in(dir, tune({"--param", "siz.n_min", "--runs", "1", "--max-evals",
+                                               "1", "--validate-runs", "0", "--out", "spelt.json",
+                                               "--trace", trace}));
+      EXPECT_EQ(r.status, 2) << trace << "\n" << r.err;
+      EXPECT_NE(r.err.find("--out and --trace name the same file"), std::string::npos) << r.err;
+    }
   }
 }
 
