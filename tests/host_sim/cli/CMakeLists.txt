@@ -3,3 +3,17 @@ target_compile_definitions(cli_test PRIVATE
   CPT_SIM_PATH="$<TARGET_FILE:cpt-sim>"
   CPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 add_dependencies(cli_test cpt-sim)
+
+# `cpt-sim campaign` under `mpirun -n 2` against one process (campaign_mpi_two_ranks covers
+# the engine with a synthetic mission; this one flies the real missions). Skipped under the
+# sanitizers, where a mission is ten times slower.
+if(CPT_WITH_MPI AND NOT CPT_SANITIZE)
+  cpt_mpi_launcher(mpi_launch_arg mpi_env)
+  add_test(NAME cli_campaign_mpi_two_ranks
+    COMMAND ${CMAKE_COMMAND}
+      "-DCPT_SIM=$<TARGET_FILE:cpt-sim>"
+      "-DMPIEXEC=${mpi_launch_arg}"
+      "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/mpi_campaign_work"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_campaign_compare.cmake)
+  set_tests_properties(cli_campaign_mpi_two_ranks PROPERTIES TIMEOUT 600 ENVIRONMENT "${mpi_env}")
+endif()
