@@ -22,6 +22,10 @@ std::string percent(std::size_t part, std::size_t whole) {
   return buf;
 }
 
+std::string fraction(const Progress& p) {
+  return std::to_string(p.done) + "/" + std::to_string(p.total);
+}
+
 }  // namespace
 
 ProgressStyle resolve_style(ProgressStyle style, int fd) {
@@ -42,11 +46,16 @@ std::string format_duration(double seconds) {
   return buf;
 }
 
-ProgressReporter::ProgressReporter(std::ostream& out, ProgressStyle style, std::string label)
-    : out_(out), style_(style), label_(std::move(label)) {
+ProgressReporter::ProgressReporter(std::ostream& out, ProgressStyle style, std::string label,
+                                   std::string share)
+    : out_(out), style_(style), label_(std::move(label)), share_(std::move(share)) {
   if (style_ == ProgressStyle::kAuto) {
     throw std::invalid_argument("ProgressReporter: resolve ProgressStyle::kAuto first");
   }
+}
+
+std::string ProgressReporter::count_text(const Progress& p) const {
+  return fraction(p) + (share_.empty() ? " runs" : " of its runs");
 }
 
 std::string ProgressReporter::bar_text(const Progress& p) const {
@@ -54,16 +63,17 @@ std::string ProgressReporter::bar_text(const Progress& p) const {
   std::string bar(kBarWidth, ' ');
   for (std::size_t i = 0; i < filled; ++i) bar[i] = '=';
   if (filled < kBarWidth) bar[filled] = '>';
-  std::string t = "\r[" + bar + "]  " + std::to_string(p.done) + "/" + std::to_string(p.total) +
-                  "  " + percent(p.done, p.total) + "  success " + percent(p.successes, p.done);
+  const std::string count = share_.empty() ? fraction(p) : share_ + ": " + count_text(p);
+  std::string t = "\r[" + bar + "]  " + count + "  " + percent(p.done, p.total) + "  success " +
+                  percent(p.successes, p.done);
   t += p.done < p.total ? "  ETA " + (p.eta_s ? format_duration(*p.eta_s) : "?")
                         : "  done in " + format_duration(p.elapsed_s);
   return t + "\x1b[K";
 }
 
 std::string ProgressReporter::line_text(const Progress& p) const {
-  std::string t = label_ + ": " + std::to_string(p.done) + "/" + std::to_string(p.total) +
-                  " runs (" + percent(p.done, p.total) + "), success " +
+  const std::string who = share_.empty() ? label_ : label_ + ", " + share_;
+  std::string t = who + ": " + count_text(p) + " (" + percent(p.done, p.total) + "), success " +
                   percent(p.successes, p.done) + ", elapsed " + format_duration(p.elapsed_s);
   if (p.done < p.total) t += ", ETA " + (p.eta_s ? format_duration(*p.eta_s) : "?");
   return t + "\n";

@@ -8,6 +8,10 @@
 // Lines: "campaign: 412/1000 runs (41.2 %), success 90.3 %, elapsed 0:12, ETA 0:17",
 //        one whenever another tenth of the runs is done or 5 s passed since the last line,
 //        and always one at the last run.
+// Under MPI rank 0 sees only its own runs (the others' progress would cost messages while
+// the missions fly), so it shows them as its share, e.g. with share "rank 0 of 2":
+//        "campaign, rank 0 of 2: 206/500 of its runs (41.2 %), success 90.3 %, ..." and
+//        "\r[=====>   ]  rank 0 of 2: 206/500 of its runs  41.2 %  ...".
 #include <cstddef>
 #include <mutex>
 #include <ostream>
@@ -28,7 +32,9 @@ std::string format_duration(double seconds);
 class ProgressReporter {
  public:
   // `style` must not be kAuto (resolve it first). `label` prefixes the lines ("campaign").
-  ProgressReporter(std::ostream& out, ProgressStyle style, std::string label = "campaign");
+  // `share` is empty when the runs counted are all the runs, else whose share they are.
+  ProgressReporter(std::ostream& out, ProgressStyle style, std::string label = "campaign",
+                   std::string share = "");
 
   // Thread-safe; meant as RunnerOptions::on_progress.
   void update(const Progress& p);
@@ -42,10 +48,12 @@ class ProgressReporter {
  private:
   std::string bar_text(const Progress& p) const;
   std::string line_text(const Progress& p) const;
+  std::string count_text(const Progress& p) const;  // "206/500 of its runs"
 
   std::ostream& out_;
   ProgressStyle style_;
   std::string label_;
+  std::string share_;
   std::mutex mutex_;
   bool drawn_ = false;
   double last_output_s_ = 0.0;

@@ -92,10 +92,12 @@ void run_campaign_command(const CampaignOptions& o, const MissionFactory& factor
   const auto runs = static_cast<std::size_t>(o.runs);
   cg::RunnerOptions options;
   options.jobs = o.jobs == 0 ? cg::default_jobs_per_rank(*cluster) : static_cast<std::size_t>(o.jobs);
-  std::string label = "campaign";
-  if (cluster->size() > 1) label += " (rank 0 of " + std::to_string(cluster->size()) + ")";
+  // Rank 0 counts its own runs only (see progress_reporter.hpp): say so.
+  const std::string share =
+      cluster->size() > 1 ? "rank 0 of " + std::to_string(cluster->size()) : "";
   cg::ProgressReporter reporter(
-      std::cerr, root ? cg::resolve_style(style, STDERR_FILENO) : cg::ProgressStyle::kNone, label);
+      std::cerr, root ? cg::resolve_style(style, STDERR_FILENO) : cg::ProgressStyle::kNone,
+      "campaign", share);
   if (root && style != cg::ProgressStyle::kNone) {
     std::cerr << "campaign: seed " << seed << ", " << runs << " runs, " << options.jobs
               << (options.jobs == 1 ? " thread" : " threads")

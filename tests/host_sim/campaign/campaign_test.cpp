@@ -554,6 +554,19 @@ TEST(CampaignProgressReporter, BarRedrawsInPlaceAndFinishEndsTheLine) {
       << s;
 }
 
+// Under MPI rank 0 sees its own runs only: the lines and the bar say whose runs they count.
+TEST(CampaignProgressReporter, AShareOfTheRunsIsShownAsWhoseShareItIs) {
+  std::ostringstream lines, bar;
+  ProgressReporter l(lines, ProgressStyle::kLines, "campaign", "rank 0 of 2");
+  ProgressReporter b(bar, ProgressStyle::kBar, "campaign", "rank 0 of 2");
+  l.update(at(1, 10, 0.5));
+  b.update(at(1, 10, 0.5));
+  EXPECT_EQ(lines.str().rfind("campaign, rank 0 of 2: 1/10 of its runs (10.0 %), success ", 0), 0u)
+      << lines.str();
+  EXPECT_NE(bar.str().find("]  rank 0 of 2: 1/10 of its runs  10.0 %  success "), std::string::npos)
+      << bar.str();
+}
+
 TEST(CampaignProgressReporter, NoneIsSilentAndAutoFollowsTheTerminal) {
   std::ostringstream out;
   ProgressReporter r(out, ProgressStyle::kNone);

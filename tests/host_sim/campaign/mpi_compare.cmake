@@ -15,6 +15,10 @@ run_checked(${MPIEXEC} "${DRIVER}" ${args} --progress lines --json "${WORK}/mpi.
 if(NOT last_err MATCHES "MPI, 2 ranks")
   message(FATAL_ERROR "the MPI run did not run on 2 ranks:\n${last_err}")
 endif()
+# Rank 0 counts only its own 19 runs: its progress lines must say so.
+if(NOT last_err MATCHES "campaign, rank 0 of 2: [0-9]+/19 of its runs")
+  message(FATAL_ERROR "the progress lines do not say they count rank 0's share:\n${last_err}")
+endif()
 if(NOT last_out STREQUAL single_text)
   message(FATAL_ERROR "text summaries differ:\n--- single\n${single_text}\n--- mpi\n${last_out}")
 endif()
