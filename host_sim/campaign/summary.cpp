@@ -159,6 +159,10 @@ nlohmann::ordered_json to_json(const CampaignSummary& s) {
   return j;
 }
 
+std::string counted(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
 std::string to_text(const CampaignSummary& s) {
   std::string t;
   if (s.interrupted) {
@@ -180,13 +184,16 @@ std::string to_text(const CampaignSummary& s) {
   t += "declared by       SIZ_F " +
        std::to_string(s.declared - s.declared_near_source - s.declared_deadline) +
        ", near-source rule " + std::to_string(s.declared_near_source) + ", deadline rule " +
-       std::to_string(s.declared_deadline) + " (" + std::to_string(s.deadline_successes) +
-       " of them successes)\n";
-  t += "identification time of the " + std::to_string(s.time_s.count) +
-       " successes: mean " + fixed(s.time_s.mean, 1, " s") + ", median " +
+       std::to_string(s.declared_deadline) + " (" +
+       (s.deadline_successes == 1 ? std::string("1 of them a success")
+                                  : std::to_string(s.deadline_successes) + " of them successes") +
+       ")\n";
+  t += "identification time of the " + counted(s.time_s.count, "success", "successes") +
+       ": mean " + fixed(s.time_s.mean, 1, " s") + ", median " +
        fixed(s.time_s.median, 1, " s") + ", p90 " + fixed(s.time_s.p90, 1, " s") + "\n";
-  t += "localisation error of the " + std::to_string(s.error_m.count) +
-       " declared sources: mean " + fixed(s.error_m.mean, 2, " m") + ", median " +
+  t += "localisation error of the " +
+       counted(s.error_m.count, "declared source", "declared sources") + ": mean " +
+       fixed(s.error_m.mean, 2, " m") + ", median " +
        fixed(s.error_m.median, 2, " m") + ", max " + fixed(s.error_m.max, 2, " m") + "\n";
   t += "  of the successes only: mean " + fixed(s.error_success_m.mean, 2, " m") + ", median " +
        fixed(s.error_success_m.median, 2, " m") + ", max " + fixed(s.error_success_m.max, 2, " m") +

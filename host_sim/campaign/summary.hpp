@@ -94,4 +94,7 @@ nlohmann::ordered_json to_json(const CampaignSummary& s);
 // The summary for people, several lines, each ending in '\n'.
 std::string to_text(const CampaignSummary& s);
 
+// "1 run", "20 runs": `n` with the noun in the number it needs (for every message that counts).
+std::string counted(std::size_t n, const char* one, const char* many);
+
 }  // namespace cpt::sim::campaign

@@ -99,8 +99,8 @@ void run_campaign_command(const CampaignOptions& o, const MissionFactory& factor
       std::cerr, root ? cg::resolve_style(style, STDERR_FILENO) : cg::ProgressStyle::kNone,
       "campaign", share);
   if (root && style != cg::ProgressStyle::kNone) {
-    std::cerr << "campaign: seed " << seed << ", " << runs << " runs, " << options.jobs
-              << (options.jobs == 1 ? " thread" : " threads")
+    std::cerr << "campaign: seed " << seed << ", " << cg::counted(runs, "run", "runs") << ", "
+              << cg::counted(options.jobs, "thread", "threads")
               << (cluster->size() > 1 ? " per rank, " : ", ") << cluster->description() << '\n';
   }
 

@@ -246,10 +246,11 @@ std::string summary_line(const cg::CampaignSummary& s) {
 }
 
 void print_result(const tu::TuneResult& r, const TunePlan& plan, const std::string& out_path) {
-  std::cout << "tuning: " << tu::to_string(plan.algorithm) << ", " << r.trace.size()
-            << " evaluations (" << r.evaluated << " flown, " << r.cache_hits << " cache hits, "
-            << r.invalid << " invalid), " << plan.runs << " runs each of seed " << plan.seed
-            << "; stopped: " << r.stop_reason << '\n';
+  std::cout << "tuning: " << tu::to_string(plan.algorithm) << ", "
+            << cg::counted(r.trace.size(), "evaluation", "evaluations") << " (" << r.evaluated
+            << " flown, " << cg::counted(r.cache_hits, "cache hit", "cache hits") << ", "
+            << r.invalid << " invalid), " << cg::counted(plan.runs, "run", "runs")
+            << " each of seed " << plan.seed << "; stopped: " << r.stop_reason << '\n';
   std::cout << "start: " << assignments(plan.params, r.start_values) << '\n';
   if (r.best_row) {
     const tu::TraceRow& best = r.trace[*r.best_row];
@@ -269,7 +270,8 @@ void validate(const MissionFlier& flier, const app::PayloadParams& start,
     const auto start_summary = cg::summarize(flier.fly(start, seeds));
     const auto best_summary = cg::summarize(flier.fly(best, seeds));
     if (!root) return;
-    std::cout << "validation: " << plan.validate_runs << " runs of seed " << plan.validate_seed
+    std::cout << "validation: " << cg::counted(plan.validate_runs, "run", "runs") << " of seed "
+              << plan.validate_seed
               << " (not the tuning seed)\n"
               << "  start: " << summary_line(start_summary) << '\n'
               << "  best:  " << summary_line(best_summary) << '\n';
@@ -331,8 +333,8 @@ void run_tune(const TuneArgs& args) {
 
   if (root) {
     std::cerr << "tune: " << tu::to_string(plan.algorithm) << " over " << bounds_text(plan) << "; "
-              << plan.runs << " runs of seed " << plan.seed << " per evaluation, " << runner.jobs
-              << (runner.jobs == 1 ? " thread" : " threads")
+              << cg::counted(plan.runs, "run", "runs") << " of seed " << plan.seed
+              << " per evaluation, " << cg::counted(runner.jobs, "thread", "threads")
               << (cluster.size() > 1 ? " per rank, " : ", ") << cluster.description() << '\n';
   }
   const tu::TuneResult result = tu::tune(scenario.firmware, plan.params, evaluate, options);

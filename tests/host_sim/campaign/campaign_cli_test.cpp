@@ -70,6 +70,9 @@ TEST(CampaignCli, ProgressLinesWhenStderrIsNotATerminal) {
   EXPECT_EQ(r.err.find('\r'), std::string::npos);
   const auto none = run_cpt_sim(campaign({"--runs", "20"}));
   EXPECT_TRUE(none.err.empty()) << none.err;
+  const auto one = run_cpt_sim({"campaign", "--runs", "1", "--jobs", "1", "--seed", "3"});
+  EXPECT_NE(one.err.find("campaign: seed 3, 1 run, 1 thread, single process\n"), std::string::npos)
+      << one.err;
 }
 
 TEST(CampaignCli, SigintSummarisesTheCompletedRuns) {

@@ -407,10 +407,24 @@ TEST(CampaignSummary, OnAHandBuiltCampaign) {
   EXPECT_NE(text.find("4 / 7 = 57.1 %"), std::string::npos) << text;
   EXPECT_NE(text.find("mean 300.0 s, median 300.0 s, p90 470.0 s"), std::string::npos) << text;
   EXPECT_NE(text.find("declared by       SIZ_F 2, near-source rule 2, deadline rule 1 (1 of "
-                      "them successes)"),
+                      "them a success)"),
             std::string::npos)
       << text;
   EXPECT_EQ(text.find("INTERRUPTED"), std::string::npos);
+}
+
+TEST(CampaignSummary, OneOfAThingIsSingular) {
+  const std::string one = to_text(summarize({result(Outcome::kSuccess, 100, 1, 500)}));
+  for (const char* text : {"identification time of the 1 success: ",
+                           "localisation error of the 1 declared source: "}) {
+    EXPECT_NE(one.find(text), std::string::npos) << text << "\n" << one;
+  }
+  const std::string two = to_text(summarize({result(Outcome::kSuccess, 100, 1, 500),
+                                             result(Outcome::kSuccess, 200, 2, 500)}));
+  EXPECT_NE(two.find("identification time of the 2 successes: "), std::string::npos) << two;
+  EXPECT_EQ(counted(0, "run", "runs"), "0 runs");
+  EXPECT_EQ(counted(1, "run", "runs"), "1 run");
+  EXPECT_EQ(counted(20, "run", "runs"), "20 runs");
 }
 
 TEST(CampaignSummary, UndefinedStatisticsAreNullInTheJson) {

@@ -115,6 +115,20 @@ TEST(TuningCli, TheTraceAndTheResultDoNotDependOnJobs) {
   EXPECT_EQ(outputs[0], outputs[1]);
 }
 
+TEST(TuningCli, OneRunAndOneEvaluationAreSingular) {
+  if (kSanitizedBuild) GTEST_SKIP() << "flies real missions: run by the host preset";
+  const std::string out = write_temp_file("best_one.json", "");
+  const auto r = run_cpt_sim(tune({"--param", "siz.eps_f_m", "--runs", "1", "--max-evals", "1",
+                                   "--validate-runs", "1", "--jobs", "1", "--out", out}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("; 1 run of seed 1 per evaluation, 1 thread, "), std::string::npos) << r.err;
+  for (const char* text : {"tuning: bobyqa, 1 evaluation (1 flown, 0 cache hits, 0 invalid), "
+                           "1 run each of seed 1;",
+                           "validation: 1 run of seed 1001 "}) {
+    EXPECT_NE(r.out.find(text), std::string::npos) << text << "\n" << r.out;
+  }
+}
+
 void expect_rejected(const std::vector<std::string>& extra, const std::string& must_mention) {
   const std::string out = (std::filesystem::temp_directory_path() / "cpt_tune_never_written.json").string();
   std::filesystem::remove(out);
