@@ -34,6 +34,10 @@ endfunction()
 # single-copy (CMA) mode may lack ptrace rights: turn that off. One machine: shared memory
 # only, no TCP probing.
 function(cpt_mpi_launcher launch_var env_var)
+  if(NOT MPIEXEC_EXECUTABLE)
+    message(FATAL_ERROR "CPT_WITH_MPI is ON but no MPI launcher (mpiexec) was found for the MPI "
+                        "tests (install openmpi-bin, or configure with -DCPT_WITH_MPI=OFF)")
+  endif()
   set(mpi_launch ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS})
   set(mpi_env "")
   execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE mpi_version

@@ -4,7 +4,9 @@
 # to register once the closed-loop mission exists.
 
 # MPI: ON by default when an MPI implementation (Debian: libopenmpi-dev) is found. Note that
-# the default is decided at the first configure of a build directory.
+# the default is decided at the first configure of a build directory. An explicit ON without
+# MPI is an error, not a quiet single-process build: the presets rely on it (host: ON, asan:
+# OFF, so that CI builds and tests both back ends).
 # The project enables C++ only: take MPI's C API through FindMPI's CXX component, without the
 # deprecated MPI C++ bindings.
 set(MPI_CXX_SKIP_MPICXX ON CACHE BOOL "Use MPI's C API from C++, not the MPI-2 C++ bindings")

@@ -8,6 +8,7 @@
 #include <barrier>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -774,6 +775,18 @@ TEST(CampaignCluster, AProcessNotStartedByMpiIsASingleProcess) {
   EXPECT_EQ(c.size(), 1);
   EXPECT_EQ(c.rank(), 0);
   EXPECT_EQ(c.description(), "single process");
+}
+
+// Without MPI, each of P ranks that mpirun started would fly the whole campaign and write
+// the same files: refused. (The MPI build is tested under mpirun itself.)
+TEST(CampaignCluster, ABuildWithoutMpiRefusesToRunAsOneOfSeveralRanks) {
+  if (built_with_mpi()) GTEST_SKIP() << "this build has the MPI back end";
+  if (launched_by_mpi()) GTEST_SKIP() << "running under an MPI launcher";
+  ::setenv("OMPI_COMM_WORLD_SIZE", "2", 1);
+  EXPECT_THROW((void)process_cluster(), ClusterError);
+  ::setenv("OMPI_COMM_WORLD_SIZE", "1", 1);  // mpirun -n 1: one process, fine
+  EXPECT_EQ(process_cluster().size(), 1);
+  ::unsetenv("OMPI_COMM_WORLD_SIZE");
 }
 
 }  // namespace
