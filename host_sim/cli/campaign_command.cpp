@@ -49,6 +49,31 @@ cg::ProgressStyle parse_style(const std::string& s) {
   throw CommandError("--progress must be auto, bar, lines or none, not '" + s + "'");
 }
 
+// Rank 0's output: the files asked for, then the summary (of the completed runs).
+void report(const cg::CampaignRuns& result, std::uint64_t seed, const CampaignOptions& o,
+            std::ofstream* csv_file, std::ofstream* json_file) {
+  const cg::CampaignSummary summary = cg::summarize(result.results, result.requested);
+  nlohmann::ordered_json json;
+  json["seed"] = seed;
+  json.update(cg::to_json(summary));
+  if (csv_file) {
+    cg::write_runs_csv(*csv_file, result);
+    finish_output(*csv_file, o.csv);
+  }
+  if (json_file) {
+    *json_file << json.dump(2) << '\n';
+    finish_output(*json_file, o.json);
+  }
+  const std::string text = "campaign seed " + std::to_string(seed) + "\n" + cg::to_text(summary);
+  if (o.json == "-") {
+    std::cout << json.dump(2) << '\n';
+    std::cerr << text;
+  } else {
+    std::cout << text;
+  }
+  std::cout.flush();
+}
+
 void run_campaign_command(const CampaignOptions& o, const MissionFactory& factory) {
   if (o.runs < 1 || o.runs > kMaxRuns) {
     throw CommandError("--runs must be in [1, " + std::to_string(kMaxRuns) + "]");
@@ -109,30 +134,10 @@ void run_campaign_command(const CampaignOptions& o, const MissionFactory& factor
   options.on_progress = reporter.callback();
   const cg::CampaignRuns result = cg::run_campaign(mission, seed, runs, options, *cluster);
   reporter.finish();
-  if (!root) return;
-
-  const cg::CampaignSummary summary = cg::summarize(result.results, result.requested);
-  nlohmann::ordered_json json;
-  json["seed"] = seed;
-  json.update(cg::to_json(summary));
-  if (csv_file) {
-    cg::write_runs_csv(*csv_file, result);
-    finish_output(*csv_file, o.csv);
-  }
-  if (json_file) {
-    *json_file << json.dump(2) << '\n';
-    finish_output(*json_file, o.json);
-  }
-  const std::string text = "campaign seed " + std::to_string(seed) + "\n" + cg::to_text(summary);
-  if (json_to_stdout) {
-    std::cout << json.dump(2) << '\n';
-    std::cerr << text;
-  } else {
-    std::cout << text;
-  }
-  std::cout.flush();
+  if (root) report(result, seed, o, csv_file.get(), json_file.get());
+  // Every rank holds the same runs, so every rank ends the same way.
+  if (result.interrupted) throw CommandInterrupted();
 }
-
 }  // namespace
 
 void add_campaign_command(CLI::App& app, MissionFactory factory) {
@@ -149,8 +154,10 @@ void add_campaign_command(CLI::App& app, MissionFactory factory) {
       "counts, identification time of the successes (mean, median, p90), localisation\n"
       "error of the declared sources (mean, median, max) and mean distance travelled.\n"
       "Progress goes to stderr (a bar on a terminal, plain lines otherwise). Ctrl-C stops\n"
-      "starting runs, lets the runs in flight finish and summarises the completed runs\n"
-      "(\"interrupted\": true in the JSON); a second Ctrl-C quits at once.");
+      "starting runs, lets the runs in flight finish, summarises the completed runs\n"
+      "(\"interrupted\": true in the JSON) and exits with status 130; a second Ctrl-C quits\n"
+      "at once. Under mpirun, Ctrl-C reaches mpirun, which ends the ranks: nothing is\n"
+      "summarised.");
   cmd->add_option("--runs", options->runs, "number of runs N (required, >= 1)")
       ->required()
       ->type_name("N");

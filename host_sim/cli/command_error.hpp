@@ -12,4 +12,14 @@ struct CommandError : std::runtime_error {
 
 constexpr int kExitBadInput = 2;
 
+// What a subcommand throws when Ctrl-C cut it short, once it has written what it writes for
+// the part that was done (a campaign's summary of the completed runs, tune's best so far):
+// main() exits with kExitInterrupted, so that scripts can tell a partial result from a whole
+// one, and prints nothing more.
+struct CommandInterrupted : std::runtime_error {
+  CommandInterrupted() : std::runtime_error("interrupted") {}
+};
+
+constexpr int kExitInterrupted = 130;  // 128 + SIGINT, the shells' convention
+
 }  // namespace cpt::sim

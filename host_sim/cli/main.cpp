@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     (void)app.exit(e);  // prints the reason and a pointer to --help on stderr
     return cpt::sim::kExitBadInput;
+  } catch (const cpt::sim::CommandInterrupted&) {  // the partial result is out
+    return cpt::sim::kExitInterrupted;
   } catch (const cpt::sim::CommandError& e) {
     std::cerr << "cpt-sim: error: " << e.what() << '\n';
     return cpt::sim::kExitBadInput;

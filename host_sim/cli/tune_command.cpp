@@ -262,14 +262,15 @@ void print_result(const tu::TuneResult& r, const TunePlan& plan, const std::stri
   std::cout << "wrote " << out_path << '\n';
 }
 
-// Flies the start and the best parameters on fresh runs; every rank takes part.
-void validate(const MissionFlier& flier, const app::PayloadParams& start,
+// Flies the start and the best parameters on fresh runs; every rank takes part. False when
+// Ctrl-C cut it short.
+bool validate(const MissionFlier& flier, const app::PayloadParams& start,
               const app::PayloadParams& best, const TunePlan& plan, bool root) {
   const auto seeds = run_seeds(plan.validate_seed, plan.validate_runs);
   try {
     const auto start_summary = cg::summarize(flier.fly(start, seeds));
     const auto best_summary = cg::summarize(flier.fly(best, seeds));
-    if (!root) return;
+    if (!root) return true;
     std::cout << "validation: " << cg::counted(plan.validate_runs, "run", "runs") << " of seed "
               << plan.validate_seed
               << " (not the tuning seed)\n"
@@ -277,7 +278,9 @@ void validate(const MissionFlier& flier, const app::PayloadParams& start,
               << "  best:  " << summary_line(best_summary) << '\n';
   } catch (const cg::Interrupted&) {
     if (root) std::cout << "validation: interrupted\n";
+    return false;
   }
+  return true;
 }
 
 void run_tune(const TuneArgs& args) {
@@ -352,9 +355,12 @@ void run_tune(const TuneArgs& args) {
   }
   if (result.interrupted) {
     if (root) std::cout << "interrupted: the best parameters so far are written; no validation\n";
-    return;
+    throw CommandInterrupted();
   }
-  if (plan.validate_runs > 0) validate(flier, scenario.firmware, result.best_params, plan, root);
+  if (plan.validate_runs > 0 &&
+      !validate(flier, scenario.firmware, result.best_params, plan, root)) {
+    throw CommandInterrupted();
+  }
 }
 
 std::string param_help() {
@@ -397,7 +403,8 @@ void add_tune_command(CLI::App& app) {
       "--validate-seed. Results do not depend on --jobs or on the MPI ranks (mpirun -n P\n"
       "cpt-sim tune ... splits each evaluation's runs; rank 0 prints and writes). Progress: one\n"
       "line per evaluation on stderr; the result on stdout. Ctrl-C ends the tuning with the\n"
-      "best parameters so far.");
+      "best parameters so far (written; no validation), or ends the validation, and exits\n"
+      "with status 130.");
   cmd->add_option("--algorithm", a->algorithm, "optimiser: " + tu::algorithm_names())
       ->type_name("NAME")
       ->capture_default_str();

@@ -75,16 +75,21 @@ TEST(CampaignCli, ProgressLinesWhenStderrIsNotATerminal) {
       << one.err;
 }
 
-TEST(CampaignCli, SigintSummarisesTheCompletedRuns) {
+// 130 = 128 + SIGINT, as a shell reports a command that Ctrl-C ended: the summary is partial.
+TEST(CampaignCli, SigintSummarisesTheCompletedRunsAndExitsWith130) {
   const std::string scenario = write_temp_file("sigint.json", R"({"sigint_at": 3})");
-  const auto r = run_cpt_sim(campaign({"--runs", "30", "--jobs", "1", "--scenario", scenario, "--json", "-"}));
-  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string csv = write_temp_file("sigint_runs.csv", "");
+  const auto r = run_cpt_sim(campaign({"--runs", "30", "--jobs", "1", "--scenario", scenario,
+                                       "--json", "-", "--csv", csv}));
+  EXPECT_EQ(r.status, 130) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["interrupted"], true);
   EXPECT_EQ(j["runs"], 4);
   EXPECT_EQ(j["requested"], 30);
   EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("INTERRUPTED: 4 of 30 runs completed"), std::string::npos) << r.err;
+  const std::string rows = read_text_file(csv);
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 5) << rows;  // the header and 4 runs
 }
 
 TEST(CampaignCli, AFailingMissionNamesItsRunAndSeed) {
@@ -151,7 +156,8 @@ TEST(CampaignCli, HelpDocumentsEveryOption) {
   const auto r = run_cpt_sim({"campaign", "--help"});
   EXPECT_EQ(r.status, 0);
   for (const char* word : {"--runs", "--jobs", "--seed", "--scenario", "--params", "--csv", "--json",
-                           "--progress", "Wilson", "mpirun", "Ctrl-C"}) {
+                           "--progress", "Wilson", "mpirun", "Ctrl-C", "status 130",
+                           "Under mpirun, Ctrl-C reaches mpirun"}) {
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
   }
 }

@@ -89,6 +89,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     (void)app.exit(e);
     return cpt::sim::kExitBadInput;
+  } catch (const cpt::sim::CommandInterrupted&) {
+    return cpt::sim::kExitInterrupted;
   } catch (const CommandError& e) {
     std::cerr << "campaign_test_driver: error: " << e.what() << '\n';
     return cpt::sim::kExitBadInput;

@@ -1,12 +1,20 @@
 #include "run_command.hpp"
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+#include <thread>
+
+extern char** environ;
 
 namespace cpt::test {
 namespace {
@@ -50,6 +58,52 @@ CommandResult run_cpt_sim_in(const std::string& dir, const std::vector<std::stri
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   r.out = read_text_file(out_path);
   r.err = read_text_file(err_path);
+  return r;
+}
+
+namespace {
+
+// cpt-sim started with stdin from /dev/null and stdout, stderr to the given files.
+pid_t spawn_cpt_sim(const std::vector<std::string>& args, const std::string& out,
+                    const std::string& err) {
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&files, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&files, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<std::string> words = {CPT_SIM_PATH};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, CPT_SIM_PATH, &files, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&files);
+  if (rc != 0) throw std::runtime_error("posix_spawn of cpt-sim failed");
+  return pid;
+}
+
+}  // namespace
+
+CommandResult run_cpt_sim_interrupted(const std::vector<std::string>& args,
+                                      const std::string& cue) {
+  const std::string out = (temp_dir() / "stdout.txt").string();
+  const std::string err = (temp_dir() / "stderr.txt").string();
+  const pid_t pid = spawn_cpt_sim(args, out, err);
+  int raw = 0;
+  bool ended = false;
+  while (!ended && read_text_file(err).find(cue) == std::string::npos) {
+    ended = ::waitpid(pid, &raw, WNOHANG) == pid;
+    if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (!ended) {
+    ::kill(pid, SIGINT);
+    ::waitpid(pid, &raw, 0);
+  }
+  CommandResult r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = read_text_file(out);
+  r.err = read_text_file(err);
   return r;
 }
 

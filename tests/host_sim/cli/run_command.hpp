@@ -16,6 +16,11 @@ CommandResult run_cpt_sim(const std::vector<std::string>& args);
 // The same, run from directory `dir` (for relative paths among the args).
 CommandResult run_cpt_sim_in(const std::string& dir, const std::vector<std::string>& args);
 
+// Runs cpt-sim, waits until its stderr shows `cue` (so it is under way), then sends it one
+// SIGINT, as Ctrl-C would, and waits for it to end. If it ends before the cue, no signal.
+CommandResult run_cpt_sim_interrupted(const std::vector<std::string>& args,
+                                      const std::string& cue);
+
 // The test's temporary directory, where write_temp_file() writes.
 std::string temp_dir_path();
 

@@ -17,6 +17,7 @@ namespace {
 
 using cpt::test::read_text_file;
 using cpt::test::run_cpt_sim;
+using cpt::test::run_cpt_sim_interrupted;
 using cpt::test::run_cpt_sim_in;
 using cpt::test::write_temp_file;
 
@@ -129,6 +130,36 @@ TEST(TuningCli, OneRunAndOneEvaluationAreSingular) {
   }
 }
 
+TEST(TuningCli, CtrlCWritesTheBestSoFarAndExitsWith130) {
+  if (kSanitizedBuild) GTEST_SKIP() << "flies real missions: run by the host preset";
+  const std::string out = write_temp_file("best_interrupted.json", "");
+  // Far more evaluations than can happen before the signal, which comes once the first
+  // evaluation is reported.
+  const auto r = run_cpt_sim_interrupted(
+      tune({"--param", "siz.eps_f_m", "--runs", "2", "--max-evals", "1000", "--jobs", "1",
+            "--out", out}),
+      "eval 1/1000:");
+  EXPECT_EQ(r.status, 130) << r.err;
+  EXPECT_NE(r.out.find("interrupted: the best parameters so far are written; no validation"),
+            std::string::npos)
+      << r.out;
+  const auto run = run_cpt_sim({"run", "--params", out, "--seed", "3", "--json"});
+  EXPECT_EQ(run.status, 0) << run.err;
+}
+
+TEST(TuningCli, CtrlCDuringTheValidationExitsWith130TooAfterWritingTheParams) {
+  if (kSanitizedBuild) GTEST_SKIP() << "flies real missions: run by the host preset";
+  const std::string out = write_temp_file("best_validation_interrupted.json", "");
+  // One evaluation: once it is reported, what is left is the file and 1000 validation runs.
+  const auto r = run_cpt_sim_interrupted(
+      tune({"--param", "siz.eps_f_m", "--runs", "1", "--max-evals", "1", "--validate-runs",
+            "1000", "--jobs", "1", "--out", out}),
+      "eval 1/1:");
+  EXPECT_EQ(r.status, 130) << r.err;
+  EXPECT_NE(r.out.find("wrote " + out + "\nvalidation: interrupted\n"), std::string::npos) << r.out;
+  EXPECT_TRUE(nlohmann::json::parse(read_text_file(out)).contains("siz"));
+}
+
 void expect_rejected(const std::vector<std::string>& extra, const std::string& must_mention) {
   const std::string out = (std::filesystem::temp_directory_path() / "cpt_tune_never_written.json").string();
   std::filesystem::remove(out);
@@ -217,7 +248,7 @@ TEST(TuningCli, HelpDocumentsTheObjectiveAndEveryOption) {
                            "cache hit", "log10", "--algorithm", "--param", "--max-evals", "--runs",
                            "--seed", "--jobs", "--time-weight", "--scenario", "--params", "--out",
                            "--trace", "--validate-runs", "--validate-seed", "mpirun",
-                           "no params file is written",
+                           "no params file is written", "status 130",
                            "detector.threshold [1e+08, 1e+10]"}) {
     EXPECT_NE(r.out.find(text), std::string::npos) << text;
   }
