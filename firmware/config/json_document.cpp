@@ -14,6 +14,35 @@ bool starts_number(char c) { return c == '-' || is_digit(c); }
 
 constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
 
+// Whether a number literal (already checked against the grammar) that a double cannot hold
+// is too large rather than too small: the power of ten of its first significant digit.
+bool literal_overflows(std::string_view literal) {
+  long long magnitude = 0;  // that power of ten, plus one
+  bool significant = false;
+  bool fraction = false;
+  std::size_t i = literal.starts_with('-') ? 1 : 0;
+  for (; i < literal.size() && literal[i] != 'e' && literal[i] != 'E'; ++i) {
+    const char c = literal[i];
+    if (c == '.') {
+      fraction = true;
+    } else if (significant) {
+      if (!fraction) ++magnitude;
+    } else if (c != '0') {
+      significant = true;
+      if (!fraction) ++magnitude;
+    } else if (fraction) {
+      --magnitude;
+    }
+  }
+  long long exponent = 0;
+  bool negative = false;
+  for (++i; i < literal.size(); ++i) {
+    if (literal[i] == '-') negative = true;
+    if (is_digit(literal[i]) && exponent < 100'000) exponent = exponent * 10 + (literal[i] - '0');
+  }
+  return magnitude + (negative ? -exponent : exponent) > 0;
+}
+
 }  // namespace
 
 ParamsReadResult JsonDocument::parse(std::string_view text) {
@@ -48,16 +77,16 @@ ParamsReadResult JsonDocument::parse(std::string_view text) {
       skip_space();
       if (!consume(':')) { (void)fail(ParamsError::kSyntax); break; }
       skip_space();
+      JsonEntry entry;
+      entry.section = name;
+      entry.top_level = true;
+      entry.offset = pos_;
+      if (!is_new(entry)) break;
       if (peek() == '{') {
-        JsonEntry marker;
-        marker.section = name;
-        marker.kind = ValueKind::kObject;
-        marker.offset = pos_;
-        if (!add(marker) || !parse_section(name)) break;
-      } else {
-        JsonEntry entry;
-        entry.section = name;
-        if (!parse_value(entry) || !add(entry)) break;
+        entry.kind = ValueKind::kObject;
+        if (!add(entry) || !parse_section(name)) break;
+      } else if (!parse_value(entry) || !add(entry)) {
+        break;
       }
       skip_space();
       if (consume(',')) { skip_space(); continue; }
@@ -85,7 +114,8 @@ bool JsonDocument::parse_section(std::string_view section) {
     skip_space();
     if (!consume(':')) return fail(ParamsError::kSyntax);
     skip_space();
-    if (!parse_value(entry) || !add(entry)) return false;
+    entry.offset = pos_;
+    if (!is_new(entry) || !parse_value(entry) || !add(entry)) return false;
     skip_space();
     if (consume(',')) { skip_space(); continue; }
     if (consume('}')) return true;
@@ -108,6 +138,13 @@ bool JsonDocument::parse_value(JsonEntry& entry) {
     entry.kind = ValueKind::kArray;
     return skip_composite();
   }
+  return parse_scalar(entry);
+}
+
+// A string, true, false, null or a number: a value that holds no other.
+bool JsonDocument::parse_scalar(JsonEntry& entry) {
+  entry.offset = pos_;
+  const char c = peek();
   if (c == '"') {
     entry.kind = ValueKind::kString;
     std::string_view ignored;
@@ -148,6 +185,7 @@ bool JsonDocument::parse_point(JsonEntry& entry) {
 // An object or array below a section's values: only its syntax matters. The open containers
 // are followed on a fixed stack; each pass consumes at least one character.
 bool JsonDocument::skip_composite() {
+  if (peek() != '{' && peek() != '[') return fail(ParamsError::kSyntax);  // callers make sure
   std::array<char, kMaxDepth> closers{};
   std::size_t depth = 0;
   bool need_value = true;
@@ -175,7 +213,7 @@ bool JsonDocument::skip_composite() {
         continue;
       }
       JsonEntry scalar;
-      if (!parse_value(scalar)) return false;
+      if (!parse_scalar(scalar)) return false;
       need_value = false;
       continue;
     }
@@ -250,15 +288,24 @@ bool JsonDocument::parse_number(JsonEntry& entry) {
   double value = 0.0;
   const auto parsed = std::from_chars(first, last, value);
   if (parsed.ec == std::errc::result_out_of_range) {
-    pos_ = start;
-    return fail(ParamsError::kOutOfRange);
+    // from_chars gives up where strtod (the simulator's reader) returns 0 or infinity: a
+    // value below the smallest subnormal is 0, as there; one beyond the largest double is
+    // refused, as there.
+    if (literal_overflows(std::string_view(first, pos_ - start))) {
+      pos_ = start;
+      return fail(ParamsError::kOutOfRange);
+    }
+    value = *first == '-' ? -0.0 : 0.0;
+  } else if (parsed.ec != std::errc{} || parsed.ptr != last) {
+    return fail(ParamsError::kSyntax);
   }
-  if (parsed.ec != std::errc{} || parsed.ptr != last) return fail(ParamsError::kSyntax);
   entry.x = value;
   entry.kind = integral ? ValueKind::kInteger : ValueKind::kNumber;
   if (integral) {
     const auto whole = std::from_chars(first, last, entry.integer);
     entry.integer_fits = whole.ec == std::errc{} && whole.ptr == last;
+    // An integer literal is an integer first, as the simulator's reader takes it: "-0" is 0.
+    if (entry.integer_fits) entry.x = static_cast<double>(entry.integer);
   }
   return true;
 }
@@ -273,21 +320,67 @@ bool JsonDocument::parse_literal(std::string_view word) {
   return true;
 }
 
-bool JsonDocument::add(const JsonEntry& entry) {
+// Checked as soon as the key is read, before its value, as the simulator's reader does.
+bool JsonDocument::is_new(const JsonEntry& entry) {
   for (std::size_t i = 0; i < count_; ++i) {
-    if (entries_[i].section == entry.section && entries_[i].key == entry.key) {
+    const JsonEntry& e = entries_[i];
+    if (e.top_level == entry.top_level && same_key(e.section, entry.section) &&
+        same_key(e.key, entry.key)) {
       pos_ = entry.offset;
       (void)fail(ParamsError::kDuplicateKey);
       result_.key.set(entry.section, entry.key);
       return false;
     }
   }
+  return true;
+}
+
+bool JsonDocument::add(const JsonEntry& entry) {
   if (count_ == kMaxEntries) {
     pos_ = entry.offset;
     return fail(ParamsError::kTooManyKeys);
   }
   entries_[count_++] = entry;
   return true;
+}
+
+namespace {
+
+// The next character of a key's raw text, its escapes decoded (\u as the code unit it
+// names); `at` moves past it. The text was checked by parse_string.
+std::uint32_t next_key_char(std::string_view raw, std::size_t& at) {
+  const char c = raw[at++];
+  if (c != '\\' || at >= raw.size()) return static_cast<unsigned char>(c);
+  const char e = raw[at++];
+  switch (e) {
+    case 'b': return '\b';
+    case 'f': return '\f';
+    case 'n': return '\n';
+    case 'r': return '\r';
+    case 't': return '\t';
+    case 'u': break;
+    default: return static_cast<unsigned char>(e);  // \" \\ \/
+  }
+  std::uint32_t unit = 0;
+  for (std::size_t i = 0; i < 4 && at < raw.size(); ++i, ++at) {
+    const char h = raw[at];
+    const std::uint32_t digit = is_digit(h)               ? static_cast<std::uint32_t>(h - '0')
+                                : (h >= 'a' && h <= 'f') ? static_cast<std::uint32_t>(h - 'a' + 10)
+                                                         : static_cast<std::uint32_t>(h - 'A' + 10);
+    unit = unit * 16 + digit;
+  }
+  return unit;
+}
+
+}  // namespace
+
+bool same_key(std::string_view a, std::string_view b) {
+  std::size_t i = 0;
+  std::size_t j = 0;
+  while (i < a.size() && j < b.size()) {  // each pass moves both on by at least one byte
+    if (next_key_char(a, i) != next_key_char(b, j)) return false;
+  }
+  return i == a.size() && j == b.size();
 }
 
 void JsonDocument::skip_space() {

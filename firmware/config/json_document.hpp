@@ -21,7 +21,7 @@ enum class ValueKind : std::uint8_t {
 
 struct JsonEntry {
   std::string_view section;  // the top-level key
-  std::string_view key;      // the key inside the section; empty for the section's own value
+  std::string_view key;      // the key inside the section (empty for the section's value)
   ValueKind kind = ValueKind::kNull;
   double x = 0.0;            // kNumber, kInteger, and kPoint's first coordinate
   double y = 0.0;            // kPoint's second coordinate
@@ -29,8 +29,13 @@ struct JsonEntry {
   bool boolean = false;      // kBoolean
   bool integer_fits = true;  // kInteger: the literal fits a long long
   std::size_t offset = 0;    // where the value starts in the text
+  bool top_level = false;    // the section's own value (else a key inside the section)
   bool read = false;         // a reader took it (what is left unread is an unknown key)
 };
+
+// Whether two keys as written (`section`, `key`: raw text between the quotes) are the same
+// key once their escapes are decoded: "eps\u005ff_m" is "eps_f_m", as nlohmann reads it.
+bool same_key(std::string_view a, std::string_view b);
 
 class JsonDocument {
  public:
@@ -45,11 +50,13 @@ class JsonDocument {
  private:
   bool parse_section(std::string_view section);
   bool parse_value(JsonEntry& entry);
+  bool parse_scalar(JsonEntry& entry);
   bool parse_point(JsonEntry& entry);
   bool skip_composite();
   bool parse_string(std::string_view& out);
   bool parse_number(JsonEntry& entry);
   bool parse_literal(std::string_view word);
+  bool is_new(const JsonEntry& entry);
   bool add(const JsonEntry& entry);
   void skip_space();
   bool at_end() const { return pos_ >= text_.size(); }

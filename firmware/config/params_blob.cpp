@@ -1,5 +1,7 @@
 #include "firmware/config/params_blob.hpp"
 
+#include "firmware/sensing/counter.hpp"
+
 namespace cpt::config {
 namespace {
 
@@ -69,7 +71,8 @@ const char* to_string(BlobError e) {
   switch (e) {
     case BlobError::kNone: return "ok";
     case BlobError::kNoBlob: return "no parameter blob stored";
-    case BlobError::kStoreFailed: return "the parameter store failed or the blob is too large";
+    case BlobError::kTooLarge: return "larger than the board loads";
+    case BlobError::kStoreFailed: return "the parameter store failed";
     case BlobError::kTooShort: return "shorter than its header";
     case BlobError::kBadMagic: return "not a parameter blob (bad magic)";
     case BlobError::kUnsupportedVersion: return "unsupported blob version";
@@ -80,24 +83,37 @@ const char* to_string(BlobError e) {
   return "unknown error";
 }
 
-StoredParamsResult load_stored_params(hal::ParameterStore& store, std::span<std::byte> scratch,
-                                      ParamsTextReader& reader, app::PayloadParams& params) {
+StoredParamsResult StoredParamsLoader::load(hal::ParameterStore& store,
+                                            app::PayloadParams& params) {
+  const StoredParamsResult result = read_blob(store, params);
+  switch (result.error) {
+    case BlobError::kNone: sensing::saturating_increment(loaded_); break;
+    case BlobError::kNoBlob: sensing::saturating_increment(absent_); break;
+    case BlobError::kStoreFailed: sensing::saturating_increment(store_failures_); break;
+    default: sensing::saturating_increment(refused_); break;
+  }
+  return result;
+}
+
+StoredParamsResult StoredParamsLoader::read_blob(hal::ParameterStore& store,
+                                                 app::PayloadParams& params) {
   StoredParamsResult result;
   std::size_t length = 0;
-  const hal::Status loaded = store.load(scratch, length);
+  const hal::Status loaded = store.load(scratch_, length);
   if (loaded == hal::Status::kNoData) {
     result.error = BlobError::kNoBlob;
-    return result;
-  }
-  if (!hal::ok(loaded) || length > scratch.size()) {
+  } else if (loaded == hal::Status::kCapacity || (hal::ok(loaded) && length > scratch_.size())) {
+    result.error = BlobError::kTooLarge;
+  } else if (!hal::ok(loaded)) {
     result.error = BlobError::kStoreFailed;
-    return result;
+  } else {
+    std::string_view text;
+    result.error = decode_params_blob(std::span(scratch_).first(length), text);
+    if (result.error == BlobError::kNone) {
+      result.text = reader_.read(text, params);
+      if (!result.text.ok()) result.error = BlobError::kBadText;
+    }
   }
-  std::string_view text;
-  result.error = decode_params_blob(scratch.first(length), text);
-  if (result.error != BlobError::kNone) return result;
-  result.text = reader.read(text, params);
-  if (!result.text.ok()) result.error = BlobError::kBadText;
   return result;
 }
 

@@ -9,6 +9,7 @@
 //   12 CRC-32 of the text   u32 (IEEE 802.3, as zlib's crc32)
 // A blob whose magic, version, length or CRC is wrong is refused before its text is read: a
 // flipped bit in a digit is still valid JSON, only the CRC catches it.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -37,7 +38,8 @@ hal::Status encode_params_blob(std::string_view text, std::span<std::byte> out,
 enum class BlobError : std::uint8_t {
   kNone,
   kNoBlob,              // the store holds nothing
-  kStoreFailed,         // the store reported an error, or the blob exceeds the buffer
+  kTooLarge,            // the blob exceeds kMaxParamsBlobSize
+  kStoreFailed,         // the store reported an error
   kTooShort,            // shorter than its header
   kBadMagic,
   kUnsupportedVersion,
@@ -56,9 +58,28 @@ struct StoredParamsResult {
   bool ok() const { return error == BlobError::kNone; }
 };
 
-// Loads the stored blob into `scratch`, checks it and reads its text over `params` (which is
-// unchanged unless the result is ok). kNoBlob means the built-in parameters stand.
-StoredParamsResult load_stored_params(hal::ParameterStore& store, std::span<std::byte> scratch,
-                                      ParamsTextReader& reader, app::PayloadParams& params);
+// Loads the stored blob, checks it and reads its text over the parameters, counting what
+// it refuses. Holds the reader and an 8 KB buffer: meant to be a static object on the board.
+class StoredParamsLoader {
+ public:
+  // `params` is unchanged unless the result is ok; kNoBlob means the built-in parameters
+  // stand (not a refusal).
+  [[nodiscard]] StoredParamsResult load(hal::ParameterStore& store, app::PayloadParams& params);
+
+  std::uint32_t loaded() const { return loaded_; }
+  std::uint32_t absent() const { return absent_; }
+  std::uint32_t refused() const { return refused_; }  // a blob or its text refused
+  std::uint32_t store_failures() const { return store_failures_; }
+
+ private:
+  StoredParamsResult read_blob(hal::ParameterStore& store, app::PayloadParams& params);
+
+  ParamsTextReader reader_{};
+  std::array<std::byte, kMaxParamsBlobSize> scratch_{};
+  std::uint32_t loaded_ = 0;
+  std::uint32_t absent_ = 0;
+  std::uint32_t refused_ = 0;
+  std::uint32_t store_failures_ = 0;
+};
 
 }  // namespace cpt::config

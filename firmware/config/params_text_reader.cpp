@@ -66,19 +66,21 @@ class SectionReader {
     y = e->y;
   }
 
-  // The section is done: a key in it that nobody read is unknown.
+  // The section is done: a key in it that nobody read is unknown (the first in byte order,
+  // as the simulator's reader, whose objects are sorted, names it).
   void finish() {
+    const JsonEntry* unknown = nullptr;
     for (const JsonEntry& e : entries_) {
-      if (e.section == section_ && !e.key.empty() && !e.read) {
-        return fail(ParamsError::kUnknownKey, e);
-      }
+      if (mine(e) && !e.read && (unknown == nullptr || e.key < unknown->key)) unknown = &e;
     }
+    if (unknown != nullptr) fail(ParamsError::kUnknownKey, *unknown);
   }
 
  private:
+  bool mine(const JsonEntry& e) const { return !e.top_level && same_key(e.section, section_); }
   bool has(const char* key) const {
     for (const JsonEntry& e : entries_) {
-      if (e.section == section_ && e.key == key) return true;
+      if (mine(e) && same_key(e.key, key)) return true;
     }
     return false;
   }
@@ -86,7 +88,7 @@ class SectionReader {
   JsonEntry* find(const char* key) {
     if (!result_.ok()) return nullptr;
     for (JsonEntry& e : entries_) {
-      if (e.section == section_ && e.key == key) {
+      if (mine(e) && same_key(e.key, key)) {
         e.read = true;
         return &e;
       }
@@ -113,18 +115,23 @@ class RootReader {
 
   SectionReader child(const char* section) {
     for (JsonEntry& e : entries_) {
-      if (e.section != section || !e.key.empty()) continue;
+      if (!e.top_level || !same_key(e.section, section)) continue;
       e.read = true;
       if (e.kind != ValueKind::kObject) fail(ParamsError::kNotAnObject, e);
     }
     return {entries_, section, result_};
   }
 
-  // An unread top-level value is an unknown section (its own keys are then not looked at).
+  // An unread top-level value is an unknown section (its own keys are then not looked at);
+  // the first in byte order is named, as in a section.
   void finish() {
+    const JsonEntry* unknown = nullptr;
     for (const JsonEntry& e : entries_) {
-      if (e.key.empty() && !e.read) return fail(ParamsError::kUnknownKey, e);
+      if (e.top_level && !e.read && (unknown == nullptr || e.section < unknown->section)) {
+        unknown = &e;
+      }
     }
+    if (unknown != nullptr) fail(ParamsError::kUnknownKey, *unknown);
   }
 
  private:

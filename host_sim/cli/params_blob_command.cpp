@@ -66,10 +66,9 @@ void check_blob(const ParamsBlobOptions& o) {
                        std::to_string(config::kMaxParamsBlobSize) + ")");
   }
   if (!hal::ok(store.store(blob))) throw CommandError(o.file + ": cannot store the blob");
-  static config::ParamsTextReader reader;
-  static std::array<std::byte, config::kMaxParamsBlobSize> scratch;
+  static config::StoredParamsLoader loader;
   app::PayloadParams params;
-  const config::StoredParamsResult r = config::load_stored_params(store, scratch, reader, params);
+  const config::StoredParamsResult r = loader.load(store, params);
   if (r.error == config::BlobError::kBadText) throw CommandError(o.file + ": " + describe(r.text));
   if (!r.ok()) throw CommandError(o.file + ": " + to_string(r.error));
   std::cout << o.file << ": a valid parameter blob (" << blob.size() << " bytes)\n";

@@ -59,7 +59,7 @@ nlohmann::json parse_json_file(const std::string& path) {
 nlohmann::json parse_json_text(std::string_view text, const std::string& name) {
   try {
     return nlohmann::json::parse(text, DuplicateKeyCheck(name));
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // a parse error, or a number beyond a double
     throw ScenarioError(name + ": not valid JSON: " + e.what());
   }
 }

@@ -15,11 +15,12 @@ namespace {
 using cpt::app::PayloadParams;
 using cpt::config::BlobError;
 using cpt::config::ParamsError;
-using cpt::config::ParamsTextReader;
 using cpt::hal::Status;
 
 constexpr std::string_view kFile =
     R"({"siz": {"eps_f_m": 20.05, "n_min": 4}, "cloverleaf": {"leaf_length_m": 15.25}})";
+// python3 -c 'import zlib; print(hex(zlib.crc32(KFILE.encode())))'
+constexpr std::uint32_t kFileZlibCrc32 = 0x5f560a55u;
 
 // A store that keeps one blob in memory, as the Linux board's file would.
 class BlobStore final : public cpt::hal::ParameterStore {
@@ -54,11 +55,15 @@ struct Loaded {
   PayloadParams params;
 };
 
-Loaded load(BlobStore& store) {
-  static ParamsTextReader reader;
-  static std::array<std::byte, cpt::config::kMaxParamsBlobSize> scratch;
+// The loader holds an 8 KB buffer: one per test binary, as on the board.
+cpt::config::StoredParamsLoader& loader() {
+  static cpt::config::StoredParamsLoader l;
+  return l;
+}
+
+Loaded load(cpt::hal::ParameterStore& store) {
   Loaded out;
-  out.result = cpt::config::load_stored_params(store, scratch, reader, out.params);
+  out.result = loader().load(store, out.params);
   return out;
 }
 
@@ -144,7 +149,63 @@ TEST(ParamsBlob, ASoundBlobWithABadFileSaysWhichKey) {
 TEST(ParamsBlob, ABlobLargerThanTheBufferIsRefused) {
   BlobStore store;
   store.bytes().resize(cpt::config::kMaxParamsBlobSize + 1);
-  EXPECT_EQ(load(store).result.error, BlobError::kStoreFailed);
+  EXPECT_EQ(load(store).result.error, BlobError::kTooLarge);
+}
+
+// A store that misbehaves: says it holds more than the buffer, or fails outright.
+class BrokenStore final : public cpt::hal::ParameterStore {
+ public:
+  Status load(std::span<std::byte> out, std::size_t& length) override {
+    length = out.size() + extra;
+    return status;
+  }
+  Status store(std::span<const std::byte>) override { return Status::kIoError; }
+  Status status = Status::kOk;
+  std::size_t extra = 1;
+};
+
+TEST(ParamsBlob, AStoreThatOverstatesOrFailsIsNotTrusted) {
+  BrokenStore overstates;
+  EXPECT_EQ(load(overstates).result.error, BlobError::kTooLarge);
+  BrokenStore fails;
+  fails.status = Status::kIoError;
+  EXPECT_EQ(load(fails).result.error, BlobError::kStoreFailed);
+  BlobStore empty_blob;
+  empty_blob.bytes().clear();
+  empty_blob.bytes().push_back(std::byte{'{'});
+  EXPECT_EQ(load(empty_blob).result.error, BlobError::kTooShort);
+}
+
+TEST(ParamsBlob, EveryOutcomeIsCounted) {
+  const auto loaded = loader().loaded();
+  const auto absent = loader().absent();
+  const auto refused = loader().refused();
+  const auto failures = loader().store_failures();
+  BlobStore store;
+  (void)load(store);  // nothing stored
+  ASSERT_EQ(store.store(blob_of(kFile)), Status::kOk);
+  (void)load(store);
+  store.bytes()[20] ^= std::byte{0x04};  // a CRC mismatch
+  (void)load(store);
+  ASSERT_EQ(store.store(blob_of(R"({"siz": {"n_min": 0}})")), Status::kOk);
+  (void)load(store);  // sound blob, bad text
+  BrokenStore fails;
+  fails.status = Status::kIoError;
+  (void)load(fails);
+  EXPECT_EQ(loader().loaded(), loaded + 1);
+  EXPECT_EQ(loader().absent(), absent + 1);
+  EXPECT_EQ(loader().refused(), refused + 2);
+  EXPECT_EQ(loader().store_failures(), failures + 1);
+}
+
+// The CRC field, against zlib's crc32 of the same text (computed outside this code).
+TEST(ParamsBlob, TheCrcFieldIsZlibsCrc32OfTheText) {
+  const std::vector<std::byte> b = blob_of(kFile);
+  const std::uint32_t field = std::to_integer<std::uint32_t>(b[12]) |
+                              std::to_integer<std::uint32_t>(b[13]) << 8 |
+                              std::to_integer<std::uint32_t>(b[14]) << 16 |
+                              std::to_integer<std::uint32_t>(b[15]) << 24;
+  EXPECT_EQ(field, kFileZlibCrc32);
 }
 
 TEST(ParamsBlob, EncodingIntoTooSmallABufferWritesNothing) {

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <string>
 #include <string_view>
@@ -188,9 +190,58 @@ TEST(ParamsTextReader, ARuleBetweenKeysSaysWhichRule) {
   EXPECT_EQ(std::string_view(r.detail), "must be <= siz.n_ini");
 }
 
-TEST(ParamsTextReader, EscapedStringsAreValidJsonButMatchNoKey) {
-  EXPECT_EQ(verdict(R"({"siz": {"eps\u005ff_m": 25}})").error, ParamsError::kUnknownKey);
+// As the simulator's reader (nlohmann) decodes them, so does this one.
+TEST(ParamsTextReader, AnEscapedKeyIsTheKeyItDecodesTo) {
+  PayloadParams p;
+  ASSERT_TRUE(read(R"({"siz": {"eps\u005ff_m": 24}})", p).ok());
+  EXPECT_EQ(p.siz.eps_f_m, 24.0);
   EXPECT_EQ(verdict(R"({"siz": {"a\"b\\c\/\n": 1}})").error, ParamsError::kUnknownKey);
+  EXPECT_EQ(verdict(R"({"siz": {"eps_f_m": 25, "eps\u005Ff_m": 25}})").error,
+            ParamsError::kDuplicateKey);
+}
+
+TEST(ParamsTextReader, OfSeveralUnknownKeysTheFirstInByteOrderIsNamed) {
+  EXPECT_EQ(verdict(R"({"siz": {"zz": 1, "aa": 1}})").key.view(), "siz.aa");
+  EXPECT_EQ(verdict(R"({"zz": {}, "aa": {}})").key.view(), "aa");
+}
+
+TEST(ParamsTextReader, AKeyGivenTwiceIsFoundBeforeItsValueIsRead) {
+  EXPECT_EQ(verdict(R"({"siz": {"n_min": 4, "n_min": 1.}})").error,
+            ParamsError::kDuplicateKey);
+}
+
+TEST(ParamsTextReader, AnEmptyKeyIsAnUnknownKeyOfItsSection) {
+  const ParamsReadResult r = verdict(R"({"siz": {"": 1}})");
+  EXPECT_EQ(r.error, ParamsError::kUnknownKey);
+  EXPECT_EQ(r.key.view(), "siz");
+}
+
+// Numbers as strtod and nlohmann give them to the simulator's reader.
+TEST(ParamsTextReader, NumbersAtTheEdgesOfADouble) {
+  PayloadParams p;
+  ASSERT_TRUE(read(R"({"mission": {"depth_m": -0}})", p).ok());
+  EXPECT_FALSE(std::signbit(p.mission.depth_m));  // the integer 0, not -0.0
+  ASSERT_TRUE(read(R"({"mission": {"depth_m": 1e-400, "home_m": [-1e-400, 1e-310]}})", p).ok());
+  EXPECT_EQ(p.mission.depth_m, 0.0);                 // below the smallest subnormal: 0
+  EXPECT_TRUE(std::signbit(p.mission.home_m.x));     // -0.0
+  EXPECT_EQ(p.mission.home_m.y, 1e-310);             // a subnormal is kept
+  EXPECT_EQ(verdict(R"({"mission": {"depth_m": 1e400}})").error, ParamsError::kOutOfRange);
+  EXPECT_EQ(verdict(R"({"mission": {"home_m": [0, -1e400]}})").error,
+            ParamsError::kOutOfRange);
+  std::string big = R"({"mission": {"depth_m": 1)";
+  big += std::string(400, '0') + "}}";
+  EXPECT_EQ(verdict(big).error, ParamsError::kOutOfRange);
+  std::string tiny = R"({"mission": {"depth_m": 0.)";
+  tiny += std::string(400, '0') + "1}}";
+  EXPECT_TRUE(verdict(tiny).ok());
+}
+
+TEST(ParamsTextReader, MalformedJsonAnywhereIsASyntaxError) {
+  for (const char* text : {R"({"siz": {"x": [1,]}})", R"({"x": {,}})", R"({"x": [{"a" 1}]})",
+                           R"({"siz": {"eps_f_m": -}})", R"({"siz": {"eps_f_m": 1e}})",
+                           "\xEF\xBB\xBF", R"({"s\u12)", "[1, 2] x", R"({"siz": {}} ,)"}) {
+    EXPECT_EQ(verdict(text).error, ParamsError::kSyntax) << text;
+  }
 }
 
 TEST(ParamsTextReader, NestingBeyondItsStackIsRefusedNotFollowed) {
@@ -226,8 +277,7 @@ TEST(ParamsTextReader, AnUnknownKeyLongerThanTheKeyBufferIsCutShort) {
 // A file cut short anywhere (a write interrupted, a transfer lost) is never taken.
 TEST(ParamsTextReader, EveryTruncationOfAValidFileIsRefused) {
   ASSERT_TRUE(verdict(kTunedFile).ok());
-  const std::size_t end = kTunedFile.rfind('}');
-  for (std::size_t n = 0; n < end; ++n) {
+  for (std::size_t n = 0; n < kTunedFile.size(); ++n) {
     EXPECT_FALSE(verdict(kTunedFile.substr(0, n)).ok()) << "accepted the first " << n << " bytes";
   }
 }
@@ -236,18 +286,24 @@ TEST(ParamsTextReader, EveryTruncationOfAValidFileIsRefused) {
 TEST(ParamsTextReader, EveryCorruptedByteGivesAVerdictAndARefusalChangesNothing) {
   std::string text(kTunedFile);
   const PayloadParams defaults;
+  const auto rejected_before = reader().rejected();
+  std::uint32_t refusals = 0;
   for (std::size_t i = 0; i < text.size(); ++i) {
     for (const char bad : {'\0', '"', '}', '9', '\xff'}) {
       const char kept = text[i];
       text[i] = bad;
       PayloadParams p = defaults;
       if (!read(text, p).ok()) {
+        ++refusals;
         EXPECT_EQ(p.siz.eps_f_m, defaults.siz.eps_f_m);
         EXPECT_EQ(p.siz.n_min, defaults.siz.n_min);
+        EXPECT_EQ(p.find_plume.trace_threshold, defaults.find_plume.trace_threshold);
       }
       text[i] = kept;
     }
   }
+  EXPECT_EQ(reader().rejected() - rejected_before, refusals);  // each one counted
+  EXPECT_GT(refusals, text.size());  // most corruptions break the file
 }
 
 }  // namespace

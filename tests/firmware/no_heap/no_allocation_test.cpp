@@ -93,8 +93,8 @@ class OneBlobStore final : public cpt::hal::ParameterStore {
 
 TEST(NoAllocation, ReadingParamsFilesAndBlobsAllocatesNothing) {
   static cpt::config::ParamsTextReader reader;
+  static cpt::config::StoredParamsLoader loader;
   static OneBlobStore store;
-  static std::array<std::byte, 1024> scratch;
   constexpr std::string_view good =
       R"({"siz": {"eps_f_m": 20.05, "n_min": 4}, "mission": {"home_m": [110, 4e1]},)"
       R"( "behaviour": {"cast_deg": 45.5}, "detector": {"max_age_s": 0.75}})";
@@ -105,7 +105,7 @@ TEST(NoAllocation, ReadingParamsFilesAndBlobsAllocatesNothing) {
   const std::size_t before = cpt::test::allocation_count();
   const bool read_good = reader.read(good, params).ok();
   const bool read_bad = reader.read(bad, params).ok();
-  const bool loaded = cpt::config::load_stored_params(store, scratch, reader, params).ok();
+  const bool loaded = loader.load(store, params).ok();
   const std::size_t allocations = cpt::test::allocation_count() - before;
   EXPECT_EQ(allocations, 0u);
   EXPECT_TRUE(read_good);

@@ -195,6 +195,12 @@ TEST(BoardReaderAgreement, OnHandWrittenEdgeCases) {
            R"({"mission": {"home_m": [1e2, -4E1]}})", R"({"mission": {"home_m": []}})",
            R"({"behaviour": {"beta_deg": 89.9}})", R"({"behaviour": {"beta_deg": 89.90001}})",
            R"({"detector": {"max_age_s": 0.0000004}})", "{\"siz\": {\"eps_f_m\": 25}}\n\n",
+           R"({"mission": {"depth_m": -0}})", R"({"mission": {"depth_m": -0.0}})",
+           R"({"mission": {"depth_m": 1e-400, "home_m": [-1e-400, 1e-310]}})",
+           R"({"mission": {"depth_m": 1e400}})", R"({"siz": {"eps_f_m": -1e400}})",
+           R"({"siz": {"eps\u005ff_m": 24}})", R"({"siz": {"eps\u005ff_m": 2, "eps_f_m": 3}})",
+           R"({"siz": {"zz": 1, "aa": 1}})", R"({"zz": {}, "aa": {}})",
+           R"({"siz": {"n_min": 4, "n_min": 1.}})", R"({"siz": {"": 1}})",
        }) {
     expect_agreement(text, true);
   }
