@@ -14,6 +14,16 @@ bool starts_number(char c) { return c == '-' || is_digit(c); }
 
 constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
 
+// string_view::starts_with goes through substr, whose out-of-range throw an unoptimised
+// build keeps: the firmware references no exception machinery, even at -O0.
+bool has_prefix(std::string_view text, std::string_view prefix) {
+  if (text.size() < prefix.size()) return false;
+  for (std::size_t i = 0; i < prefix.size(); ++i) {
+    if (text[i] != prefix[i]) return false;
+  }
+  return true;
+}
+
 // Whether a number literal (already checked against the grammar) that a double cannot hold
 // is too large rather than too small: the power of ten of its first significant digit.
 bool literal_overflows(std::string_view literal) {
@@ -47,7 +57,7 @@ bool literal_overflows(std::string_view literal) {
 
 ParamsReadResult JsonDocument::parse(std::string_view text) {
   text_ = text;
-  pos_ = text_.starts_with(kByteOrderMark) ? kByteOrderMark.size() : 0;
+  pos_ = has_prefix(text_, kByteOrderMark) ? kByteOrderMark.size() : 0;
   count_ = 0;
   result_ = {};
   skip_space();
