@@ -8,6 +8,15 @@
 namespace cpt::config {
 namespace {
 
+// The first error only: `key` is the entry's key, or empty to name its section.
+void record_error(ParamsReadResult& result, ParamsError error, const JsonEntry& at,
+                  std::string_view key) {
+  if (!result.ok()) return;
+  result.error = error;
+  result.offset = at.offset;
+  result.key.set(at.section, key);
+}
+
 // The visitor of one section ("siz"): each call looks its key up among the section's entries,
 // checks it and stores it, as the simulator's JsonReader does; after the first error every
 // call does nothing.
@@ -78,29 +87,22 @@ class SectionReader {
 
  private:
   bool mine(const JsonEntry& e) const { return !e.top_level && same_key(e.section, section_); }
-  bool has(const char* key) const {
-    for (const JsonEntry& e : entries_) {
-      if (mine(e) && same_key(e.key, key)) return true;
-    }
-    return false;
-  }
-  // The entry of `key` in this section, marked read; nullptr when absent or after an error.
-  JsonEntry* find(const char* key) {
-    if (!result_.ok()) return nullptr;
+  // The entry of `key` in this section, or nullptr.
+  JsonEntry* entry_of(const char* key) {
     for (JsonEntry& e : entries_) {
-      if (mine(e) && same_key(e.key, key)) {
-        e.read = true;
-        return &e;
-      }
+      if (mine(e) && same_key(e.key, key)) return &e;
     }
     return nullptr;
   }
-  void fail(ParamsError error, const JsonEntry& at) {
-    if (!result_.ok()) return;
-    result_.error = error;
-    result_.offset = at.offset;
-    result_.key.set(at.section, at.key);
+  bool has(const char* key) { return entry_of(key) != nullptr; }
+  // The entry of `key`, marked read; nullptr when absent or after an error.
+  JsonEntry* find(const char* key) {
+    if (!result_.ok()) return nullptr;
+    JsonEntry* e = entry_of(key);
+    if (e != nullptr) e->read = true;
+    return e;
   }
+  void fail(ParamsError error, const JsonEntry& at) { record_error(result_, error, at, at.key); }
 
   std::span<JsonEntry> entries_;
   std::string_view section_;
@@ -135,12 +137,7 @@ class RootReader {
   }
 
  private:
-  void fail(ParamsError error, const JsonEntry& at) {
-    if (!result_.ok()) return;
-    result_.error = error;
-    result_.offset = at.offset;
-    result_.key.set(at.section, {});
-  }
+  void fail(ParamsError error, const JsonEntry& at) { record_error(result_, error, at, {}); }
 
   std::span<JsonEntry> entries_;
   ParamsReadResult& result_;

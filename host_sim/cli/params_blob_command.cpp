@@ -51,7 +51,7 @@ void check_as_the_board_does(const std::string& name, std::string_view text) {
   app::PayloadParams params;
   const config::ParamsReadResult r = reader.read(text, params);
   if (!r.ok()) throw CommandError(name + ": " + describe(r));
-  const app::PayloadParams host = load_params_file(name, app::PayloadParams{});
+  const app::PayloadParams host = load_params_text(text, name, app::PayloadParams{});
   if (firmware_params_to_json(host) != firmware_params_to_json(params)) {
     throw std::runtime_error(name + ": the board's and the simulator's readers disagree");
   }
@@ -90,7 +90,8 @@ void write_blob(const ParamsBlobOptions& o) {
   out->write(reinterpret_cast<const char*>(blob.data()), static_cast<std::streamsize>(length));
   finish_output(*out, o.out);
   char crc[16];
-  std::snprintf(crc, sizeof crc, "%08x", config::crc32(std::span(blob).subspan(16, file.size())));
+  std::snprintf(crc, sizeof crc, "%08x",
+                config::crc32(std::span(blob).subspan(config::kParamsBlobHeaderSize, file.size())));
   std::cout << "wrote " << o.out << " (" << length << " bytes, CRC-32 " << crc << ")\n";
 }
 

@@ -129,16 +129,30 @@ nlohmann::ordered_json firmware_params_to_json(const app::PayloadParams& params)
   return out;
 }
 
-app::PayloadParams load_params_file(const std::string& path, const app::PayloadParams& base) {
-  const nlohmann::json j = parse_json_file(path);
+namespace {
+
+// The params file `j` (named `name` in messages) read over `base`.
+app::PayloadParams params_from_json(const nlohmann::json& j, const std::string& name,
+                                    const app::PayloadParams& base) {
   try {
     JsonReader r(j, "");
     app::PayloadParams p = base;
     read_firmware_params(r, p);
     return p;
   } catch (const ScenarioError& e) {
-    throw ScenarioError(path + ": " + e.what());
+    throw ScenarioError(name + ": " + e.what());
   }
+}
+
+}  // namespace
+
+app::PayloadParams load_params_file(const std::string& path, const app::PayloadParams& base) {
+  return params_from_json(parse_json_file(path), path, base);
+}
+
+app::PayloadParams load_params_text(std::string_view text, const std::string& name,
+                                    const app::PayloadParams& base) {
+  return params_from_json(parse_json_text(text, name), name, base);
 }
 
 }  // namespace cpt::sim

@@ -41,5 +41,8 @@ void set_numeric_param(app::PayloadParams& params, std::string_view key, double 
 
 // A params file: a JSON object with the firmware keys (as in a scenario's "firmware").
 app::PayloadParams load_params_file(const std::string& path, const app::PayloadParams& base);
+// The same for a params file's text, named `name` in messages.
+app::PayloadParams load_params_text(std::string_view text, const std::string& name,
+                                    const app::PayloadParams& base);
 
 }  // namespace cpt::sim

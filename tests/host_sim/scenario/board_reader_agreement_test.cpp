@@ -32,13 +32,9 @@ std::string dump(const PayloadParams& p) { return cpt::sim::firmware_params_to_j
 
 Verdict host_verdict(const std::string& text) {
   try {
-    const nlohmann::json j = cpt::sim::parse_json_text(text, "f");
-    cpt::sim::JsonReader reader(j, "");
-    PayloadParams p;
-    cpt::sim::read_firmware_params(reader, p);
-    return {true, dump(p), ""};
+    return {true, dump(cpt::sim::load_params_text(text, "f", PayloadParams{})), ""};
   } catch (const cpt::sim::ScenarioError& e) {
-    // "f: not valid JSON: ...", "f: siz.n_min: given twice", "siz.eps_f_m: must be ..."
+    // "f: not valid JSON: ...", "f: siz.n_min: given twice", "f: siz.eps_f_m: must be ..."
     std::string what = e.what();
     if (what.starts_with("f: ")) what.erase(0, 3);
     const std::string key = what.substr(0, what.find(": "));
