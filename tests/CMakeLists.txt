@@ -59,6 +59,7 @@ endfunction()
 
 add_subdirectory(hal)
 add_subdirectory(firmware)
+add_subdirectory(board)
 if(CPT_BUILD_HOST_SIM)
   add_subdirectory(host_sim)
 endif()
