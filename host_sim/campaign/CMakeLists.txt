@@ -25,7 +25,7 @@ add_library(cpt_campaign STATIC
   distributed.cpp
   progress_reporter.cpp
   run_csv.cpp
-  sigint.cpp
+  interrupt.cpp
   summary.cpp
 )
 add_library(cpt::campaign ALIAS cpt_campaign)

@@ -17,7 +17,7 @@
 #include "host_sim/campaign/distributed.hpp"
 #include "host_sim/campaign/progress_reporter.hpp"
 #include "host_sim/campaign/run_csv.hpp"
-#include "host_sim/campaign/sigint.hpp"
+#include "host_sim/campaign/interrupt.hpp"
 #include "host_sim/campaign/summary.hpp"
 #include "host_sim/cli/command_error.hpp"
 #include "host_sim/cli/command_support.hpp"
@@ -129,8 +129,8 @@ void run_campaign_command(const CampaignOptions& o, const MissionFactory& factor
               << (cluster->size() > 1 ? " per rank, " : ", ") << cluster->description() << '\n';
   }
 
-  cg::SigintCancellation sigint;
-  options.cancel = &sigint.flag();
+  cg::InterruptCancellation interrupt;
+  options.cancel = &interrupt.flag();
   options.on_progress = reporter.callback();
   const cg::CampaignRuns result = cg::run_campaign(mission, seed, runs, options, *cluster);
   reporter.finish();
@@ -156,8 +156,9 @@ void add_campaign_command(CLI::App& app, MissionFactory factory) {
       "Progress goes to stderr (a bar on a terminal, plain lines otherwise). Ctrl-C stops\n"
       "starting runs, lets the runs in flight finish, summarises the completed runs\n"
       "(\"interrupted\": true in the JSON) and exits with status 130; a second Ctrl-C quits\n"
-      "at once. Under mpirun, Ctrl-C reaches mpirun, which ends the ranks: nothing is\n"
-      "summarised.");
+      "at once. SIGUSR1 does the same. Under mpirun, Ctrl-C makes mpirun end the ranks\n"
+      "before they summarise: send SIGUSR1 to mpirun (pkill -USR1 -x mpirun), which\n"
+      "forwards it to every rank; rank 0 then summarises the runs all ranks completed.");
   cmd->add_option("--runs", options->runs, "number of runs N (required, >= 1)")
       ->required()
       ->type_name("N");

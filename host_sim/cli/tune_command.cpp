@@ -23,7 +23,7 @@
 #include "host_sim/campaign/cluster.hpp"
 #include "host_sim/campaign/distributed.hpp"
 #include "host_sim/campaign/mission_fn.hpp"
-#include "host_sim/campaign/sigint.hpp"
+#include "host_sim/campaign/interrupt.hpp"
 #include "host_sim/campaign/summary.hpp"
 #include "host_sim/cli/command_error.hpp"
 #include "host_sim/cli/command_support.hpp"
@@ -310,10 +310,10 @@ void run_tune(const TuneArgs& args) {
   objective.time_weight = plan.time_weight;
   objective.t_max_s = scenario.firmware.behaviour.t_max_s;
 
-  cg::SigintCancellation sigint;
+  cg::InterruptCancellation interrupt;
   cg::RunnerOptions runner;
   runner.jobs = plan.jobs == 0 ? cg::default_jobs_per_rank(cluster) : plan.jobs;
-  runner.cancel = &sigint.flag();
+  runner.cancel = &interrupt.flag();
   const MissionFlier flier(scenario, runner, cluster);
   const auto seeds = run_seeds(plan.seed, plan.runs);
 
@@ -402,7 +402,8 @@ void add_tune_command(CLI::App& app) {
       "Then the start and the best parameters are flown on --validate-runs fresh runs of\n"
       "--validate-seed. Results do not depend on --jobs or on the MPI ranks (mpirun -n P\n"
       "cpt-sim tune ... splits each evaluation's runs; rank 0 prints and writes). Progress: one\n"
-      "line per evaluation on stderr; the result on stdout. Ctrl-C ends the tuning with the\n"
+      "line per evaluation on stderr; the result on stdout. Ctrl-C (or SIGUSR1; under mpirun\n"
+      "send SIGUSR1 to mpirun, as Ctrl-C makes it end the ranks) ends the tuning with the\n"
       "best parameters so far (written; no validation), or ends the validation, and exits\n"
       "with status 130.");
   cmd->add_option("--algorithm", a->algorithm, "optimiser: " + tu::algorithm_names())

@@ -21,4 +21,12 @@ if(CPT_WITH_MPI)
       "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/mpi_work"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_compare.cmake)
   set_tests_properties(campaign_mpi_two_ranks PROPERTIES TIMEOUT 240 ENVIRONMENT "${mpi_env}")
+  add_test(NAME campaign_mpi_sigusr1_interrupts_every_rank
+    COMMAND ${CMAKE_COMMAND}
+      "-DDRIVER=$<TARGET_FILE:campaign_test_driver>"
+      "-DMPIEXEC=${mpi_launch_arg}"
+      "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/mpi_interrupt_work"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_interrupt.cmake)
+  set_tests_properties(campaign_mpi_sigusr1_interrupts_every_rank PROPERTIES
+    TIMEOUT 120 ENVIRONMENT "${mpi_env}")
 endif()

@@ -92,6 +92,18 @@ TEST(CampaignCli, SigintSummarisesTheCompletedRunsAndExitsWith130) {
   EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 5) << rows;  // the header and 4 runs
 }
 
+// SIGUSR1 is the same request: mpirun forwards it to the ranks, where Ctrl-C would end them.
+TEST(CampaignCli, Sigusr1SummarisesTheCompletedRunsAsCtrlCDoes) {
+  const std::string scenario = write_temp_file("usr1.json", R"({"usr1_at": 5})");
+  const auto r = run_cpt_sim(campaign({"--runs", "30", "--jobs", "1", "--scenario", scenario,
+                                       "--json", "-"}));
+  EXPECT_EQ(r.status, 130) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["interrupted"], true);
+  EXPECT_EQ(j["runs"], 6);
+  EXPECT_NE(r.err.find("INTERRUPTED: 6 of 30 runs completed"), std::string::npos) << r.err;
+}
+
 TEST(CampaignCli, AFailingMissionNamesItsRunAndSeed) {
   const std::string scenario = write_temp_file("throw.json", R"({"throw_at": 5})");
   const auto r = run_cpt_sim(campaign({"--runs", "10", "--scenario", scenario}));
@@ -157,7 +169,7 @@ TEST(CampaignCli, HelpDocumentsEveryOption) {
   EXPECT_EQ(r.status, 0);
   for (const char* word : {"--runs", "--jobs", "--seed", "--scenario", "--params", "--csv", "--json",
                            "--progress", "Wilson", "mpirun", "Ctrl-C", "status 130",
-                           "Under mpirun, Ctrl-C reaches mpirun"}) {
+                           "SIGUSR1 to mpirun"}) {
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
   }
 }

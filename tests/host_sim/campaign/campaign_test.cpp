@@ -19,7 +19,7 @@
 #include "host_sim/campaign/distributed.hpp"
 #include "host_sim/campaign/progress_reporter.hpp"
 #include "host_sim/campaign/run_csv.hpp"
-#include "host_sim/campaign/sigint.hpp"
+#include "host_sim/campaign/interrupt.hpp"
 #include "host_sim/campaign/summary.hpp"
 #include "synthetic_mission.hpp"
 
@@ -213,25 +213,36 @@ TEST(CampaignRunner, ACancelFlagSetBeforehandRunsNothing) {
   EXPECT_NE(to_text(summarize(runs.results, runs.requested)).find("0 of 10"), std::string::npos);
 }
 
-TEST(CampaignSigintCancellation, SigintSetsTheFlagAndTheCampaignStops) {
+// Ctrl-C and SIGUSR1 (what mpirun forwards to every rank) both stop a campaign after the runs
+// in flight; the previous handlers come back when the cancellation ends.
+class CampaignInterruptCancellation : public ::testing::TestWithParam<int> {};
+
+TEST_P(CampaignInterruptCancellation, TheSignalSetsTheFlagAndTheCampaignStops) {
+  const int signal = GetParam();
   struct sigaction before {};
-  ASSERT_EQ(::sigaction(SIGINT, nullptr, &before), 0);
+  ASSERT_EQ(::sigaction(signal, nullptr, &before), 0);
   {
-    SigintCancellation sigint;
-    EXPECT_FALSE(sigint.requested());
+    InterruptCancellation interrupt;
+    EXPECT_FALSE(interrupt.requested());
     RunnerOptions o;
     o.jobs = 1;
-    o.cancel = &sigint.flag();
-    const auto runs = CampaignRunner(synthetic_fn(cpt::test::interrupting_at(3)), o).run_campaign(4, 30);
-    EXPECT_TRUE(sigint.requested());
+    o.cancel = &interrupt.flag();
+    cpt::test::SyntheticOptions raising;
+    (signal == SIGINT ? raising.sigint_at : raising.usr1_at) = 3;
+    const auto runs = CampaignRunner(synthetic_fn(raising), o).run_campaign(4, 30);
+    EXPECT_TRUE(interrupt.requested());
     EXPECT_EQ(runs.results.size(), 4u);  // runs 0..3: run 3 raised it, then finished
     EXPECT_TRUE(runs.interrupted);
-    EXPECT_THROW(SigintCancellation second, std::logic_error);
+    EXPECT_THROW(InterruptCancellation second, std::logic_error);
   }
   struct sigaction after {};
-  ASSERT_EQ(::sigaction(SIGINT, nullptr, &after), 0);
+  ASSERT_EQ(::sigaction(signal, nullptr, &after), 0);
   EXPECT_EQ(after.sa_handler, before.sa_handler);  // restored
 }
+
+INSTANTIATE_TEST_SUITE_P(SigintAndSigusr1, CampaignInterruptCancellation,
+                         ::testing::Values(SIGINT, SIGUSR1),
+                         [](const ::testing::TestParamInfo<int>& p) { return p.param == SIGINT ? "Sigint" : "Sigusr1"; });
 
 // ---- Wilson interval ----------------------------------------------------------------------
 

@@ -4,6 +4,7 @@
 // has one right summary. An optional random sleep (also from the seed) perturbs the order in
 // which runs finish, to show that the order does not matter; the tests never time anything.
 #include <signal.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -23,6 +24,10 @@ struct SyntheticOptions {
   double success_probability = 0.8;       // the rest: 1/2 wrong, 3/10 over time, 1/5 aborted
   std::optional<std::size_t> throw_at;    // this run index throws std::runtime_error
   std::optional<std::size_t> sigint_at;   // this run raises SIGINT before it returns
+  std::optional<std::size_t> usr1_at;     // this run raises SIGUSR1 before it returns
+  // This run sends SIGUSR1 to the parent process before it returns: under mpirun, mpirun,
+  // which forwards it to every rank, as a user's `kill -USR1` would.
+  std::optional<std::size_t> usr1_parent_at;
 };
 
 // Shorthands (GCC warns about designated initialisers that leave members out).
@@ -34,11 +39,6 @@ inline SyntheticOptions sleeping(std::uint32_t max_sleep_us) {
 inline SyntheticOptions throwing_at(std::size_t index) {
   SyntheticOptions o;
   o.throw_at = index;
-  return o;
-}
-inline SyntheticOptions interrupting_at(std::size_t index) {
-  SyntheticOptions o;
-  o.sigint_at = index;
   return o;
 }
 
@@ -79,6 +79,8 @@ inline sim::MissionResult synthetic_mission(std::uint64_t seed, std::size_t inde
   r.home_reached = r.outcome != sim::Outcome::kAborted;
   r.mission_time_s = r.identification_time_s + 100.0 + 200.0 * rng.uniform();
   if (o.sigint_at && *o.sigint_at == index) ::raise(SIGINT);
+  if (o.usr1_at && *o.usr1_at == index) ::raise(SIGUSR1);
+  if (o.usr1_parent_at && *o.usr1_parent_at == index) ::kill(::getppid(), SIGUSR1);
   return r;
 }
 

@@ -1,0 +1,58 @@
+#include "host_sim/campaign/interrupt.hpp"
+
+#include <unistd.h>
+
+#include <stdexcept>
+
+namespace cpt::sim::campaign {
+namespace {
+
+static_assert(std::atomic<bool>::is_always_lock_free, "the flag is set from a signal handler");
+std::atomic<bool> g_cancel{false};
+std::atomic<bool> g_installed{false};
+
+constexpr char kNote[] =
+    "\ncpt-sim: interrupted: finishing the runs in flight, then summarising the completed "
+    "runs (interrupt again to quit at once)\n";
+
+extern "C" void on_interrupt(int) {
+  g_cancel.store(true);
+  // write(2) is async-signal-safe; nothing to do if it fails.
+  [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, kNote, sizeof kNote - 1);
+}
+
+bool install(int signal, struct sigaction& previous) {
+  struct sigaction action {};
+  action.sa_handler = on_interrupt;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND;  // no SA_RESTART needed: nothing here blocks in a syscall
+  return ::sigaction(signal, &action, &previous) == 0;
+}
+
+}  // namespace
+
+InterruptCancellation::InterruptCancellation() {
+  if (g_installed.exchange(true)) {
+    throw std::logic_error("InterruptCancellation: only one may exist at a time");
+  }
+  g_cancel.store(false);
+  if (!install(SIGINT, previous_sigint_)) {
+    g_installed.store(false);
+    throw std::runtime_error("InterruptCancellation: sigaction(SIGINT) failed");
+  }
+  if (!install(SIGUSR1, previous_sigusr1_)) {
+    ::sigaction(SIGINT, &previous_sigint_, nullptr);
+    g_installed.store(false);
+    throw std::runtime_error("InterruptCancellation: sigaction(SIGUSR1) failed");
+  }
+}
+
+InterruptCancellation::~InterruptCancellation() {
+  ::sigaction(SIGUSR1, &previous_sigusr1_, nullptr);
+  ::sigaction(SIGINT, &previous_sigint_, nullptr);
+  g_installed.store(false);
+}
+
+const std::atomic<bool>& InterruptCancellation::flag() const { return g_cancel; }
+
+}  // namespace cpt::sim::campaign

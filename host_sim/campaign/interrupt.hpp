@@ -1,0 +1,29 @@
+#pragma once
+// Interruption as cooperative cancellation. While an InterruptCancellation exists, SIGINT
+// (Ctrl-C) and SIGUSR1 set its flag (hand it to RunnerOptions::cancel) and write one note to
+// stderr. SIGUSR1 is how a campaign under mpirun is interrupted: mpirun forwards it to every
+// rank, which stop together and gather what they completed, while Ctrl-C makes mpirun end
+// the ranks. Each handler is installed with SA_RESETHAND, so a second signal gets the default
+// action and ends the process at once. The destructor restores the previous handlers. One at
+// a time per process.
+#include <atomic>
+#include <csignal>
+
+namespace cpt::sim::campaign {
+
+class InterruptCancellation {
+ public:
+  InterruptCancellation();
+  ~InterruptCancellation();
+  InterruptCancellation(const InterruptCancellation&) = delete;
+  InterruptCancellation& operator=(const InterruptCancellation&) = delete;
+
+  const std::atomic<bool>& flag() const;
+  bool requested() const { return flag().load(); }
+
+ private:
+  struct sigaction previous_sigint_{};
+  struct sigaction previous_sigusr1_{};
+};
+
+}  // namespace cpt::sim::campaign
