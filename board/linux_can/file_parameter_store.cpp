@@ -51,10 +51,13 @@ int read_all(int fd, std::span<std::byte> out, std::size_t& length) {
   return 0;
 }
 
-// True when `fd` has at least one more byte to read (the file grew while it was read).
-bool has_more(int fd) {
+// Whether `fd` is at its end: 0 and `at_end`, or the errno of the read.
+int check_at_end(int fd, bool& at_end) {
   std::byte probe{};
-  return ::read(fd, &probe, 1) > 0;
+  std::size_t length = 0;
+  const int error = read_all(fd, std::span(&probe, 1), length);
+  at_end = length == 0;
+  return error;
 }
 
 template <std::size_t N>
@@ -72,10 +75,11 @@ FileParameterStore::FileParameterStore(std::string_view path) {
       path.find('\0') != std::string_view::npos) {
     return;
   }
+  // Not substr: its out-of-range throw would stay in an unoptimised build of this library.
   const std::size_t slash = path.rfind('/');
   const std::string_view directory = slash == std::string_view::npos ? std::string_view(".")
-                                     : slash == 0                    ? std::string_view("/")
-                                                                     : path.substr(0, slash);
+                                     : slash == 0 ? std::string_view("/")
+                                                  : std::string_view(path.data(), slash);
   char* const end_of_path = temporary_path_.data() + path.size();
   configured_ = copy_into(path_, path) && copy_into(temporary_path_, path) &&
                 copy_into(directory_, directory);
@@ -94,22 +98,30 @@ hal::Status FileParameterStore::fail(int error) {
 
 hal::Status FileParameterStore::load(std::span<std::byte> out, std::size_t& length) {
   if (!configured_) return hal::Status::kInvalidArgument;
-  const int fd = ::open(path_.data(), O_RDONLY | O_CLOEXEC);
+  // O_NONBLOCK: a FIFO or a device put where the blob should be must not block the open; it
+  // has no effect on reading a regular file.
+  const int fd = ::open(path_.data(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) return errno == ENOENT ? hal::Status::kNoData : fail(errno);
 
   hal::Status result = hal::Status::kOk;
   struct stat info {};
   std::size_t read_length = 0;
+  bool at_end = true;
   if (::fstat(fd, &info) != 0) {
     result = fail(errno);
   } else if (!S_ISREG(info.st_mode)) {
     result = fail(S_ISDIR(info.st_mode) ? EISDIR : EINVAL);
   } else if (static_cast<unsigned long long>(info.st_size) > out.size()) {
-    result = hal::Status::kCapacity;
+    result = hal::Status::kCapacity;  // checked before anything is read: nothing is copied
   } else if (const int error = read_all(fd, out, read_length); error != 0) {
     result = fail(error);
-  } else if (read_length == out.size() && has_more(fd)) {
-    result = hal::Status::kCapacity;  // it grew while it was read: refuse what was read
+  } else if (read_length == out.size()) {
+    if (const int probe_error = check_at_end(fd, at_end); probe_error != 0) {
+      result = fail(probe_error);
+    } else if (!at_end) {
+      // Written in place by another program while it was read: not one blob.
+      result = hal::Status::kCorrupt;
+    }
   }
   if (::close(fd) != 0 && hal::ok(result)) result = fail(errno);
   if (hal::ok(result)) length = read_length;
@@ -124,14 +136,19 @@ hal::Status FileParameterStore::store(std::span<const std::byte> blob) {
   }
   if (!hal::ok(result)) {
     // The old blob is untouched; do not leave a half-written file next to it.
-    if (::unlink(temporary_path_.data()) != 0 && errno != ENOENT) ++io_errors_;
+    if (::unlink(temporary_path_.data()) != 0 && errno != ENOENT) ++temporaries_left_;
     return result;
   }
   return sync_directory();
 }
 
 hal::Status FileParameterStore::write_temporary(std::span<const std::byte> blob) {
-  const int fd = ::open(temporary_path_.data(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // A file (or a symbolic link) left at the temporary name is removed first, and the new one
+  // created exclusively without following links: the blob is only ever written into a fresh
+  // regular file of this directory.
+  if (::unlink(temporary_path_.data()) != 0 && errno != ENOENT) return fail(errno);
+  const int fd = ::open(temporary_path_.data(),
+                        O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd < 0) return fail(errno);
   hal::Status result = hal::Status::kOk;
   if (const int error = write_all(fd, blob); error != 0) {

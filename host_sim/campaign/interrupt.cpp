@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+
 #include <stdexcept>
 
 namespace cpt::sim::campaign {
@@ -16,9 +18,18 @@ constexpr char kNote[] =
     "runs (interrupt again to quit at once)\n";
 
 extern "C" void on_interrupt(int) {
+  const int saved_errno = errno;  // the interrupted code may be about to read it
   g_cancel.store(true);
-  // write(2) is async-signal-safe; nothing to do if it fails.
+  // The next SIGINT or SIGUSR1, whichever it is, ends the process at once (SA_RESETHAND
+  // resets only the signal that came). sigaction and write are async-signal-safe; nothing
+  // to do if they fail.
+  struct sigaction default_action {};
+  default_action.sa_handler = SIG_DFL;
+  sigemptyset(&default_action.sa_mask);
+  ::sigaction(SIGINT, &default_action, nullptr);
+  ::sigaction(SIGUSR1, &default_action, nullptr);
   [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, kNote, sizeof kNote - 1);
+  errno = saved_errno;
 }
 
 bool install(int signal, struct sigaction& previous) {

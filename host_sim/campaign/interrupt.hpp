@@ -3,9 +3,9 @@
 // (Ctrl-C) and SIGUSR1 set its flag (hand it to RunnerOptions::cancel) and write one note to
 // stderr. SIGUSR1 is how a campaign under mpirun is interrupted: mpirun forwards it to every
 // rank, which stop together and gather what they completed, while Ctrl-C makes mpirun end
-// the ranks. Each handler is installed with SA_RESETHAND, so a second signal gets the default
-// action and ends the process at once. The destructor restores the previous handlers. One at
-// a time per process.
+// the ranks. The first signal resets both to their default action, so a second one (either)
+// ends the process at once. The destructor restores the previous handlers. One at a time per
+// process.
 #include <atomic>
 #include <csignal>
 

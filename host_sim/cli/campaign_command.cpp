@@ -91,6 +91,9 @@ void run_campaign_command(const CampaignOptions& o, const MissionFactory& factor
     throw CommandError("--csv and --json name the same file");
   }
 
+  // Installed before MPI starts (which takes a moment), so that an interruption while the
+  // ranks set up stops them all before their first run instead of killing some of them.
+  cg::InterruptCancellation interrupt;
   cg::Cluster* cluster = &process_cluster_or_error();
   const bool root = cluster->rank() == 0;
 
@@ -129,7 +132,6 @@ void run_campaign_command(const CampaignOptions& o, const MissionFactory& factor
               << (cluster->size() > 1 ? " per rank, " : ", ") << cluster->description() << '\n';
   }
 
-  cg::InterruptCancellation interrupt;
   options.cancel = &interrupt.flag();
   options.on_progress = reporter.callback();
   const cg::CampaignRuns result = cg::run_campaign(mission, seed, runs, options, *cluster);
@@ -157,7 +159,7 @@ void add_campaign_command(CLI::App& app, MissionFactory factory) {
       "starting runs, lets the runs in flight finish, summarises the completed runs\n"
       "(\"interrupted\": true in the JSON) and exits with status 130; a second Ctrl-C quits\n"
       "at once. SIGUSR1 does the same. Under mpirun, Ctrl-C makes mpirun end the ranks\n"
-      "before they summarise: send SIGUSR1 to mpirun (pkill -USR1 -x mpirun), which\n"
+      "before they summarise: send SIGUSR1 to mpirun (kill -USR1 <its pid>), which\n"
       "forwards it to every rank; rank 0 then summarises the runs all ranks completed.");
   cmd->add_option("--runs", options->runs, "number of runs N (required, >= 1)")
       ->required()

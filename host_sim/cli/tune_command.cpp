@@ -285,6 +285,8 @@ bool validate(const MissionFlier& flier, const app::PayloadParams& start,
 
 void run_tune(const TuneArgs& args) {
   const TunePlan plan = make_plan(args);
+  // Before MPI starts: see the campaign command.
+  cg::InterruptCancellation interrupt;
   cg::Cluster& cluster = process_cluster_or_error();
   const bool root = cluster.rank() == 0;
 
@@ -310,7 +312,6 @@ void run_tune(const TuneArgs& args) {
   objective.time_weight = plan.time_weight;
   objective.t_max_s = scenario.firmware.behaviour.t_max_s;
 
-  cg::InterruptCancellation interrupt;
   cg::RunnerOptions runner;
   runner.jobs = plan.jobs == 0 ? cg::default_jobs_per_rank(cluster) : plan.jobs;
   runner.cancel = &interrupt.flag();

@@ -5,6 +5,7 @@
 #include "board/linux_can/file_parameter_store.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -138,9 +139,33 @@ TEST(FileParameterStore, AFailedStoreLeavesTheOldBlobAndSaysWhy) {
   fs::create_directory(dir.file("params.blob.tmp"));
   EXPECT_EQ(store.store(bytes_of("new")), Status::kIoError);
   EXPECT_EQ(store.last_errno(), EISDIR);
-  EXPECT_GE(store.io_errors(), 1u);
+  EXPECT_EQ(store.io_errors(), 1u);        // one failed call, counted once
+  EXPECT_EQ(store.temporaries_left(), 1u);  // and the directory is still there
   Status status{};
   EXPECT_EQ(load_all(store, status), bytes_of("old"));
+}
+
+TEST(FileParameterStore, ALinkAtTheTemporaryNameIsRemovedNotWrittenThrough) {
+  StoreDirectory dir;
+  write_file(dir.file("elsewhere"), "keep me");
+  fs::create_symlink(dir.file("elsewhere"), dir.file("params.blob.tmp"));
+  FileParameterStore store(dir.file("params.blob"));
+  ASSERT_EQ(store.store(bytes_of("new")), Status::kOk);
+  std::ifstream in(dir.file("elsewhere"), std::ios::binary);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "keep me");
+  EXPECT_FALSE(fs::is_symlink(dir.file("params.blob")));
+  Status status{};
+  EXPECT_EQ(load_all(store, status), bytes_of("new"));
+}
+
+TEST(FileParameterStore, AFifoWhereTheBlobShouldBeIsRefusedWithoutBlocking) {
+  StoreDirectory dir;
+  ASSERT_EQ(::mkfifo(dir.file("params.blob").c_str(), 0600), 0);
+  FileParameterStore store(dir.file("params.blob"));
+  Status status{};
+  load_all(store, status);  // a blocking open would wait here for a writer forever
+  EXPECT_EQ(status, Status::kIoError);
+  EXPECT_EQ(store.last_errno(), EINVAL);
 }
 
 TEST(FileParameterStore, AMissingDirectoryIsAnIoError) {

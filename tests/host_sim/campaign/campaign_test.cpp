@@ -219,8 +219,13 @@ class CampaignInterruptCancellation : public ::testing::TestWithParam<int> {};
 
 TEST_P(CampaignInterruptCancellation, TheSignalSetsTheFlagAndTheCampaignStops) {
   const int signal = GetParam();
-  struct sigaction before {};
-  ASSERT_EQ(::sigaction(signal, nullptr, &before), 0);
+  // Both signals ignored beforehand: what the destructor must bring back.
+  struct sigaction ignore {};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  struct sigaction before_int {}, before_usr1 {};
+  ASSERT_EQ(::sigaction(SIGINT, &ignore, &before_int), 0);
+  ASSERT_EQ(::sigaction(SIGUSR1, &ignore, &before_usr1), 0);
   {
     InterruptCancellation interrupt;
     EXPECT_FALSE(interrupt.requested());
@@ -234,10 +239,18 @@ TEST_P(CampaignInterruptCancellation, TheSignalSetsTheFlagAndTheCampaignStops) {
     EXPECT_EQ(runs.results.size(), 4u);  // runs 0..3: run 3 raised it, then finished
     EXPECT_TRUE(runs.interrupted);
     EXPECT_THROW(InterruptCancellation second, std::logic_error);
+    // The first signal made both signals end the process from now on.
+    struct sigaction now {};
+    ASSERT_EQ(::sigaction(SIGINT, nullptr, &now), 0);
+    EXPECT_EQ(now.sa_handler, SIG_DFL);
+    ASSERT_EQ(::sigaction(SIGUSR1, nullptr, &now), 0);
+    EXPECT_EQ(now.sa_handler, SIG_DFL);
   }
   struct sigaction after {};
-  ASSERT_EQ(::sigaction(signal, nullptr, &after), 0);
-  EXPECT_EQ(after.sa_handler, before.sa_handler);  // restored
+  ASSERT_EQ(::sigaction(SIGINT, &before_int, &after), 0);
+  EXPECT_EQ(after.sa_handler, SIG_IGN);  // restored
+  ASSERT_EQ(::sigaction(SIGUSR1, &before_usr1, &after), 0);
+  EXPECT_EQ(after.sa_handler, SIG_IGN);
 }
 
 INSTANTIATE_TEST_SUITE_P(SigintAndSigusr1, CampaignInterruptCancellation,

@@ -1,13 +1,14 @@
 # ctest script: SIGUSR1 sent to mpirun interrupts a campaign on every rank, and rank 0 prints
 # the summary of the runs all ranks completed, as Ctrl-C does for one process. One run of the
 # synthetic mission sends the signal to its parent, mpirun, which forwards it to the ranks:
-# the same path as a user's `kill -USR1 <mpirun>`. Inputs: DRIVER, MPIEXEC (its words joined
+# the same path as a user's `kill -USR1 <mpirun>` (with Open MPI, whose mpirun is the ranks'
+# parent on one machine). Inputs: DRIVER, MPIEXEC (its words joined
 # by '|'), WORK (a scratch directory).
 include("${CMAKE_CURRENT_LIST_DIR}/../mpi_compare_support.cmake")
 
 set(scenario "${WORK}/scenario.json")
 # Runs of up to 3 ms: 4000 of them outlast the signal's way through mpirun by far.
-file(WRITE "${scenario}" "{\"max_sleep_us\": 3000, \"usr1_parent_at\": 8}")
+file(WRITE "${scenario}" "{\"max_sleep_us\": 3000, \"usr1_parent_at\": 100}")
 execute_process(
   COMMAND ${MPIEXEC} "${DRIVER}" campaign --runs 4000 --seed 3 --jobs 1 --progress none
           --scenario "${scenario}" --json "${WORK}/summary.json" --csv "${WORK}/runs.csv"
@@ -20,9 +21,10 @@ if(NOT out MATCHES "INTERRUPTED: ([0-9]+) of 4000 runs completed")
   message(FATAL_ERROR "no summary of the completed runs on stdout: ${context}")
 endif()
 set(completed ${CMAKE_MATCH_1})
-# Rank 0 ran runs 0, 2, 4, 6 and 8 (the one that signalled) before it could stop.
-if(completed LESS 5 OR completed GREATER_EQUAL 4000)
-  message(FATAL_ERROR "${completed} runs completed: not an interruption after run 8: ${context}")
+# Rank 0 ran runs 0, 2, ..., 100 (the one that signalled: late enough that every rank has long
+# been running) before it could stop.
+if(completed LESS 51 OR completed GREATER_EQUAL 4000)
+  message(FATAL_ERROR "${completed} runs completed: not an interruption after run 100: ${context}")
 endif()
 
 file(READ "${WORK}/summary.json" summary)
