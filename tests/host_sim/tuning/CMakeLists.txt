@@ -1,6 +1,6 @@
 # The tuner: its parameter catalogue, objective, NLopt loop (on synthetic problems) and trace
 # CSV as unit tests; `cpt-sim tune` itself on a tiny real problem (a handful of missions),
-# and (with CPT_WITH_MPI) the same tune under `mpirun -n 2`.
+# and (with CPT_WITH_MPI) the same tune under `mpirun -n 2`, and one stopped there by SIGUSR1.
 cpt_add_test(tuning_test
   SOURCES tunable_parameter_test.cpp objective_test.cpp tuner_test.cpp tune_trace_csv_test.cpp
   LIBS cpt::tuning cpt::mission)
@@ -25,4 +25,9 @@ if(CPT_WITH_MPI AND NOT CPT_SANITIZE)
       "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/mpi_work"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_tune_compare.cmake)
   set_tests_properties(tuning_mpi_two_ranks PROPERTIES TIMEOUT 600 ENVIRONMENT "${mpi_env}")
+  add_test(NAME tuning_mpi_sigusr1_writes_the_best_so_far
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_tune_interrupt.sh
+      "$<TARGET_FILE:cpt-sim>" "${CMAKE_CURRENT_BINARY_DIR}/mpi_interrupt_work" "${mpi_launch_arg}")
+  set_tests_properties(tuning_mpi_sigusr1_writes_the_best_so_far PROPERTIES
+    TIMEOUT 400 ENVIRONMENT "${mpi_env}")
 endif()
