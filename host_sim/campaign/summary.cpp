@@ -185,9 +185,7 @@ std::string to_text(const CampaignSummary& s) {
        std::to_string(s.declared - s.declared_near_source - s.declared_deadline) +
        ", near-source rule " + std::to_string(s.declared_near_source) + ", deadline rule " +
        std::to_string(s.declared_deadline) + " (" +
-       (s.deadline_successes == 1 ? std::string("1 of them a success")
-                                  : std::to_string(s.deadline_successes) + " of them successes") +
-       ")\n";
+       counted(s.deadline_successes, "of them a success", "of them successes") + ")\n";
   t += "identification time of the " + counted(s.time_s.count, "success", "successes") +
        ": mean " + fixed(s.time_s.mean, 1, " s") + ", median " +
        fixed(s.time_s.median, 1, " s") + ", p90 " + fixed(s.time_s.p90, 1, " s") + "\n";

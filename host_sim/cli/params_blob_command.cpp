@@ -5,9 +5,7 @@
 // the board does.
 #include <cstddef>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +16,7 @@
 #include "host_sim/cli/command_support.hpp"
 #include "host_sim/cli/commands.hpp"
 #include "host_sim/scenario/firmware_params_json.hpp"
+#include "host_sim/scenario/json_reader.hpp"
 #include "host_sim/sim_hal/sim_devices.hpp"
 
 namespace cpt::sim {
@@ -28,15 +27,6 @@ struct ParamsBlobOptions {
   std::string out;
   bool check = false;
 };
-
-std::vector<std::byte> read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CommandError(path + ": cannot open file");
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) throw CommandError(path + ": cannot read file");
-  const auto bytes = std::as_bytes(std::span(text.data(), text.size()));
-  return {bytes.begin(), bytes.end()};
-}
 
 // "siz.eps_f_m: out of range (byte 23)", as the board would log it.
 std::string describe(const config::ParamsReadResult& r) {
@@ -59,7 +49,8 @@ void check_as_the_board_does(const std::string& name, std::string_view text) {
 
 void check_blob(const ParamsBlobOptions& o) {
   MemoryParameterStore store(config::kMaxParamsBlobSize);
-  const std::vector<std::byte> blob = read_bytes(o.file);
+  const std::string file = read_whole_file(o.file);
+  const auto blob = std::as_bytes(std::span(file));
   if (blob.size() > config::kMaxParamsBlobSize) {
     throw CommandError(o.file + ": " + std::to_string(blob.size()) +
                        " bytes, more than the board loads (" +
@@ -75,13 +66,12 @@ void check_blob(const ParamsBlobOptions& o) {
 }
 
 void write_blob(const ParamsBlobOptions& o) {
-  const std::vector<std::byte> file = read_bytes(o.file);
-  const std::string_view text(reinterpret_cast<const char*>(file.data()), file.size());
+  const std::string text = read_whole_file(o.file);
   check_as_the_board_does(o.file, text);
   std::vector<std::byte> blob(config::kMaxParamsBlobSize);
   std::size_t length = 0;
   if (!hal::ok(config::encode_params_blob(text, blob, length))) {
-    throw CommandError(o.file + ": " + std::to_string(file.size()) +
+    throw CommandError(o.file + ": " + std::to_string(text.size()) +
                        " bytes, too large for a parameter blob (at most " +
                        std::to_string(config::kMaxParamsBlobSize -
                                       config::kParamsBlobHeaderSize) + ")");
@@ -91,7 +81,7 @@ void write_blob(const ParamsBlobOptions& o) {
   finish_output(*out, o.out);
   char crc[16];
   std::snprintf(crc, sizeof crc, "%08x",
-                config::crc32(std::span(blob).subspan(config::kParamsBlobHeaderSize, file.size())));
+                config::crc32(std::span(blob).subspan(config::kParamsBlobHeaderSize, text.size())));
   std::cout << "wrote " << o.out << " (" << length << " bytes, CRC-32 " << crc << ")\n";
 }
 

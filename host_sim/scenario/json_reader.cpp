@@ -48,12 +48,16 @@ class DuplicateKeyCheck {
 
 }  // namespace
 
-nlohmann::json parse_json_file(const std::string& path) {
-  std::ifstream in(path);
+std::string read_whole_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path + ": cannot open file");
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   if (in.bad()) throw ScenarioError(path + ": cannot read file");
-  return parse_json_text(text, path);
+  return text;
+}
+
+nlohmann::json parse_json_file(const std::string& path) {
+  return parse_json_text(read_whole_file(path), path);
 }
 
 nlohmann::json parse_json_text(std::string_view text, const std::string& name) {

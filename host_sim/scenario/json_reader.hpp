@@ -22,6 +22,9 @@ struct ScenarioError : std::runtime_error {
 
 using config::Bound;
 
+// The whole content of file `path`, byte for byte; ScenarioError "PATH: cannot open file" /
+// "PATH: cannot read file".
+std::string read_whole_file(const std::string& path);
 // The JSON in file `path`; ScenarioError "PATH: cannot open file" / "PATH: not valid JSON: ...".
 // A key given twice in one object is refused ("PATH: siz.n_min: given twice").
 nlohmann::json parse_json_file(const std::string& path);
