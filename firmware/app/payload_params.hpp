@@ -75,7 +75,8 @@ struct PayloadParams {
     for (const hal::Status s : parts) {
       if (!hal::ok(s)) return s;
     }
-    if (!trace_threshold_fits() || !near_source_threshold_fits() || !deadline_fits()) {
+    if (!trace_threshold_fits() || !near_source_threshold_fits() || !deadline_fits() ||
+        !suspected_source_fits()) {
       return hal::Status::kInvalidArgument;
     }
     return hal::Status::kOk;
@@ -96,6 +97,11 @@ struct PayloadParams {
   // The deadline rule declares lead_s before T_max, so within the mission: a lead of T_max or
   // more would declare at the start.
   bool deadline_fits() const { return deadline.lead_s < behaviour.t_max_s; }
+  // A search sent to a suspected source must stay in the area it was cleared to work in.
+  bool suspected_source_fits() const {
+    return !find_plume.go_to_suspected_source ||
+           guidance::contains(mission.operation_area, find_plume.suspected_source_m);
+  }
 };
 
 }  // namespace cpt::app

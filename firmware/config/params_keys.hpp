@@ -108,6 +108,10 @@ void visit(V& v, guidance::FindPlumeParams& p) {
   v.number("trace_threshold", p.trace_threshold, 0, 1e30);
   v.number("focus_half_width_m", p.focus_half_width_m, 0, 1000, Bound::kExclusive);
   v.number("focus_widen_m", p.focus_widen_m, 0, 1000);
+  v.boolean("go_to_suspected_source", p.go_to_suspected_source);
+  v.point("suspected_source_m", p.suspected_source_m.x, p.suspected_source_m.y);
+  v.integer("suspected_source_passes", p.suspected_source_passes, 1,
+            guidance::FindPlumeParams::kMaxSuspectedSourcePasses);
 }
 
 template <typename V>
@@ -147,7 +151,7 @@ struct CrossFieldRule {
 
 // Checked in this order once every key is read; the last catches whatever validate() refuses
 // that no rule above names.
-inline constexpr std::array<CrossFieldRule, 13> kCrossFieldRules{{
+inline constexpr std::array<CrossFieldRule, 14> kCrossFieldRules{{
     {"mission.area_max_m", "must be above and right of mission.area_min_m",
      [](const app::PayloadParams& p) {
        const auto& a = p.mission.operation_area;
@@ -176,6 +180,9 @@ inline constexpr std::array<CrossFieldRule, 13> kCrossFieldRules{{
      [](const app::PayloadParams& p) { return p.trace_threshold_fits(); }},
     {"near_source.concentration", "must be above detector.threshold (or 0: off)",
      [](const app::PayloadParams& p) { return p.near_source_threshold_fits(); }},
+    {"find_plume.suspected_source_m",
+     "must lie in the operation area (when find_plume.go_to_suspected_source is set)",
+     [](const app::PayloadParams& p) { return p.suspected_source_fits(); }},
     {"deadline.lead_s", "must be below behaviour.t_max_s",
      [](const app::PayloadParams& p) { return p.deadline_fits(); }},
     {"waypoint.passing_radius_m", "must be >= waypoint.acceptance_radius_m",

@@ -26,6 +26,10 @@ hal::Status FindPlumeParams::validate() const {
       focus_widen_m > 1000.0) {
     return hal::Status::kInvalidArgument;
   }
+  if (!hal::is_finite(suspected_source_m) || suspected_source_passes < 1 ||
+      suspected_source_passes > kMaxSuspectedSourcePasses) {
+    return hal::Status::kInvalidArgument;
+  }
   return hal::Status::kOk;
 }
 
@@ -34,6 +38,9 @@ hal::Status FindPlumePlanner::configure(const FindPlumeParams& params, Rect oper
   const double w = operation_area.max_m.x - operation_area.min_m.x;
   const double h = operation_area.max_m.y - operation_area.min_m.y;
   if (!(w > 2.0 * params.edge_margin_m) || !(h > 2.0 * params.edge_margin_m)) {
+    return hal::Status::kInvalidArgument;
+  }
+  if (params.go_to_suspected_source && !contains(operation_area, params.suspected_source_m)) {
     return hal::Status::kInvalidArgument;
   }
   params_ = params;
@@ -45,6 +52,16 @@ hal::Status FindPlumePlanner::configure(const FindPlumeParams& params, Rect oper
 }
 
 void FindPlumePlanner::start(hal::Vec2 from_m, double upflow_rad) {
+  approaching_ = params_.go_to_suspected_source;
+  passes_left_ = params_.suspected_source_passes;
+  lay_lanes(approaching_ ? params_.suspected_source_m : from_m, upflow_rad);
+  focused_ = false;
+  legs_ = 0;
+  traces_ = 0;
+  traces_rejected_non_finite_ = 0;
+}
+
+void FindPlumePlanner::lay_lanes(hal::Vec2 from_m, double upflow_rad) {
   constexpr double kQuarterTurn = std::numbers::pi / 2.0;
   const double lanes_rad =
       params_.square_to_area ? kQuarterTurn * std::round(upflow_rad / kQuarterTurn) : upflow_rad;
@@ -66,10 +83,6 @@ void FindPlumePlanner::start(hal::Vec2 from_m, double upflow_rad) {
   at_far_end_ = false;
   // First run toward the side of the area farther from where we are.
   to_max_side_ = hal::dot(from_m, across_) < 0.5 * (across_min_ + across_max_);
-  focused_ = false;
-  legs_ = 0;
-  traces_ = 0;
-  traces_rejected_non_finite_ = 0;
 }
 
 void FindPlumePlanner::focus(hal::Vec2 trace_m) {
@@ -78,6 +91,7 @@ void FindPlumePlanner::focus(hal::Vec2 trace_m) {
     return;
   }
   sensing::saturating_increment(traces_);
+  if (approaching_) return;
   focused_ = true;
   focus_centre_ = std::clamp(hal::dot(trace_m, across_), across_min_, across_max_);
   focus_half_width_ = params_.focus_half_width_m;
@@ -104,6 +118,7 @@ hal::Vec2 FindPlumePlanner::point(double along_m, double across_m) const {
 }
 
 hal::Vec2 FindPlumePlanner::current() const {
+  if (approaching_) return params_.suspected_source_m;
   const double across = lane_end(to_max_side_);
   if (!at_far_end_) return point(along_, across);
   // Stepping to the next lane along the edge we are on.
@@ -114,6 +129,12 @@ hal::Vec2 FindPlumePlanner::current() const {
 
 void FindPlumePlanner::advance() {
   sensing::saturating_increment(legs_);
+  if (approaching_) {
+    // A pass through the suspected source; after the last, the lanes laid from it begin.
+    if (passes_left_ > 0) --passes_left_;
+    approaching_ = passes_left_ > 0;
+    return;
+  }
   if (!at_far_end_) {
     at_far_end_ = true;
     return;

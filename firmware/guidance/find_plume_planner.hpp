@@ -39,7 +39,20 @@ struct FindPlumeParams {
   double trace_threshold = 0.0;
   double focus_half_width_m = 20.0;
   double focus_widen_m = 10.0;
+  // A suspected source (an outfall, a vent a survey charted): with go_to_suspected_source
+  // set, every search first flies straight to suspected_source_m, which must lie in the
+  // operation area, passes through it suspected_source_passes times (turning back to it
+  // after each pass: the young plume is intermittent, so one pass often meets nothing) and
+  // then lays its lanes from there. Traces on the way are counted but do not divert it; a
+  // detection ends the search as always. It is also how the simulator measures what a search
+  // that knew the source would cost (README, "What limits it").
+  bool go_to_suspected_source = false;
+  hal::Vec2 suspected_source_m{0.0, 0.0};
+  std::uint8_t suspected_source_passes = 3;
+  static constexpr std::uint8_t kMaxSuspectedSourcePasses = 100;
 
+  // kInvalidArgument for a bad value; whether the suspected source lies in the operation area
+  // is FindPlumePlanner::configure's check (it knows the area).
   hal::Status validate() const;
 };
 
@@ -48,24 +61,30 @@ class FindPlumePlanner {
   // kInvalidArgument for bad parameters or an area too small for the margins.
   hal::Status configure(const FindPlumeParams& params, Rect operation_area);
 
-  // A new search from `from_m`, lanes across `upflow_rad`.
+  // A new search from `from_m`, lanes across `upflow_rad`; with go_to_suspected_source, the
+  // lanes start at the suspected source once the vehicle has flown there.
   void start(hal::Vec2 from_m, double upflow_rad);
   // The waypoint to steer to now (inside the operation area).
   hal::Vec2 current() const;
   // The current waypoint is reached: on to the next.
   void advance();
-  // A trace at `trace_m`: narrow the lanes around it and climb up-flow from there. A
-  // non-finite position changes nothing and is counted (traces_rejected_non_finite()).
+  // A trace at `trace_m`: narrow the lanes around it and climb up-flow from there (on the
+  // way to a suspected source: only counted). A non-finite position changes nothing and is
+  // counted (traces_rejected_non_finite()).
   void focus(hal::Vec2 trace_m);
   std::uint32_t legs() const { return legs_; }
   std::uint32_t traces() const { return traces_; }
   std::uint32_t traces_rejected_non_finite() const { return traces_rejected_non_finite_; }
   bool focused() const { return focused_; }
+  // Flying to the suspected source, before the first lane.
+  bool approaching_suspected_source() const { return approaching_; }
 
  private:
   hal::Vec2 point(double along_m, double across_m) const;
   // Where the current lane ends on that side: the band's edge while focused, else the area's.
   double lane_end(bool max_side) const;
+  // Lays the lanes across `upflow_rad` with the first one through `from_m`.
+  void lay_lanes(hal::Vec2 from_m, double upflow_rad);
 
   FindPlumeParams params_{};
   Rect area_{};
@@ -77,6 +96,8 @@ class FindPlumePlanner {
   bool at_far_end_ = false;     // false: heading across; true: stepping to the next lane
   bool to_max_side_ = true;     // which side of the area the current lane runs toward
   bool focused_ = false;        // lanes limited to the band around the newest trace
+  bool approaching_ = false;    // flying to the suspected source first
+  std::uint8_t passes_left_ = 0;  // passes through it still to fly
   double focus_centre_ = 0.0;   // the band's centre (across coordinate)
   double focus_half_width_ = 0.0;
   std::uint32_t legs_ = 0;

@@ -17,6 +17,11 @@ struct Rect {
   hal::Vec2 max_m;
 };
 
+// Whether `p` lies in `r`, edges included (false for a non-finite point).
+inline bool contains(const Rect& r, hal::Vec2 p) {
+  return p.x >= r.min_m.x && p.x <= r.max_m.x && p.y >= r.min_m.y && p.y <= r.max_m.y;
+}
+
 class Geofence {
  public:
   // kInvalidArgument for a non-finite or empty area, a negative or non-finite margin.

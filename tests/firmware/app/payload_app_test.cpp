@@ -162,6 +162,33 @@ TEST_F(TraceFocusAppTest, ClearWaterAndTracesOutsideFindPlumeChangeNothing) {
   EXPECT_NEAR(app->telemetry().goal_m.y, -45.0, 1e-6);
 }
 
+// The same application told where the source is suspected to be
+// (FindPlumeParams::go_to_suspected_source).
+struct SuspectedSourceAppTest : AppTest {
+  void SetUp() override {
+    params.find_plume.go_to_suspected_source = true;
+    params.find_plume.suspected_source_m = {30, -10};
+    params.find_plume.suspected_source_passes = 2;
+    AppTest::SetUp();
+  }
+};
+
+TEST_F(SuspectedSourceAppTest, FindPlumeFliesThroughTheSuspectedSourceBeforeItsLanes) {
+  run(0.5, params.mission.home_m);
+  run(0.5, {95, 40});  // the entry point: Transit is over
+  ASSERT_EQ(behaviour(), Behaviour::kFindPlume);
+  EXPECT_EQ(app->telemetry().goal_m, (Vec2{30, -10}));
+  run(0.5, {31, -10});  // the first pass
+  EXPECT_EQ(app->telemetry().goal_m, (Vec2{30, -10}));
+  run(0.5, {36, -10});  // beside it still: not a second pass
+  run(0.5, {50, -10});  // away, then back through it
+  run(0.5, {30, -9});
+  // Two passes flown: the first lane crosses the flow through it, toward y = +45.
+  EXPECT_EQ(behaviour(), Behaviour::kFindPlume);
+  EXPECT_NEAR(app->telemetry().goal_m.x, 30.0, 1e-6);
+  EXPECT_NEAR(app->telemetry().goal_m.y, 45.0, 1e-6);
+}
+
 // What a fresh application on its own HAL says to these parameters.
 cpt::hal::Status configure_fresh(const PayloadParams& p) {
   cpt::test::FakeHal hal;

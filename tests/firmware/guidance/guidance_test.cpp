@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 
@@ -236,6 +237,75 @@ TEST_F(FocusedSearch, ANonFiniteTraceIsIgnoredAndANewSearchForgetsTheFocus) {
   EXPECT_NEAR(planner.current().y, -45.0, 1e-9);
 }
 
+// Flow toward +x (up-flow -x), a suspected source at (20, 5), two passes through it.
+struct SuspectedSourceSearch : ::testing::Test {
+  FindPlumeParams params;
+  FindPlumePlanner planner;
+  void SetUp() override {
+    params.go_to_suspected_source = true;
+    params.suspected_source_m = {20, 5};
+    params.suspected_source_passes = 2;
+    ASSERT_EQ(planner.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
+    planner.start({95, 35}, kPi);
+  }
+};
+
+TEST_F(SuspectedSourceSearch, FliesThroughItTheGivenTimesThenLaysTheLanesFromIt) {
+  for (int pass = 0; pass < 2; ++pass) {
+    EXPECT_TRUE(planner.approaching_suspected_source()) << pass;
+    EXPECT_EQ(planner.current(), (Vec2{20, 5})) << pass;
+    planner.advance();
+  }
+  EXPECT_FALSE(planner.approaching_suspected_source());
+  // The first lane crosses the flow through the suspected source (x = 20), toward the side
+  // of the area farther from it (y = -45), then steps up-flow as any search.
+  EXPECT_NEAR(planner.current().x, 20.0, 1e-9);
+  EXPECT_NEAR(planner.current().y, -45.0, 1e-9);
+  planner.advance();
+  EXPECT_NEAR(planner.current().x, 20.0 - params.lane_spacing_m, 1e-9);
+  EXPECT_NEAR(planner.current().y, -45.0, 1e-9);
+  EXPECT_EQ(planner.legs(), 3u);
+}
+
+TEST_F(SuspectedSourceSearch, TracesOnTheWayAreCountedButDoNotDivertIt) {
+  planner.focus({70, 10});
+  EXPECT_EQ(planner.traces(), 1u);
+  EXPECT_FALSE(planner.focused());
+  EXPECT_EQ(planner.current(), (Vec2{20, 5}));
+}
+
+TEST_F(SuspectedSourceSearch, EverySearchStartsWithTheApproachAgain) {
+  planner.advance();
+  planner.advance();
+  ASSERT_FALSE(planner.approaching_suspected_source());
+  planner.start({40, 0}, kPi);  // a search after a failed cast
+  EXPECT_TRUE(planner.approaching_suspected_source());
+  EXPECT_EQ(planner.current(), (Vec2{20, 5}));
+}
+
+TEST(FindPlume, ASuspectedSourceMustBeFiniteInTheAreaAndPassedAtLeastOnce) {
+  FindPlumeParams params;
+  params.go_to_suspected_source = true;
+  for (const int passes : {0, FindPlumeParams::kMaxSuspectedSourcePasses + 1}) {
+    params.suspected_source_passes = static_cast<std::uint8_t>(passes);
+    EXPECT_EQ(params.validate(), Status::kInvalidArgument) << passes;
+  }
+  params.suspected_source_passes = FindPlumeParams::kMaxSuspectedSourcePasses;
+  EXPECT_EQ(params.validate(), Status::kOk);
+  params.suspected_source_m = {std::nan(""), 0};
+  EXPECT_EQ(params.validate(), Status::kInvalidArgument);
+  // Outside the area: refused when the search would go there, ignored when it would not.
+  FindPlumePlanner p;
+  params.suspected_source_m = {101, 0};
+  EXPECT_EQ(p.configure(params, {{0, -50}, {100, 50}}), Status::kInvalidArgument);
+  params.go_to_suspected_source = false;
+  EXPECT_EQ(p.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
+  // The area's edge is in it.
+  params.go_to_suspected_source = true;
+  params.suspected_source_m = {100, -50};
+  EXPECT_EQ(p.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
+}
+
 TEST(FindPlume, RejectsBadParametersAndTooSmallAreas) {
   FindPlumePlanner p;
   FindPlumeParams params;
@@ -295,6 +365,34 @@ TEST(WaypointFollower, AcceptsAGoalItPassesCloseByInsteadOfCirclingIt) {
     (void)f.heading({x, 60}, reached);
     EXPECT_FALSE(reached);
   }
+}
+
+TEST(WaypointFollower, ARevisitedGoalCountsAgainOnlyAfterTheVehicleLeftAndCameBack) {
+  WaypointFollower f;
+  ASSERT_EQ(f.configure(WaypointParams{}), Status::kOk);
+  f.set_goal({0, 0});
+  bool reached = false;
+  (void)f.heading({1, 0}, reached);
+  ASSERT_TRUE(reached);
+  f.revisit();
+  // Still beside it, then receding inside the passing radius: no second pass ...
+  for (double x = 1; x <= 12; x += 0.5) {
+    (void)f.heading({x, 0}, reached);
+    EXPECT_FALSE(reached) << x;
+  }
+  // ... out of it (and turning back) ...
+  (void)f.heading({13, 0}, reached);
+  EXPECT_FALSE(reached);
+  (void)f.heading({8, 0}, reached);
+  EXPECT_FALSE(reached);
+  // ... and into the acceptance radius again: the second pass.
+  (void)f.heading({3, 0}, reached);
+  EXPECT_TRUE(reached);
+  // A new goal forgets a pending revisit.
+  f.revisit();
+  f.set_goal({50, 0});
+  (void)f.heading({49, 0}, reached);
+  EXPECT_TRUE(reached);
 }
 
 }  // namespace

@@ -201,6 +201,14 @@ TEST(ScenarioJson, OutOfRangeValuesAreErrorsNamingTheKey) {
                                  "find_plume": {"trace_threshold": 6e9}}})")),
             "firmware.find_plume.trace_threshold: must be below detector.threshold (or 0: no "
             "focus)");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"find_plume": {
+                                    "go_to_suspected_source": true,
+                                    "suspected_source_m": [-1, 0]}}})")),
+            "firmware.find_plume.suspected_source_m: must lie in the operation area (when "
+            "find_plume.go_to_suspected_source is set)");
+  EXPECT_EQ(error_of(json::parse(
+                R"({"firmware": {"find_plume": {"suspected_source_m": [-1, 0]}}})")),
+            "");  // not flown to: not checked
   EXPECT_EQ(error_of(json::parse(R"({"firmware": {"find_plume": {"trace_threshold": 1e9,
                                     "square_to_area": true, "focus_half_width_m": 15,
                                     "focus_widen_m": 5}}})")),
