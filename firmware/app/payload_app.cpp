@@ -338,10 +338,6 @@ void PayloadApp::steer(std::uint64_t now_us) {
       if (b == Behaviour::kReacquire) cloverleaf_.advance();
       goal = geofence_.clamp(goal_for_behaviour(p, waypoint_goal));
       follower_.set_goal(goal);
-      // Another pass through a suspected source: the same goal, to be left and come back to.
-      if (b == Behaviour::kFindPlume && find_plume_.approaching_suspected_source()) {
-        follower_.revisit();
-      }
       heading = follower_.heading(p, reached);
     } else {
       goal_reached_ = true;  // Transit and ReturnHome: an event for the next step

@@ -112,6 +112,7 @@ void visit(V& v, guidance::FindPlumeParams& p) {
   v.point("suspected_source_m", p.suspected_source_m.x, p.suspected_source_m.y);
   v.integer("suspected_source_passes", p.suspected_source_passes, 1,
             guidance::FindPlumeParams::kMaxSuspectedSourcePasses);
+  v.number("suspected_source_cast_m", p.suspected_source_cast_m, 0, 1000, Bound::kExclusive);
 }
 
 template <typename V>

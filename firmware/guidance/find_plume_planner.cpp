@@ -27,7 +27,9 @@ hal::Status FindPlumeParams::validate() const {
     return hal::Status::kInvalidArgument;
   }
   if (!hal::is_finite(suspected_source_m) || suspected_source_passes < 1 ||
-      suspected_source_passes > kMaxSuspectedSourcePasses) {
+      suspected_source_passes > kMaxSuspectedSourcePasses ||
+      !std::isfinite(suspected_source_cast_m) || suspected_source_cast_m <= 0.0 ||
+      suspected_source_cast_m > 1000.0) {
     return hal::Status::kInvalidArgument;
   }
   return hal::Status::kOk;
@@ -44,6 +46,8 @@ hal::Status FindPlumePlanner::configure(const FindPlumeParams& params, Rect oper
     return hal::Status::kInvalidArgument;
   }
   params_ = params;
+  approaching_ = false;  // a new configuration ends any approach under way
+  passes_left_ = 0;
   area_ = {{operation_area.min_m.x + params.edge_margin_m,
             operation_area.min_m.y + params.edge_margin_m},
            {operation_area.max_m.x - params.edge_margin_m,
@@ -53,8 +57,10 @@ hal::Status FindPlumePlanner::configure(const FindPlumeParams& params, Rect oper
 
 void FindPlumePlanner::start(hal::Vec2 from_m, double upflow_rad) {
   approaching_ = params_.go_to_suspected_source;
-  passes_left_ = params_.suspected_source_passes;
+  passes_left_ = approaching_ ? params_.suspected_source_passes : 0;
+  casting_out_ = false;
   lay_lanes(approaching_ ? params_.suspected_source_m : from_m, upflow_rad);
+  cast_to_max_side_ = to_max_side_;
   focused_ = false;
   legs_ = 0;
   traces_ = 0;
@@ -117,8 +123,30 @@ hal::Vec2 FindPlumePlanner::point(double along_m, double across_m) const {
           std::clamp(p.y, area_.min_m.y, area_.max_m.y)};
 }
 
+hal::Vec2 FindPlumePlanner::approach_point() const {
+  const hal::Vec2 s = params_.suspected_source_m;
+  const double across = hal::dot(s, across_);
+  if (!casting_out_) return point(hal::dot(s, up_), across);
+  const double side = cast_to_max_side_ ? 1.0 : -1.0;
+  return point(hal::dot(s, up_), across + side * params_.suspected_source_cast_m);
+}
+
+void FindPlumePlanner::advance_approach() {
+  if (casting_out_) {
+    casting_out_ = false;  // out on one side: back through the suspected source
+    return;
+  }
+  if (passes_left_ > 0) --passes_left_;
+  if (passes_left_ == 0) {
+    approaching_ = false;  // the last pass: the lanes laid from it begin
+    return;
+  }
+  casting_out_ = true;
+  cast_to_max_side_ = !cast_to_max_side_;
+}
+
 hal::Vec2 FindPlumePlanner::current() const {
-  if (approaching_) return params_.suspected_source_m;
+  if (approaching_) return approach_point();
   const double across = lane_end(to_max_side_);
   if (!at_far_end_) return point(along_, across);
   // Stepping to the next lane along the edge we are on.
@@ -130,9 +158,7 @@ hal::Vec2 FindPlumePlanner::current() const {
 void FindPlumePlanner::advance() {
   sensing::saturating_increment(legs_);
   if (approaching_) {
-    // A pass through the suspected source; after the last, the lanes laid from it begin.
-    if (passes_left_ > 0) --passes_left_;
-    approaching_ = passes_left_ > 0;
+    advance_approach();
     return;
   }
   if (!at_far_end_) {

@@ -40,15 +40,21 @@ struct FindPlumeParams {
   double focus_half_width_m = 20.0;
   double focus_widen_m = 10.0;
   // A suspected source (an outfall, a vent a survey charted): with go_to_suspected_source
-  // set, every search first flies straight to suspected_source_m, which must lie in the
-  // operation area, passes through it suspected_source_passes times (turning back to it
-  // after each pass: the young plume is intermittent, so one pass often meets nothing) and
-  // then lays its lanes from there. Traces on the way are counted but do not divert it; a
-  // detection ends the search as always. It is also how the simulator measures what a search
-  // that knew the source would cost (README, "What limits it").
+  // set, every search (also one after a failed Reacquire, whatever restart_at_last_detection
+  // says) first flies straight to suspected_source_m, which must lie in the operation area,
+  // then casts across the flow through it: out suspected_source_cast_m to one side, back
+  // through it, out to the other side, until it has passed through it
+  // suspected_source_passes times (the young plume is intermittent, so one pass often meets
+  // nothing). Then the lanes start from it. A pass is the waypoint follower's "reached":
+  // within its acceptance radius, or within its passing radius and receding. Every point
+  // flown is clamped into the lanes' area (edge_margin_m inside the operation area), so the
+  // turns stay inside the area as the lanes' do. Traces on the way are counted but do not
+  // divert it; a detection ends the search as always. It is also how the simulator measures
+  // what a search that knew the source would cost (README, "What limits it").
   bool go_to_suspected_source = false;
   hal::Vec2 suspected_source_m{0.0, 0.0};
   std::uint8_t suspected_source_passes = 3;
+  double suspected_source_cast_m = 20.0;
   static constexpr std::uint8_t kMaxSuspectedSourcePasses = 100;
 
   // kInvalidArgument for a bad value; whether the suspected source lies in the operation area
@@ -76,8 +82,11 @@ class FindPlumePlanner {
   std::uint32_t traces() const { return traces_; }
   std::uint32_t traces_rejected_non_finite() const { return traces_rejected_non_finite_; }
   bool focused() const { return focused_; }
-  // Flying to the suspected source, before the first lane.
+  // This search still has passes through the suspected source to fly (it stays set while
+  // another behaviour interrupts the search; the next start() sets it afresh).
   bool approaching_suspected_source() const { return approaching_; }
+  // Passes through the suspected source this search has still to fly.
+  std::uint8_t suspected_source_passes_left() const { return passes_left_; }
 
  private:
   hal::Vec2 point(double along_m, double across_m) const;
@@ -85,6 +94,10 @@ class FindPlumePlanner {
   double lane_end(bool max_side) const;
   // Lays the lanes across `upflow_rad` with the first one through `from_m`.
   void lay_lanes(hal::Vec2 from_m, double upflow_rad);
+  // The waypoint of the approach: the suspected source, or the end of a cast out from it.
+  hal::Vec2 approach_point() const;
+  // One approach waypoint reached.
+  void advance_approach();
 
   FindPlumeParams params_{};
   Rect area_{};
@@ -96,7 +109,9 @@ class FindPlumePlanner {
   bool at_far_end_ = false;     // false: heading across; true: stepping to the next lane
   bool to_max_side_ = true;     // which side of the area the current lane runs toward
   bool focused_ = false;        // lanes limited to the band around the newest trace
-  bool approaching_ = false;    // flying to the suspected source first
+  bool approaching_ = false;    // flying through the suspected source first
+  bool casting_out_ = false;    // on the way out to one side of it, not through it
+  bool cast_to_max_side_ = true;  // the side the next cast out goes to
   std::uint8_t passes_left_ = 0;  // passes through it still to fly
   double focus_centre_ = 0.0;   // the band's centre (across coordinate)
   double focus_half_width_ = 0.0;

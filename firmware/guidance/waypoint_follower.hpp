@@ -39,26 +39,11 @@ class WaypointFollower {
     goal_ = goal_m;
     has_goal_ = true;
     closest_m_ = INFINITY;
-    away_required_ = false;
-  }
-
-  // The same goal once more after it was reached (passes through one point): it counts as
-  // reached again only after the vehicle has left its passing radius and come back, so a
-  // vehicle still beside it does not count a pass at every step.
-  void revisit() {
-    closest_m_ = INFINITY;
-    away_required_ = true;
   }
 
   // Heading to steer now; `reached` is set when the goal counts as reached.
   double heading(hal::Vec2 position_m, bool& reached) {
     const double d = hal::norm(goal_ - position_m);
-    if (away_required_) {
-      // Still beside the goal just reached: steer on, count nothing until it is left.
-      away_required_ = d <= params_.passing_radius_m;
-      reached = false;
-      return bearing(position_m, goal_);
-    }
     reached = d <= params_.acceptance_radius_m ||
               (closest_m_ <= params_.passing_radius_m && d > closest_m_ + 0.5);
     if (d < closest_m_) closest_m_ = d;
@@ -73,7 +58,6 @@ class WaypointFollower {
   hal::Vec2 goal_{};
   double closest_m_ = INFINITY;
   bool has_goal_ = false;
-  bool away_required_ = false;  // revisit(): leave the passing radius before a new reach
 };
 
 }  // namespace cpt::guidance

@@ -23,6 +23,12 @@ using cpt::sensing::normalize_angle_rad;
 
 constexpr double kPi = std::numbers::pi;
 
+// A waypoint where expected (lane geometry goes through sines and cosines).
+void expect_at(Vec2 got, Vec2 want) {
+  EXPECT_NEAR(got.x, want.x, 1e-9);
+  EXPECT_NEAR(got.y, want.y, 1e-9);
+}
+
 TEST(Cloverleaf, FirstLeafPointsDownFlowAndEveryLeafIsLongerThanTheTurningRadius) {
   CloverleafPlanner p;
   CloverleafParams params;
@@ -250,37 +256,63 @@ struct SuspectedSourceSearch : ::testing::Test {
   }
 };
 
-TEST_F(SuspectedSourceSearch, FliesThroughItTheGivenTimesThenLaysTheLanesFromIt) {
-  for (int pass = 0; pass < 2; ++pass) {
-    EXPECT_TRUE(planner.approaching_suspected_source()) << pass;
-    EXPECT_EQ(planner.current(), (Vec2{20, 5})) << pass;
-    planner.advance();
-  }
+TEST_F(SuspectedSourceSearch, CastsAcrossTheFlowThroughItThenLaysTheLanesFromIt) {
+  EXPECT_TRUE(planner.approaching_suspected_source());
+  EXPECT_EQ(planner.suspected_source_passes_left(), 2u);
+  expect_at(planner.current(), {20, 5});
+  planner.advance();  // the first pass
+  EXPECT_EQ(planner.suspected_source_passes_left(), 1u);
+  // Out across the flow (flow along x: out along y), suspected_source_cast_m to one side ...
+  expect_at(planner.current(), {20, 5 + params.suspected_source_cast_m});
+  planner.advance();
+  // ... and back through it: the second pass.
+  expect_at(planner.current(), {20, 5});
+  planner.advance();
   EXPECT_FALSE(planner.approaching_suspected_source());
+  EXPECT_EQ(planner.suspected_source_passes_left(), 0u);
   // The first lane crosses the flow through the suspected source (x = 20), toward the side
   // of the area farther from it (y = -45), then steps up-flow as any search.
-  EXPECT_NEAR(planner.current().x, 20.0, 1e-9);
-  EXPECT_NEAR(planner.current().y, -45.0, 1e-9);
+  expect_at(planner.current(), {20, -45});
   planner.advance();
-  EXPECT_NEAR(planner.current().x, 20.0 - params.lane_spacing_m, 1e-9);
-  EXPECT_NEAR(planner.current().y, -45.0, 1e-9);
-  EXPECT_EQ(planner.legs(), 3u);
+  expect_at(planner.current(), {20 - params.lane_spacing_m, -45});
+  EXPECT_EQ(planner.legs(), 4u);
+}
+
+TEST_F(SuspectedSourceSearch, CastsOutToEachSideInTurn) {
+  params.suspected_source_passes = 3;
+  ASSERT_EQ(planner.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
+  planner.start({95, 35}, kPi);
+  planner.advance();
+  expect_at(planner.current(), {20, 5 + params.suspected_source_cast_m});
+  planner.advance();
+  planner.advance();
+  expect_at(planner.current(), {20, 5 - params.suspected_source_cast_m});
+  planner.advance();
+  expect_at(planner.current(), {20, 5});
+  planner.advance();
+  EXPECT_FALSE(planner.approaching_suspected_source());
 }
 
 TEST_F(SuspectedSourceSearch, TracesOnTheWayAreCountedButDoNotDivertIt) {
   planner.focus({70, 10});
   EXPECT_EQ(planner.traces(), 1u);
   EXPECT_FALSE(planner.focused());
-  EXPECT_EQ(planner.current(), (Vec2{20, 5}));
+  expect_at(planner.current(), {20, 5});
 }
 
 TEST_F(SuspectedSourceSearch, EverySearchStartsWithTheApproachAgain) {
-  planner.advance();
-  planner.advance();
+  for (int i = 0; i < 3; ++i) planner.advance();
   ASSERT_FALSE(planner.approaching_suspected_source());
   planner.start({40, 0}, kPi);  // a search after a failed cast
   EXPECT_TRUE(planner.approaching_suspected_source());
-  EXPECT_EQ(planner.current(), (Vec2{20, 5}));
+  expect_at(planner.current(), {20, 5});
+}
+
+TEST_F(SuspectedSourceSearch, ANewConfigurationEndsTheApproach) {
+  params.go_to_suspected_source = false;
+  ASSERT_EQ(planner.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
+  EXPECT_FALSE(planner.approaching_suspected_source());
+  EXPECT_EQ(planner.suspected_source_passes_left(), 0u);
 }
 
 TEST(FindPlume, ASuspectedSourceMustBeFiniteInTheAreaAndPassedAtLeastOnce) {
@@ -292,6 +324,11 @@ TEST(FindPlume, ASuspectedSourceMustBeFiniteInTheAreaAndPassedAtLeastOnce) {
   }
   params.suspected_source_passes = FindPlumeParams::kMaxSuspectedSourcePasses;
   EXPECT_EQ(params.validate(), Status::kOk);
+  for (const double bad : {0.0, -1.0, 1001.0, std::nan("")}) {
+    params.suspected_source_cast_m = bad;
+    EXPECT_EQ(params.validate(), Status::kInvalidArgument) << bad;
+  }
+  params.suspected_source_cast_m = 20.0;
   params.suspected_source_m = {std::nan(""), 0};
   EXPECT_EQ(params.validate(), Status::kInvalidArgument);
   // Outside the area: refused when the search would go there, ignored when it would not.
@@ -300,10 +337,26 @@ TEST(FindPlume, ASuspectedSourceMustBeFiniteInTheAreaAndPassedAtLeastOnce) {
   EXPECT_EQ(p.configure(params, {{0, -50}, {100, 50}}), Status::kInvalidArgument);
   params.go_to_suspected_source = false;
   EXPECT_EQ(p.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
-  // The area's edge is in it.
+}
+
+TEST(FindPlume, ASuspectedSourceInTheEdgeBandIsFlownWhereTheLanesMayGo) {
+  FindPlumeParams params;
   params.go_to_suspected_source = true;
-  params.suspected_source_m = {100, -50};
-  EXPECT_EQ(p.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
+  params.suspected_source_m = {100, -50};  // the area's corner: in it
+  FindPlumePlanner p;
+  ASSERT_EQ(p.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
+  p.start({95, 35}, kPi);
+  // Clamped edge_margin_m (5 m) inside, as the lanes are, and so are the casts out.
+  for (int i = 0; i < 2 * params.suspected_source_passes; ++i) {
+    const Vec2 w = p.current();
+    EXPECT_GE(w.x, 5.0 - 1e-9) << i;
+    EXPECT_LE(w.x, 95.0 + 1e-9) << i;
+    EXPECT_GE(w.y, -45.0 - 1e-9) << i;
+    EXPECT_LE(w.y, 45.0 + 1e-9) << i;
+    p.advance();
+  }
+  p.start({95, 35}, kPi);
+  expect_at(p.current(), {95, -45});
 }
 
 TEST(FindPlume, RejectsBadParametersAndTooSmallAreas) {
@@ -365,34 +418,6 @@ TEST(WaypointFollower, AcceptsAGoalItPassesCloseByInsteadOfCirclingIt) {
     (void)f.heading({x, 60}, reached);
     EXPECT_FALSE(reached);
   }
-}
-
-TEST(WaypointFollower, ARevisitedGoalCountsAgainOnlyAfterTheVehicleLeftAndCameBack) {
-  WaypointFollower f;
-  ASSERT_EQ(f.configure(WaypointParams{}), Status::kOk);
-  f.set_goal({0, 0});
-  bool reached = false;
-  (void)f.heading({1, 0}, reached);
-  ASSERT_TRUE(reached);
-  f.revisit();
-  // Still beside it, then receding inside the passing radius: no second pass ...
-  for (double x = 1; x <= 12; x += 0.5) {
-    (void)f.heading({x, 0}, reached);
-    EXPECT_FALSE(reached) << x;
-  }
-  // ... out of it (and turning back) ...
-  (void)f.heading({13, 0}, reached);
-  EXPECT_FALSE(reached);
-  (void)f.heading({8, 0}, reached);
-  EXPECT_FALSE(reached);
-  // ... and into the acceptance radius again: the second pass.
-  (void)f.heading({3, 0}, reached);
-  EXPECT_TRUE(reached);
-  // A new goal forgets a pending revisit.
-  f.revisit();
-  f.set_goal({50, 0});
-  (void)f.heading({49, 0}, reached);
-  EXPECT_TRUE(reached);
 }
 
 }  // namespace
