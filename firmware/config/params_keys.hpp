@@ -113,6 +113,7 @@ void visit(V& v, guidance::FindPlumeParams& p) {
   v.integer("suspected_source_passes", p.suspected_source_passes, 1,
             guidance::FindPlumeParams::kMaxSuspectedSourcePasses);
   v.number("suspected_source_cast_m", p.suspected_source_cast_m, 0, 1000, Bound::kExclusive);
+  v.boolean("suspected_source_every_search", p.suspected_source_every_search);
 }
 
 template <typename V>

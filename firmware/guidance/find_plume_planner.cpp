@@ -48,6 +48,7 @@ hal::Status FindPlumePlanner::configure(const FindPlumeParams& params, Rect oper
   params_ = params;
   approaching_ = false;  // a new configuration ends any approach under way
   passes_left_ = 0;
+  first_search_ = true;
   area_ = {{operation_area.min_m.x + params.edge_margin_m,
             operation_area.min_m.y + params.edge_margin_m},
            {operation_area.max_m.x - params.edge_margin_m,
@@ -56,7 +57,9 @@ hal::Status FindPlumePlanner::configure(const FindPlumeParams& params, Rect oper
 }
 
 void FindPlumePlanner::start(hal::Vec2 from_m, double upflow_rad) {
-  approaching_ = params_.go_to_suspected_source;
+  approaching_ = params_.go_to_suspected_source &&
+                 (first_search_ || params_.suspected_source_every_search);
+  first_search_ = false;
   passes_left_ = approaching_ ? params_.suspected_source_passes : 0;
   casting_out_ = false;
   lay_lanes(approaching_ ? params_.suspected_source_m : from_m, upflow_rad);

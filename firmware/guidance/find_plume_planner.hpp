@@ -40,8 +40,10 @@ struct FindPlumeParams {
   double focus_half_width_m = 20.0;
   double focus_widen_m = 10.0;
   // A suspected source (an outfall, a vent a survey charted): with go_to_suspected_source
-  // set, every search (also one after a failed Reacquire, whatever restart_at_last_detection
-  // says) first flies straight to suspected_source_m, which must lie in the operation area,
+  // set, the mission's first search (every search, also one after a failed Reacquire,
+  // whatever restart_at_last_detection says, with suspected_source_every_search: right for a
+  // trusted position, costly for a wrong one) first flies straight to suspected_source_m,
+  // which must lie in the operation area,
   // then casts across the flow through it: out suspected_source_cast_m to one side, back
   // through it, out to the other side, until it has passed through it
   // suspected_source_passes times (the young plume is intermittent, so one pass often meets
@@ -55,6 +57,7 @@ struct FindPlumeParams {
   hal::Vec2 suspected_source_m{0.0, 0.0};
   std::uint8_t suspected_source_passes = 3;
   double suspected_source_cast_m = 20.0;
+  bool suspected_source_every_search = false;
   static constexpr std::uint8_t kMaxSuspectedSourcePasses = 100;
 
   // kInvalidArgument for a bad value; whether the suspected source lies in the operation area
@@ -110,6 +113,7 @@ class FindPlumePlanner {
   bool to_max_side_ = true;     // which side of the area the current lane runs toward
   bool focused_ = false;        // lanes limited to the band around the newest trace
   bool approaching_ = false;    // flying through the suspected source first
+  bool first_search_ = true;    // no search started since configure()
   bool casting_out_ = false;    // on the way out to one side of it, not through it
   bool cast_to_max_side_ = true;  // the side the next cast out goes to
   std::uint8_t passes_left_ = 0;  // passes through it still to fly

@@ -251,6 +251,7 @@ struct SuspectedSourceSearch : ::testing::Test {
     params.go_to_suspected_source = true;
     params.suspected_source_m = {20, 5};
     params.suspected_source_passes = 2;
+    params.suspected_source_every_search = true;
     ASSERT_EQ(planner.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
     planner.start({95, 35}, kPi);
   }
@@ -306,6 +307,21 @@ TEST_F(SuspectedSourceSearch, EverySearchStartsWithTheApproachAgain) {
   planner.start({40, 0}, kPi);  // a search after a failed cast
   EXPECT_TRUE(planner.approaching_suspected_source());
   expect_at(planner.current(), {20, 5});
+}
+
+TEST_F(SuspectedSourceSearch, WithoutEverySearchOnlyTheMissionsFirstSearchGoesThere) {
+  params.suspected_source_every_search = false;
+  ASSERT_EQ(planner.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
+  planner.start({95, 35}, kPi);
+  EXPECT_TRUE(planner.approaching_suspected_source());
+  // Interrupted by a detection; the search after the failed cast flies lanes from the cast.
+  planner.start({40, 0}, kPi);
+  EXPECT_FALSE(planner.approaching_suspected_source());
+  EXPECT_NEAR(planner.current().x, 40.0, 1e-9);
+  // A new configuration (a new mission) goes there first again.
+  ASSERT_EQ(planner.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
+  planner.start({95, 35}, kPi);
+  EXPECT_TRUE(planner.approaching_suspected_source());
 }
 
 TEST_F(SuspectedSourceSearch, ANewConfigurationEndsTheApproach) {
