@@ -76,7 +76,7 @@ struct PayloadParams {
       if (!hal::ok(s)) return s;
     }
     if (!trace_threshold_fits() || !near_source_threshold_fits() || !deadline_fits() ||
-        !suspected_source_fits()) {
+        !suspected_source_fits() || !suspected_source_cast_fits()) {
       return hal::Status::kInvalidArgument;
     }
     return hal::Status::kOk;
@@ -101,6 +101,12 @@ struct PayloadParams {
   bool suspected_source_fits() const {
     return !find_plume.go_to_suspected_source ||
            guidance::contains(mission.operation_area, find_plume.suspected_source_m);
+  }
+  // A leg's end nearer than the passing radius would count as reached while the vehicle is
+  // still turning away from the point, so a pass would be counted without crossing it.
+  bool suspected_source_cast_fits() const {
+    return !find_plume.go_to_suspected_source ||
+           find_plume.suspected_source_cast_m >= waypoint.passing_radius_m;
   }
 };
 

@@ -153,7 +153,7 @@ struct CrossFieldRule {
 
 // Checked in this order once every key is read; the last catches whatever validate() refuses
 // that no rule above names.
-inline constexpr std::array<CrossFieldRule, 14> kCrossFieldRules{{
+inline constexpr std::array<CrossFieldRule, 15> kCrossFieldRules{{
     {"mission.area_max_m", "must be above and right of mission.area_min_m",
      [](const app::PayloadParams& p) {
        const auto& a = p.mission.operation_area;
@@ -185,6 +185,9 @@ inline constexpr std::array<CrossFieldRule, 14> kCrossFieldRules{{
     {"find_plume.suspected_source_m",
      "must lie in the operation area (when find_plume.go_to_suspected_source is set)",
      [](const app::PayloadParams& p) { return p.suspected_source_fits(); }},
+    {"find_plume.suspected_source_cast_m",
+     "must be >= waypoint.passing_radius_m (when find_plume.go_to_suspected_source is set)",
+     [](const app::PayloadParams& p) { return p.suspected_source_cast_fits(); }},
     {"deadline.lead_s", "must be below behaviour.t_max_s",
      [](const app::PayloadParams& p) { return p.deadline_fits(); }},
     {"waypoint.passing_radius_m", "must be >= waypoint.acceptance_radius_m",

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "firmware/guidance/angles.hpp"
@@ -61,9 +62,11 @@ void FindPlumePlanner::start(hal::Vec2 from_m, double upflow_rad) {
                  (first_search_ || params_.suspected_source_every_search);
   first_search_ = false;
   passes_left_ = approaching_ ? params_.suspected_source_passes : 0;
-  casting_out_ = false;
-  lay_lanes(approaching_ ? params_.suspected_source_m : from_m, upflow_rad);
-  cast_to_max_side_ = to_max_side_;
+  approach_leg_ = 0;
+  suspect_ = {std::clamp(params_.suspected_source_m.x, area_.min_m.x, area_.max_m.x),
+              std::clamp(params_.suspected_source_m.y, area_.min_m.y, area_.max_m.y)};
+  lay_lanes(approaching_ ? suspect_ : from_m, upflow_rad);
+  first_end_positive_ = room_along(across_) >= room_along(-1.0 * across_);
   focused_ = false;
   legs_ = 0;
   traces_ = 0;
@@ -126,26 +129,39 @@ hal::Vec2 FindPlumePlanner::point(double along_m, double across_m) const {
           std::clamp(p.y, area_.min_m.y, area_.max_m.y)};
 }
 
+double FindPlumePlanner::room_along(hal::Vec2 direction) const {
+  // Where the ray from the point along `direction` leaves the rectangle: the nearer of the
+  // two edges it heads for (an axis it runs parallel to sets no limit).
+  constexpr double kParallel = 1e-12;
+  double room = std::numeric_limits<double>::infinity();  // direction is a unit vector:
+                                                          // one of the four applies
+  if (direction.x > kParallel) room = std::min(room, (area_.max_m.x - suspect_.x) / direction.x);
+  if (direction.x < -kParallel) room = std::min(room, (area_.min_m.x - suspect_.x) / direction.x);
+  if (direction.y > kParallel) room = std::min(room, (area_.max_m.y - suspect_.y) / direction.y);
+  if (direction.y < -kParallel) room = std::min(room, (area_.min_m.y - suspect_.y) / direction.y);
+  return std::max(room, 0.0);
+}
+
 hal::Vec2 FindPlumePlanner::approach_point() const {
-  const hal::Vec2 s = params_.suspected_source_m;
-  const double across = hal::dot(s, across_);
-  if (!casting_out_) return point(hal::dot(s, up_), across);
-  const double side = cast_to_max_side_ ? 1.0 : -1.0;
-  return point(hal::dot(s, up_), across + side * params_.suspected_source_cast_m);
+  if (approach_leg_ == 0) return suspect_;
+  // Odd legs end on the first side, even ones on the other.
+  const bool positive = (approach_leg_ % 2 == 1) == first_end_positive_;
+  const hal::Vec2 direction = positive ? across_ : -1.0 * across_;
+  const double length = std::min(params_.suspected_source_cast_m, room_along(direction));
+  const hal::Vec2 end = suspect_ + length * direction;
+  return {std::clamp(end.x, area_.min_m.x, area_.max_m.x),  // rounding only
+          std::clamp(end.y, area_.min_m.y, area_.max_m.y)};
 }
 
 void FindPlumePlanner::advance_approach() {
-  if (casting_out_) {
-    casting_out_ = false;  // out on one side: back through the suspected source
-    return;
-  }
-  if (passes_left_ > 0) --passes_left_;
+  // Reaching the point is the first pass; the first leg only leaves it; every later leg
+  // crosses it.
+  if (approach_leg_ != 1 && passes_left_ > 0) --passes_left_;
   if (passes_left_ == 0) {
-    approaching_ = false;  // the last pass: the lanes laid from it begin
+    approaching_ = false;  // the last pass: the lanes laid from the point begin
     return;
   }
-  casting_out_ = true;
-  cast_to_max_side_ = !cast_to_max_side_;
+  ++approach_leg_;
 }
 
 hal::Vec2 FindPlumePlanner::current() const {

@@ -42,17 +42,17 @@ struct FindPlumeParams {
   // A suspected source (an outfall, a vent a survey charted): with go_to_suspected_source
   // set, the mission's first search (every search, also one after a failed Reacquire,
   // whatever restart_at_last_detection says, with suspected_source_every_search: right for a
-  // trusted position, costly for a wrong one) first flies straight to suspected_source_m,
-  // which must lie in the operation area,
-  // then casts across the flow through it: out suspected_source_cast_m to one side, back
-  // through it, out to the other side, until it has passed through it
-  // suspected_source_passes times (the young plume is intermittent, so one pass often meets
-  // nothing). Then the lanes start from it. A pass is the waypoint follower's "reached":
-  // within its acceptance radius, or within its passing radius and receding. Every point
-  // flown is clamped into the lanes' area (edge_margin_m inside the operation area), so the
-  // turns stay inside the area as the lanes' do. Traces on the way are counted but do not
-  // divert it; a detection ends the search as always. It is also how the simulator measures
-  // what a search that knew the source would cost (README, "What limits it").
+  // trusted position, costly for a wrong one) flies straight to suspected_source_m, which
+  // must lie in the operation area; that is the first pass. Then it flies legs across the
+  // flow through it, from an end suspected_source_cast_m to one side (the roomier one first)
+  // to an end as far to the other, each leg a further pass (the young plume is
+  // intermittent, so one pass often meets nothing), until it has passed through it
+  // suspected_source_passes times. Then the lanes start from it. The point and the legs'
+  // ends are kept inside the lanes' area (edge_margin_m inside the operation area): the
+  // point is clamped into it, and an end that would leave it is brought in along its leg,
+  // which so still crosses the point. Traces on the way are counted but do not divert it;
+  // a detection ends the search as always. It is also how the simulator measures what a
+  // search that knew the source would cost (README, "What limits it").
   bool go_to_suspected_source = false;
   hal::Vec2 suspected_source_m{0.0, 0.0};
   std::uint8_t suspected_source_passes = 3;
@@ -97,10 +97,13 @@ class FindPlumePlanner {
   double lane_end(bool max_side) const;
   // Lays the lanes across `upflow_rad` with the first one through `from_m`.
   void lay_lanes(hal::Vec2 from_m, double upflow_rad);
-  // The waypoint of the approach: the suspected source, or the end of a cast out from it.
+  // The waypoint of the approach: the suspected source, or an end of a leg through it.
   hal::Vec2 approach_point() const;
   // One approach waypoint reached.
   void advance_approach();
+  // How far from the suspected source the lanes' area reaches along `direction` (a unit
+  // vector).
+  double room_along(hal::Vec2 direction) const;
 
   FindPlumeParams params_{};
   Rect area_{};
@@ -114,9 +117,10 @@ class FindPlumePlanner {
   bool focused_ = false;        // lanes limited to the band around the newest trace
   bool approaching_ = false;    // flying through the suspected source first
   bool first_search_ = true;    // no search started since configure()
-  bool casting_out_ = false;    // on the way out to one side of it, not through it
-  bool cast_to_max_side_ = true;  // the side the next cast out goes to
-  std::uint8_t passes_left_ = 0;  // passes through it still to fly
+  hal::Vec2 suspect_{};         // the suspected source, clamped into the lanes' area
+  bool first_end_positive_ = true;  // the first leg ends toward +across_
+  std::uint8_t approach_leg_ = 0;   // 0: to the point; k >= 1: to the k-th leg end
+  std::uint8_t passes_left_ = 0;    // passes through it still to fly
   double focus_centre_ = 0.0;   // the band's centre (across coordinate)
   double focus_half_width_ = 0.0;
   std::uint32_t legs_ = 0;

@@ -173,20 +173,20 @@ struct SuspectedSourceAppTest : AppTest {
   }
 };
 
-TEST_F(SuspectedSourceAppTest, FindPlumeCastsThroughTheSuspectedSourceBeforeItsLanes) {
+TEST_F(SuspectedSourceAppTest, FindPlumeFliesThroughTheSuspectedSourceBeforeItsLanes) {
   run(0.5, params.mission.home_m);
   run(0.5, {95, 40});  // the entry point: Transit is over
   ASSERT_EQ(behaviour(), Behaviour::kFindPlume);
   EXPECT_NEAR(app->telemetry().goal_m.x, 30.0, 1e-6);
   EXPECT_NEAR(app->telemetry().goal_m.y, -10.0, 1e-6);
-  run(0.5, {31, -10});  // the first pass: out across the flow, suspected_source_cast_m
+  const double cast = params.find_plume.suspected_source_cast_m;
+  run(0.5, {31, -10});  // the first pass: out across the flow, to the roomier side (+y)
   EXPECT_NEAR(app->telemetry().goal_m.x, 30.0, 1e-6);
-  EXPECT_NEAR(app->telemetry().goal_m.y, -10.0 - params.find_plume.suspected_source_cast_m,
-              1e-6);
-  run(0.5, {30, -30});  // out there: back through it
+  EXPECT_NEAR(app->telemetry().goal_m.y, -10.0 + cast, 1e-6);
+  run(0.5, {30, -10 + cast});  // out there: the leg back across through it
   EXPECT_NEAR(app->telemetry().goal_m.x, 30.0, 1e-6);
-  EXPECT_NEAR(app->telemetry().goal_m.y, -10.0, 1e-6);
-  run(0.5, {30, -9});  // the second pass: the first lane crosses the flow through it
+  EXPECT_NEAR(app->telemetry().goal_m.y, -10.0 - cast, 1e-6);
+  run(0.5, {30, -10 - cast});  // the second pass: the first lane crosses the flow through it
   EXPECT_EQ(behaviour(), Behaviour::kFindPlume);
   EXPECT_NEAR(app->telemetry().goal_m.x, 30.0, 1e-6);
   EXPECT_NEAR(app->telemetry().goal_m.y, 45.0, 1e-6);

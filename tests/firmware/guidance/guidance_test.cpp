@@ -257,17 +257,19 @@ struct SuspectedSourceSearch : ::testing::Test {
   }
 };
 
-TEST_F(SuspectedSourceSearch, CastsAcrossTheFlowThroughItThenLaysTheLanesFromIt) {
+TEST_F(SuspectedSourceSearch, FliesLegsAcrossTheFlowThroughItThenLaysTheLanesFromIt) {
   EXPECT_TRUE(planner.approaching_suspected_source());
   EXPECT_EQ(planner.suspected_source_passes_left(), 2u);
   expect_at(planner.current(), {20, 5});
   planner.advance();  // the first pass
   EXPECT_EQ(planner.suspected_source_passes_left(), 1u);
-  // Out across the flow (flow along x: out along y), suspected_source_cast_m to one side ...
-  expect_at(planner.current(), {20, 5 + params.suspected_source_cast_m});
+  // Out across the flow (flow along x: along y), suspected_source_cast_m to the roomier side
+  // (y = 5 is nearer the area's +y edge) ...
+  expect_at(planner.current(), {20, 5 - params.suspected_source_cast_m});
   planner.advance();
-  // ... and back through it: the second pass.
-  expect_at(planner.current(), {20, 5});
+  EXPECT_EQ(planner.suspected_source_passes_left(), 1u);  // leaving it is no pass
+  // ... and the leg back across through it to as far on the other side: the second pass.
+  expect_at(planner.current(), {20, 5 + params.suspected_source_cast_m});
   planner.advance();
   EXPECT_FALSE(planner.approaching_suspected_source());
   EXPECT_EQ(planner.suspected_source_passes_left(), 0u);
@@ -279,19 +281,35 @@ TEST_F(SuspectedSourceSearch, CastsAcrossTheFlowThroughItThenLaysTheLanesFromIt)
   EXPECT_EQ(planner.legs(), 4u);
 }
 
-TEST_F(SuspectedSourceSearch, CastsOutToEachSideInTurn) {
-  params.suspected_source_passes = 3;
+TEST_F(SuspectedSourceSearch, EachLegEndsOnTheOtherSide) {
+  params.suspected_source_passes = 4;
   ASSERT_EQ(planner.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
   planner.start({95, 35}, kPi);
   planner.advance();
-  expect_at(planner.current(), {20, 5 + params.suspected_source_cast_m});
-  planner.advance();
-  planner.advance();
-  expect_at(planner.current(), {20, 5 - params.suspected_source_cast_m});
-  planner.advance();
-  expect_at(planner.current(), {20, 5});
-  planner.advance();
+  for (const double side : {-1.0, 1.0, -1.0, 1.0}) {
+    ASSERT_TRUE(planner.approaching_suspected_source());
+    expect_at(planner.current(), {20, 5 + side * params.suspected_source_cast_m});
+    planner.advance();
+  }
   EXPECT_FALSE(planner.approaching_suspected_source());
+}
+
+TEST(FindPlume, SuspectedSourceLegsLieAcrossTheFlowWhateverItsDirection) {
+  FindPlumeParams params;
+  params.go_to_suspected_source = true;
+  params.suspected_source_m = {50, 0};
+  params.suspected_source_passes = 3;
+  FindPlumePlanner p;
+  ASSERT_EQ(p.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
+  const double upflow = kPi - 0.6;
+  p.start({95, 35}, upflow);
+  p.advance();
+  for (int leg = 0; leg < 2; ++leg) {
+    const Vec2 d = p.current() - Vec2{50, 0};
+    EXPECT_NEAR(cpt::hal::norm(d), params.suspected_source_cast_m, 1e-9) << leg;
+    EXPECT_NEAR(cpt::hal::dot(d, unit(upflow)), 0.0, 1e-9) << leg;  // across the flow
+    p.advance();
+  }
 }
 
 TEST_F(SuspectedSourceSearch, TracesOnTheWayAreCountedButDoNotDivertIt) {
@@ -359,20 +377,27 @@ TEST(FindPlume, ASuspectedSourceInTheEdgeBandIsFlownWhereTheLanesMayGo) {
   FindPlumeParams params;
   params.go_to_suspected_source = true;
   params.suspected_source_m = {100, -50};  // the area's corner: in it
+  params.suspected_source_passes = 4;
   FindPlumePlanner p;
   ASSERT_EQ(p.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
   p.start({95, 35}, kPi);
-  // Clamped edge_margin_m (5 m) inside, as the lanes are, and so are the casts out.
-  for (int i = 0; i < 2 * params.suspected_source_passes; ++i) {
+  // Clamped edge_margin_m (5 m) inside, as the lanes are ...
+  expect_at(p.current(), {95, -45});
+  // ... and every leg still suspected_source_cast_m long: the side with no room ends on the
+  // point itself, so no waypoint repeats the one before (which would count a pass unflown).
+  Vec2 previous = p.current();
+  p.advance();
+  for (int leg = 0; leg < 4; ++leg) {
     const Vec2 w = p.current();
-    EXPECT_GE(w.x, 5.0 - 1e-9) << i;
-    EXPECT_LE(w.x, 95.0 + 1e-9) << i;
-    EXPECT_GE(w.y, -45.0 - 1e-9) << i;
-    EXPECT_LE(w.y, 45.0 + 1e-9) << i;
+    EXPECT_GE(w.x, 5.0 - 1e-9) << leg;
+    EXPECT_LE(w.x, 95.0 + 1e-9) << leg;
+    EXPECT_GE(w.y, -45.0 - 1e-9) << leg;
+    EXPECT_LE(w.y, 45.0 + 1e-9) << leg;
+    EXPECT_NEAR(cpt::hal::norm(w - previous), params.suspected_source_cast_m, 1e-9) << leg;
+    previous = w;
     p.advance();
   }
-  p.start({95, 35}, kPi);
-  expect_at(p.current(), {95, -45});
+  EXPECT_FALSE(p.approaching_suspected_source());
 }
 
 TEST(FindPlume, RejectsBadParametersAndTooSmallAreas) {
