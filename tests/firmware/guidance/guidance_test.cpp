@@ -373,6 +373,28 @@ TEST(FindPlume, ASuspectedSourceMustBeFiniteInTheAreaAndPassedAtLeastOnce) {
   EXPECT_EQ(p.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
 }
 
+TEST(FindPlume, ALegEndNearAnEdgeIsBroughtInAlongItsLegNotClampedOffIt) {
+  FindPlumeParams params;
+  params.go_to_suspected_source = true;
+  params.suspected_source_m = {50, -40};  // 5 m from the lanes' edge y = -45
+  params.suspected_source_passes = 3;
+  FindPlumePlanner p;
+  ASSERT_EQ(p.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
+  const double upflow = kPi - 0.6;  // legs run 34 deg off the y axis
+  p.start({95, 35}, upflow);
+  p.advance();
+  double shortest = 1e9;
+  for (int leg = 0; leg < 2; ++leg) {
+    const Vec2 end = p.current();
+    EXPECT_GE(end.y, -45.0 - 1e-9) << leg;
+    // On the line across the flow through the point, however short the leg on that side.
+    EXPECT_NEAR(cpt::hal::dot(end - Vec2{50, -40}, unit(upflow)), 0.0, 1e-9) << leg;
+    shortest = std::min(shortest, cpt::hal::norm(end - Vec2{50, -40}));
+    p.advance();
+  }
+  EXPECT_NEAR(shortest, 5.0 / std::cos(0.6), 1e-9);  // to the edge along the leg
+}
+
 TEST(FindPlume, ASuspectedSourceInTheEdgeBandIsFlownWhereTheLanesMayGo) {
   FindPlumeParams params;
   params.go_to_suspected_source = true;
