@@ -52,11 +52,8 @@ hal::Status PayloadApp::configure(const PayloadParams& params) {
   }
   params_ = params;
   // Enter the search area at its point nearest home, inset like the search lanes.
-  const double inset = params.find_plume.edge_margin_m;
-  entry_point_m_ = {std::clamp(m.home_m.x, m.operation_area.min_m.x + inset,
-                               m.operation_area.max_m.x - inset),
-                    std::clamp(m.home_m.y, m.operation_area.min_m.y + inset,
-                               m.operation_area.max_m.y - inset)};
+  entry_point_m_ = guidance::clamp_into(
+      guidance::inset(m.operation_area, params.find_plume.edge_margin_m), m.home_m);
   configured_ = true;
   if (m.auto_start) start_requested_ = true;
   (void)hal_.watchdog.arm(1000);  // a board without a watchdog reports kNotReady: harmless

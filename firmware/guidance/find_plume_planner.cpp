@@ -50,10 +50,7 @@ hal::Status FindPlumePlanner::configure(const FindPlumeParams& params, Rect oper
   approaching_ = false;  // a new configuration ends any approach under way
   passes_left_ = 0;
   first_search_ = true;
-  area_ = {{operation_area.min_m.x + params.edge_margin_m,
-            operation_area.min_m.y + params.edge_margin_m},
-           {operation_area.max_m.x - params.edge_margin_m,
-            operation_area.max_m.y - params.edge_margin_m}};
+  area_ = inset(operation_area, params.edge_margin_m);
   return hal::Status::kOk;
 }
 
@@ -63,8 +60,7 @@ void FindPlumePlanner::start(hal::Vec2 from_m, double upflow_rad) {
   first_search_ = false;
   passes_left_ = approaching_ ? params_.suspected_source_passes : 0;
   approach_leg_ = 0;
-  suspect_ = {std::clamp(params_.suspected_source_m.x, area_.min_m.x, area_.max_m.x),
-              std::clamp(params_.suspected_source_m.y, area_.min_m.y, area_.max_m.y)};
+  suspect_ = clamp_into(area_, params_.suspected_source_m);
   lay_lanes(approaching_ ? suspect_ : from_m, upflow_rad);
   first_end_positive_ = room_along(across_) >= room_along(-1.0 * across_);
   focused_ = false;
@@ -124,9 +120,7 @@ double FindPlumePlanner::lane_end(bool max_side) const {
 }
 
 hal::Vec2 FindPlumePlanner::point(double along_m, double across_m) const {
-  const hal::Vec2 p = along_m * up_ + across_m * across_;
-  return {std::clamp(p.x, area_.min_m.x, area_.max_m.x),
-          std::clamp(p.y, area_.min_m.y, area_.max_m.y)};
+  return clamp_into(area_, along_m * up_ + across_m * across_);
 }
 
 double FindPlumePlanner::room_along(hal::Vec2 direction) const {
@@ -149,8 +143,7 @@ hal::Vec2 FindPlumePlanner::approach_point() const {
   const hal::Vec2 direction = positive ? across_ : -1.0 * across_;
   const double length = std::min(params_.suspected_source_cast_m, room_along(direction));
   const hal::Vec2 end = suspect_ + length * direction;
-  return {std::clamp(end.x, area_.min_m.x, area_.max_m.x),  // rounding only
-          std::clamp(end.y, area_.min_m.y, area_.max_m.y)};
+  return clamp_into(area_, end);  // rounding only
 }
 
 void FindPlumePlanner::advance_approach() {

@@ -22,6 +22,17 @@ inline bool contains(const Rect& r, hal::Vec2 p) {
   return p.x >= r.min_m.x && p.x <= r.max_m.x && p.y >= r.min_m.y && p.y <= r.max_m.y;
 }
 
+// The point of `r` nearest `p`.
+inline hal::Vec2 clamp_into(const Rect& r, hal::Vec2 p) {
+  return {std::clamp(p.x, r.min_m.x, r.max_m.x), std::clamp(p.y, r.min_m.y, r.max_m.y)};
+}
+
+// `r` shrunk by `margin_m` on every side (the caller checks that something is left).
+inline Rect inset(const Rect& r, double margin_m) {
+  return {{r.min_m.x + margin_m, r.min_m.y + margin_m},
+          {r.max_m.x - margin_m, r.max_m.y - margin_m}};
+}
+
 class Geofence {
  public:
   // kInvalidArgument for a non-finite or empty area, a negative or non-finite margin.
@@ -41,14 +52,12 @@ class Geofence {
   }
 
   bool contains(hal::Vec2 p) const {
-    return p.x >= fence_.min_m.x && p.x <= fence_.max_m.x && p.y >= fence_.min_m.y &&
-           p.y <= fence_.max_m.y;
+    return guidance::contains(fence_, p);
   }
 
   // The nearest point of the fence; counts the clamps it had to make.
   hal::Vec2 clamp(hal::Vec2 p) {
-    const hal::Vec2 q{std::clamp(p.x, fence_.min_m.x, fence_.max_m.x),
-                      std::clamp(p.y, fence_.min_m.y, fence_.max_m.y)};
+    const hal::Vec2 q = clamp_into(fence_, p);
     if (!(q == p)) sensing::saturating_increment(clamps_);
     return q;
   }
