@@ -47,22 +47,21 @@ hal::Status FindPlumePlanner::configure(const FindPlumeParams& params, Rect oper
     return hal::Status::kInvalidArgument;
   }
   params_ = params;
-  approaching_ = false;  // a new configuration ends any approach under way
-  passes_left_ = 0;
+  passes_left_ = 0;  // a new configuration ends any approach under way
   first_search_ = true;
   area_ = inset(operation_area, params.edge_margin_m);
   return hal::Status::kOk;
 }
 
 void FindPlumePlanner::start(hal::Vec2 from_m, double upflow_rad) {
-  approaching_ = params_.go_to_suspected_source &&
-                 (first_search_ || params_.suspected_source_every_search);
+  const bool approach = params_.go_to_suspected_source &&
+                        (first_search_ || params_.suspected_source_every_search);
   first_search_ = false;
-  passes_left_ = approaching_ ? params_.suspected_source_passes : 0;
+  passes_left_ = approach ? params_.suspected_source_passes : 0;
   approach_leg_ = 0;
   suspect_ = clamp_into(area_, params_.suspected_source_m);
-  lay_lanes(approaching_ ? suspect_ : from_m, upflow_rad);
-  first_end_positive_ = room_along(across_) >= room_along(-1.0 * across_);
+  lay_lanes(approach ? suspect_ : from_m, upflow_rad);
+  plan_legs();
   focused_ = false;
   legs_ = 0;
   traces_ = 0;
@@ -99,7 +98,7 @@ void FindPlumePlanner::focus(hal::Vec2 trace_m) {
     return;
   }
   sensing::saturating_increment(traces_);
-  if (approaching_) return;
+  if (approaching_suspected_source()) return;
   focused_ = true;
   focus_centre_ = std::clamp(hal::dot(trace_m, across_), across_min_, across_max_);
   focus_half_width_ = params_.focus_half_width_m;
@@ -136,29 +135,36 @@ double FindPlumePlanner::room_along(hal::Vec2 direction) const {
   return std::max(room, 0.0);
 }
 
+void FindPlumePlanner::plan_legs() {
+  const hal::Vec2 plus = across_;
+  const hal::Vec2 minus = -1.0 * across_;
+  const double room_plus = room_along(plus);
+  const double room_minus = room_along(minus);
+  const auto end = [this](hal::Vec2 direction, double room_m) {
+    const double length = std::min(params_.suspected_source_cast_m, room_m);
+    return clamp_into(area_, suspect_ + length * direction);  // the clamp: rounding only
+  };
+  const bool plus_first = room_plus >= room_minus;  // the roomier side first
+  first_leg_end_ = plus_first ? end(plus, room_plus) : end(minus, room_minus);
+  second_leg_end_ = plus_first ? end(minus, room_minus) : end(plus, room_plus);
+}
+
 hal::Vec2 FindPlumePlanner::approach_point() const {
   if (approach_leg_ == 0) return suspect_;
   // Odd legs end on the first side, even ones on the other.
-  const bool positive = (approach_leg_ % 2 == 1) == first_end_positive_;
-  const hal::Vec2 direction = positive ? across_ : -1.0 * across_;
-  const double length = std::min(params_.suspected_source_cast_m, room_along(direction));
-  const hal::Vec2 end = suspect_ + length * direction;
-  return clamp_into(area_, end);  // rounding only
+  return approach_leg_ % 2 == 1 ? first_leg_end_ : second_leg_end_;
 }
 
 void FindPlumePlanner::advance_approach() {
   // Reaching the point is the first pass; the first leg only leaves it; every later leg
   // crosses it.
   if (approach_leg_ != 1 && passes_left_ > 0) --passes_left_;
-  if (passes_left_ == 0) {
-    approaching_ = false;  // the last pass: the lanes laid from the point begin
-    return;
-  }
+  if (passes_left_ == 0) return;  // the last pass: the lanes laid from the point begin
   ++approach_leg_;
 }
 
 hal::Vec2 FindPlumePlanner::current() const {
-  if (approaching_) return approach_point();
+  if (approaching_suspected_source()) return approach_point();
   const double across = lane_end(to_max_side_);
   if (!at_far_end_) return point(along_, across);
   // Stepping to the next lane along the edge we are on.
@@ -169,7 +175,7 @@ hal::Vec2 FindPlumePlanner::current() const {
 
 void FindPlumePlanner::advance() {
   sensing::saturating_increment(legs_);
-  if (approaching_) {
+  if (approaching_suspected_source()) {
     advance_approach();
     return;
   }

@@ -87,7 +87,7 @@ class FindPlumePlanner {
   bool focused() const { return focused_; }
   // This search still has passes through the suspected source to fly (it stays set while
   // another behaviour interrupts the search; the next start() sets it afresh).
-  bool approaching_suspected_source() const { return approaching_; }
+  bool approaching_suspected_source() const { return passes_left_ > 0; }
   // Passes through the suspected source this search has still to fly.
   std::uint8_t suspected_source_passes_left() const { return passes_left_; }
 
@@ -104,6 +104,9 @@ class FindPlumePlanner {
   // How far from the suspected source the lanes' area reaches along `direction` (a unit
   // vector).
   double room_along(hal::Vec2 direction) const;
+  // The legs' two ends, across the lanes' frame through the suspected source, each up to
+  // suspected_source_cast_m out and brought in along its leg at the lanes' area's edge.
+  void plan_legs();
 
   FindPlumeParams params_{};
   Rect area_{};
@@ -115,12 +118,12 @@ class FindPlumePlanner {
   bool at_far_end_ = false;     // false: heading across; true: stepping to the next lane
   bool to_max_side_ = true;     // which side of the area the current lane runs toward
   bool focused_ = false;        // lanes limited to the band around the newest trace
-  bool approaching_ = false;    // flying through the suspected source first
   bool first_search_ = true;    // no search started since configure()
   hal::Vec2 suspect_{};         // the suspected source, clamped into the lanes' area
-  bool first_end_positive_ = true;  // the first leg ends toward +across_
+  hal::Vec2 first_leg_end_{};       // where odd legs end (the roomier side)
+  hal::Vec2 second_leg_end_{};      // where even legs end
   std::uint8_t approach_leg_ = 0;   // 0: to the point; k >= 1: to the k-th leg end
-  std::uint8_t passes_left_ = 0;    // passes through it still to fly
+  std::uint8_t passes_left_ = 0;    // passes through it still to fly; 0: no approach
   double focus_centre_ = 0.0;   // the band's centre (across coordinate)
   double focus_half_width_ = 0.0;
   std::uint32_t legs_ = 0;
