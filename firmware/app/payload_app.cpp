@@ -358,6 +358,9 @@ void PayloadApp::send_command(const hal::VehicleCommand& command) {
   }
   telemetry_.command = command;
   telemetry_.behaviour = machine_.behaviour;
+  telemetry_.suspected_source_passes_left =
+      machine_.behaviour == Behaviour::kFindPlume ? find_plume_.suspected_source_passes_left()
+                                                  : std::uint8_t{0};
   telemetry_.over_time = machine_.over_time;
   telemetry_.navigation_ok = navigation_health_.has_accepted();
   telemetry_.navigation = navigation_;

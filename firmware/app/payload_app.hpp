@@ -63,6 +63,10 @@ struct Telemetry {
   // what the application asks for
   hal::VehicleCommand command{};
   hal::Vec2 goal_m{};
+  // Find-Plume's passes through the suspected source still to fly
+  // (FindPlumeParams::go_to_suspected_source); 0 in every other behaviour and once the
+  // search flies its lanes.
+  std::uint8_t suspected_source_passes_left = 0;
   // source identification
   std::uint32_t lcdps = 0;
   siz::SizResult last_siz{};

@@ -57,6 +57,7 @@ class MissionObserver {
                                                               truth.position_m.y);
     r.command_heading_rad = t.command.heading_rad;
     r.goal_m = t.goal_m;
+    r.suspected_source_passes_left = t.suspected_source_passes_left;
     return r;
   }
 

@@ -22,6 +22,7 @@ struct TraceRow {
   hal::Vec2 true_flow_mps;         // the water at the vehicle, truth
   double command_heading_rad = 0.0;
   hal::Vec2 goal_m;                // the (geofence-clamped) point guidance steers to
+  int suspected_source_passes_left = 0;  // Find-Plume's approach; 0: not approaching
 };
 
 struct MissionTrace {

@@ -192,6 +192,29 @@ TEST_F(SuspectedSourceAppTest, FindPlumeFliesThroughTheSuspectedSourceBeforeItsL
   EXPECT_NEAR(app->telemetry().goal_m.y, 45.0, 1e-6);
 }
 
+TEST_F(SuspectedSourceAppTest, TelemetryCountsThePassesLeftWhileFindPlumeApproaches) {
+  run(0.5, params.mission.home_m);
+  EXPECT_EQ(app->telemetry().suspected_source_passes_left, 0u);  // Transit
+  run(0.5, {95, 40});
+  EXPECT_EQ(app->telemetry().suspected_source_passes_left, 2u);
+  run(0.5, {31, -10});  // the first pass
+  EXPECT_EQ(app->telemetry().suspected_source_passes_left, 1u);
+  run(0.3, {40, 0}, 1e6);  // a detection ends the search: no approach under way
+  ASSERT_EQ(behaviour(), Behaviour::kTrackIn);
+  EXPECT_EQ(app->telemetry().suspected_source_passes_left, 0u);
+}
+
+TEST_F(SuspectedSourceAppTest, TelemetryShowsNoApproachOnceTheLanesBegin) {
+  const double cast = params.find_plume.suspected_source_cast_m;
+  run(0.5, params.mission.home_m);
+  run(0.5, {95, 40});
+  run(0.5, {31, -10});
+  run(0.5, {30, -10 + cast});
+  run(0.5, {30, -10 - cast});
+  ASSERT_EQ(behaviour(), Behaviour::kFindPlume);
+  EXPECT_EQ(app->telemetry().suspected_source_passes_left, 0u);
+}
+
 // What a fresh application on its own HAL says to these parameters.
 cpt::hal::Status configure_fresh(const PayloadParams& p) {
   cpt::test::FakeHal hal;

@@ -45,6 +45,38 @@ TEST(RunCli, WritesTheFigureAndTheTrace) {
   EXPECT_NE(r.out.find("outcome:"), std::string::npos);
 }
 
+// The trace's last column is Find-Plume's passes through the suspected source still to fly:
+// told the source with 100 passes, the first row of the search reads 100 and the count only
+// falls until the search ends.
+TEST(RunCli, TheTraceCountsThePassesThroughASuspectedSource) {
+  const std::string scenario = write_temp_file(
+      "suspect.json",
+      R"({"firmware": {"find_plume": {"go_to_suspected_source": true,
+          "suspected_source_m": [10, 0], "suspected_source_passes": 100}}})");
+  const std::string csv = write_temp_file("suspect.csv", "");
+  const auto r = run_cpt_sim({"run", "--seed", "1", "--scenario", scenario, "--csv", csv});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream c(csv);
+  std::string line;
+  std::getline(c, line);
+  ASSERT_EQ(line.substr(line.rfind(',') + 1), "suspected_source_passes_left");
+  int first = -1, previous = 1000, nonzero_rows = 0;
+  while (std::getline(c, line)) {
+    const int left = std::stoi(line.substr(line.rfind(',') + 1));
+    const bool find_plume = line.find(",find_plume,") != std::string::npos;
+    if (!find_plume) {
+      ASSERT_EQ(left, 0) << line;
+    }
+    if (left == 0) continue;
+    if (first < 0) first = left;
+    ASSERT_LE(left, previous) << line;  // one search: the count never goes back up
+    previous = left;
+    ++nonzero_rows;
+  }
+  EXPECT_EQ(first, 100);
+  EXPECT_GT(nonzero_rows, 0);
+}
+
 TEST(RunCli, ABadScenarioIsAnErrorNamingTheKey) {
   const std::string file = write_temp_file("bad.json", R"({"firmware": {"siz": {"eps": 1}}})");
   const auto r = run_cpt_sim({"run", "--scenario", file});
