@@ -57,6 +57,7 @@ struct TuneArgs {
   std::string seed = "1";
   long long jobs = 0;
   double time_weight = 0.25;
+  double min_success = 0.0;
   std::string scenario;
   std::string params_file;
   std::string out;
@@ -74,6 +75,7 @@ struct TunePlan {
   std::uint64_t seed = 0;
   std::size_t jobs = 0;
   double time_weight = 0.0;
+  double min_success = 0.0;
   std::size_t validate_runs = 0;
   std::uint64_t validate_seed = 0;
 };
@@ -115,6 +117,10 @@ TunePlan make_plan(const TuneArgs& a) {
     throw CommandError("--time-weight must be finite and >= 0");
   }
   p.time_weight = a.time_weight;
+  if (!(a.min_success >= 0.0 && a.min_success <= 1.0)) {
+    throw CommandError("--min-success must be in [0, 1] (a success rate; 0: no floor)");
+  }
+  p.min_success = a.min_success;
   if (a.out.empty()) throw CommandError("--out is required");
   if (!a.trace.empty() && same_output_file(a.trace, a.out)) {
     throw CommandError("--out and --trace name the same file");
@@ -310,6 +316,7 @@ void run_tune(const TuneArgs& args) {
 
   tu::ObjectiveOptions objective;
   objective.time_weight = plan.time_weight;
+  objective.min_success = plan.min_success;
   objective.t_max_s = scenario.firmware.behaviour.t_max_s;
 
   cg::RunnerOptions runner;
@@ -383,12 +390,16 @@ void add_tune_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "tune",
       "Tune firmware parameters with an NLopt derivative-free optimiser.\n"
-      "Objective, minimised:  J = (1 - success_rate) + w_time * T / T_max, where T is the mean\n"
+      "Objective, minimised:  J = (1 - success_rate) + w_time * T / T_max\n"
+      "                           + 10 * max(0, R - success_rate), where T is the mean\n"
       "identification time of the successful runs (the time term is 1 when no run succeeds),\n"
-      "T_max the firmware's behaviour.t_max_s and w_time --time-weight. A candidate that fails\n"
-      "the firmware's validate() (e.g. siz.n_min > siz.n_ini, behaviour.lambda_s <=\n"
-      "behaviour.track_in_s) is not flown and scores J = 2 + w_time. When no candidate\n"
-      "passes, no params file is written and the exit status is 2.\n"
+      "T_max the firmware's behaviour.t_max_s, w_time --time-weight and R --min-success (a\n"
+      "floor: each point of success below it costs ten more; with --time-weight 1 and\n"
+      "--min-success 0.9 the tuner looks for the fastest set that succeeds in 90 % of its\n"
+      "runs). A candidate that fails the firmware's validate() (e.g. siz.n_min > siz.n_ini,\n"
+      "behaviour.lambda_s <= behaviour.track_in_s) is not flown and scores\n"
+      "J = 2 + w_time + 10 R. When no candidate passes, no params file is written and the\n"
+      "exit status is 2.\n"
       "Every evaluation flies the same K runs (run i seeded from (S, i), as in a campaign):\n"
       "common random numbers. Integer parameters are searched as continuous variables and\n"
       "rounded to the nearest integer before flying; a candidate whose applied values were\n"
@@ -421,6 +432,9 @@ void add_tune_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--time-weight", a->time_weight, "w_time in J (>= 0)")
       ->type_name("W")
+      ->capture_default_str();
+  cmd->add_option("--min-success", a->min_success, "R in J: a success-rate floor in [0, 1]; 0: none")
+      ->type_name("R")
       ->capture_default_str();
   cmd->add_option("--scenario", a->scenario, "scenario file (JSON); default: the paper scenario")
       ->type_name("FILE");

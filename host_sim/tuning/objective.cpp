@@ -1,5 +1,6 @@
 #include "host_sim/tuning/objective.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -13,6 +14,9 @@ void check(const ObjectiveOptions& options) {
   }
   if (!std::isfinite(options.t_max_s) || options.t_max_s <= 0.0) {
     throw std::invalid_argument("T_max must be finite and > 0");
+  }
+  if (!(options.min_success >= 0.0 && options.min_success <= 1.0)) {
+    throw std::invalid_argument("the minimum success rate must be in [0, 1]");
   }
 }
 
@@ -29,11 +33,15 @@ EvalResult score(const std::vector<MissionResult>& runs, const ObjectiveOptions&
   r.mean_time_s = s.time_s.mean;
   r.mean_error_m = s.error_m.mean;
   const double time_term = r.mean_time_s ? *r.mean_time_s / options.t_max_s : 1.0;
-  r.objective = (1.0 - *s.success_rate) + options.time_weight * time_term;
+  const double shortfall = std::max(0.0, options.min_success - *s.success_rate);
+  r.objective = (1.0 - *s.success_rate) + options.time_weight * time_term +
+                ObjectiveOptions::kShortfallWeight * shortfall;
   return r;
 }
 
-double invalid_objective(const ObjectiveOptions& options) { return 2.0 + options.time_weight; }
+double invalid_objective(const ObjectiveOptions& options) {
+  return 2.0 + options.time_weight + ObjectiveOptions::kShortfallWeight * options.min_success;
+}
 
 EvalResult invalid_result(const ObjectiveOptions& options) {
   EvalResult r;

@@ -1,7 +1,9 @@
-// The objective J = (1 - success_rate) + w_time * (mean success time / T_max), with a time
-// term of 1 when nothing succeeds, on hand-made runs.
+// The objective J = (1 - success_rate) + w_time * (mean success time / T_max)
+// + 10 * max(0, R - success_rate), with a time term of 1 when nothing succeeds, on hand-made
+// runs.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -82,8 +84,50 @@ TEST(TuningObjective, FasterSuccessesScoreBetterAtTheSameRate) {
   EXPECT_LT(score(b, weights(0.25, 1000)).objective, score(a, weights(0.25, 1000)).objective);
 }
 
+ObjectiveOptions with_floor(double w, double min_success) {
+  ObjectiveOptions o = weights(w, 1000);
+  o.min_success = min_success;
+  return o;
+}
+
+// k successes at time_s in 100 runs, the rest over time.
+std::vector<MissionResult> hundred_runs(int k, double time_s) {
+  std::vector<MissionResult> runs(100, over_time());
+  for (int i = 0; i < k; ++i) runs[i] = success(time_s, 1);
+  return runs;
+}
+
+TEST(TuningObjective, EachPointOfSuccessBelowTheFloorCostsTenMore) {
+  // 88 of 100 against a floor of 90 %: two points short, 10 * 0.02 on top.
+  EXPECT_DOUBLE_EQ(score(hundred_runs(88, 400), with_floor(1.0, 0.9)).objective,
+                   0.12 + 0.4 + 10 * 0.02);
+  // At or above the floor nothing is added, and a floor of 0 is the plain objective.
+  EXPECT_DOUBLE_EQ(score(hundred_runs(90, 400), with_floor(1.0, 0.9)).objective, 0.1 + 0.4);
+  EXPECT_DOUBLE_EQ(score(hundred_runs(95, 400), with_floor(1.0, 0.9)).objective, 0.05 + 0.4);
+  EXPECT_DOUBLE_EQ(score(hundred_runs(88, 400), with_floor(1.0, 0.0)).objective,
+                   score(hundred_runs(88, 400), weights(1.0, 1000)).objective);
+}
+
+TEST(TuningObjective, WithAFloorTheFastestSetAboveItWins) {
+  // Measured shape of the paper scenario (README, "Success against time"): declaring sooner
+  // loses successes. With w_time 1 and R 0.9, 90 % in 420 s beats 92 % in 570 s (a point
+  // above the floor is worth 10 s) and 87 % in 370 s (a point below it costs 110 s).
+  const auto floor = with_floor(1.0, 0.9);
+  const double fast_enough = score(hundred_runs(90, 420), floor).objective;
+  EXPECT_LT(fast_enough, score(hundred_runs(92, 570), floor).objective);
+  EXPECT_LT(fast_enough, score(hundred_runs(87, 370), floor).objective);
+  // Without the floor, the same weight prefers the fastest of the three.
+  EXPECT_LT(score(hundred_runs(87, 370), weights(1.0, 1000)).objective,
+            score(hundred_runs(90, 420), weights(1.0, 1000)).objective);
+}
+
 TEST(TuningObjective, AnInvalidCandidateScoresWorseThanAnyFlownOne) {
   for (double w : {0.0, 0.25, 3.0}) {
+    for (double floor : {0.5, 1.0}) {
+      const EvalResult invalid = invalid_result(with_floor(w, floor));
+      EXPECT_DOUBLE_EQ(invalid.objective, 2.0 + w + 10 * floor);
+      EXPECT_GT(invalid.objective, score({over_time()}, with_floor(w, floor)).objective);
+    }
     const EvalResult invalid = invalid_result(weights(w, 1000));
     EXPECT_FALSE(invalid.valid);
     EXPECT_FALSE(invalid.success_rate.has_value());
@@ -97,6 +141,9 @@ TEST(TuningObjective, RejectsNoRunsAndBadWeights) {
   EXPECT_THROW(score({}, weights(0.25, 1000)), std::invalid_argument);
   EXPECT_THROW(score({over_time()}, weights(-0.1, 1000)), std::invalid_argument);
   EXPECT_THROW(score({over_time()}, weights(0.25, 0)), std::invalid_argument);
+  for (double floor : {-0.1, 1.1, std::nan("")}) {
+    EXPECT_THROW(score({over_time()}, with_floor(0.25, floor)), std::invalid_argument) << floor;
+  }
 }
 
 }  // namespace

@@ -116,6 +116,27 @@ TEST(TuningCli, TheTraceAndTheResultDoNotDependOnJobs) {
   EXPECT_EQ(outputs[0], outputs[1]);
 }
 
+// --min-success R adds 10 * (R - success_rate) below R: with R = 1 and no time weight,
+// J = 11 * (1 - success_rate). Seed 7: one of its first two runs fails.
+TEST(TuningCli, TheSuccessFloorEntersTheObjective) {
+  if (kSanitizedBuild) GTEST_SKIP() << "flies real missions: run by the host preset";
+  for (const char* floor : {"0", "1"}) {
+    const std::string out = write_temp_file("floor.json", "");
+    const std::string trace = write_temp_file("floor.csv", "");
+    const auto r = run_cpt_sim(tune({"--param", "siz.eps_f_m", "--runs", "2", "--seed", "7",
+                                     "--max-evals", "1", "--validate-runs", "0", "--jobs", "1",
+                                     "--time-weight", "0", "--min-success", floor, "--out", out,
+                                     "--trace", trace}));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto rows = lines_of(read_text_file(trace));
+    ASSERT_EQ(rows.size(), 2u);
+    const auto f = fields_of(rows[1]);
+    const double rate = std::stod(f[5]), j = std::stod(f[8]);
+    ASSERT_DOUBLE_EQ(rate, 0.5);
+    EXPECT_NEAR(j, std::string(floor) == "1" ? 11 * (1 - rate) : 1 - rate, 1e-9) << rows[1];
+  }
+}
+
 TEST(TuningCli, OneRunAndOneEvaluationAreSingular) {
   if (kSanitizedBuild) GTEST_SKIP() << "flies real missions: run by the host preset";
   const std::string out = write_temp_file("best_one.json", "");
@@ -184,6 +205,8 @@ TEST(TuningCli, BadInputIsRefusedBeforeAnythingFlies) {
   expect_rejected({"--param", "siz.n_min", "--max-evals", "0"}, "--max-evals");
   expect_rejected({"--param", "siz.n_min", "--runs", "0"}, "--runs");
   expect_rejected({"--param", "siz.n_min", "--time-weight", "-1"}, "--time-weight");
+  expect_rejected({"--param", "siz.n_min", "--min-success", "1.5"}, "--min-success");
+  expect_rejected({"--param", "siz.n_min", "--min-success", "-0.1"}, "--min-success");
   expect_rejected({"--param", "siz.n_min", "--seed", "7", "--validate-seed", "7"},
                   "--validate-seed 7 equals --seed");
   expect_rejected({"--param", "siz.n_min", "--params", "/nonexistent.json"}, "/nonexistent.json");
@@ -244,7 +267,9 @@ TEST(TuningCli, OutIsRequired) {
 TEST(TuningCli, HelpDocumentsTheObjectiveAndEveryOption) {
   const auto r = run_cpt_sim(tune({"--help"}));
   ASSERT_EQ(r.status, 0);
-  for (const char* text : {"J = (1 - success_rate) + w_time * T / T_max", "2 + w_time", "rounded",
+  for (const char* text : {"J = (1 - success_rate) + w_time * T / T_max",
+                           "10 * max(0, R - success_rate)", "2 + w_time + 10 R", "--min-success",
+                           "rounded",
                            "cache hit", "log10", "--algorithm", "--param", "--max-evals", "--runs",
                            "--seed", "--jobs", "--time-weight", "--scenario", "--params", "--out",
                            "--trace", "--validate-runs", "--validate-seed", "mpirun",
