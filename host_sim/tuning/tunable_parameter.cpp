@@ -144,7 +144,11 @@ double TunedParameter::initial_step(double start_x) const {
   const double quarter = 0.25 * range;
   const double to_bound = std::min(start_x - search_lo(), search_hi() - start_x);
   if (!(to_bound > 0.0)) return quarter;  // on a bound (or outside): BOBYQA keeps it
-  return std::max(0.01 * range, std::min(quarter, to_bound));
+  const double step = std::max(0.01 * range, std::min(quarter, to_bound));
+  // An integer's first steps must land on its neighbours: from 2 in [1, 3] a step of 0.5
+  // reaches 2.5 (3) but 1.5 rounds back to 2, a cache hit that never tries 1.
+  if (integer() && to_bound >= 1.0) return std::max(step, 1.0);
+  return step;
 }
 
 double TunedParameter::clamp(double value) const { return std::clamp(value, lo_, hi_); }

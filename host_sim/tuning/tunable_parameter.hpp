@@ -81,7 +81,9 @@ class TunedParameter {
   // BOBYQA moves a start that lies closer than one step to a bound (onto the bound or one
   // step from it), so its first evaluation would not be the start the user gave; a start on
   // a bound is kept. The step is at least 1 % of the range, so a start closer than that to
-  // a bound may still be moved, by less than 1 % of the range.
+  // a bound may still be moved, by less than 1 % of the range. An integer's step is at least
+  // 1 when the start lies a whole step inside both bounds, so that both first steps reach
+  // another integer.
   double initial_step(double start_x) const;
 
   double clamp(double value) const;

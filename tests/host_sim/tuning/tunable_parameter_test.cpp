@@ -150,6 +150,19 @@ TEST(TuningCatalogue, AStartNearABoundStepsNoFartherThanThatBound) {
   EXPECT_DOUBLE_EQ(leaf.initial_step(13.01), 0.07);  // but at least 1 % of the range
 }
 
+// Rounded, a step of less than 1 from an integer can land back on it (2 - 0.5 = 1.5 -> 2):
+// the optimiser would then never see that neighbour.
+TEST(TuningCatalogue, AnIntegersFirstStepsReachBothNeighbours) {
+  const TunedParameter confirm = parse_parameter_spec("near_source.confirm_samples=1:3");
+  const double step = confirm.initial_step(2.0);
+  EXPECT_DOUBLE_EQ(step, 1.0);  // a quarter of the range would be 0.5
+  EXPECT_EQ(confirm.from_search(2.0 - step), 1.0);
+  EXPECT_EQ(confirm.from_search(2.0 + step), 3.0);
+  // A wider range keeps its quarter step; a start on a bound keeps the quarter too.
+  EXPECT_DOUBLE_EQ(parse_parameter_spec("siz.n_min=3:8").initial_step(5.0), 1.25);
+  EXPECT_DOUBLE_EQ(confirm.initial_step(1.0), 0.5);
+}
+
 TEST(TuningCatalogue, BoundsAreChecked) {
   const TunableParameter& eps = entry("siz.eps_f_m");
   EXPECT_THROW(TunedParameter(eps, 10, 10), TuningError);
