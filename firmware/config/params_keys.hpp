@@ -35,6 +35,8 @@ template <typename V>
 void visit(V& v, sensing::ChemicalDetectorParams& p) {
   v.number("threshold", p.threshold, 0, 1e30, Bound::kExclusive);
   v.seconds_as_us("max_age_s", p.max_age_us, 0.001, 60);
+  v.number("response_time_s", p.response_time_s, 0,
+           sensing::ChemicalDetectorParams::kMaxResponseTime_s);
 }
 
 template <typename V>

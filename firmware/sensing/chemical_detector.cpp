@@ -19,6 +19,7 @@ ContentCheck check_content(const hal::ChemicalSample& sample) {
 hal::Status ChemicalDetector::configure(const ChemicalDetectorParams& params) {
   if (!hal::ok(params.validate())) return hal::Status::kInvalidArgument;
   params_ = params;
+  compensator_.configure(params_.response_time_s, params_.max_age_us);
   return hal::Status::kOk;
 }
 
@@ -37,8 +38,9 @@ SampleVerdict ChemicalDetector::ingest(const hal::ChemicalSample& sample, std::u
       health_.vet(sample.time_us, now_us, params_.max_age_us, check_content(sample));
   if (!accepted(verdict)) return verdict;
 
-  newest_concentration_ = sample.concentration;
-  newest_is_detection_ = sample.concentration > params_.threshold;
+  newest_reading_ = sample.concentration;
+  newest_concentration_ = compensator_.update(sample.concentration, sample.time_us);
+  newest_is_detection_ = newest_concentration_ > params_.threshold;
   if (!newest_is_detection_) return verdict;
 
   saturating_increment(detections_);
@@ -69,6 +71,7 @@ void ChemicalDetector::reset() {
   const ChemicalDetectorParams kept = params_;
   *this = ChemicalDetector{};
   params_ = kept;
+  compensator_.configure(params_.response_time_s, params_.max_age_us);
 }
 
 }  // namespace cpt::sensing

@@ -8,13 +8,17 @@
 //
 // Each sample passes SensorHealth first (used once, in order, fresh), then its own checks:
 // the device's valid flag, a finite concentration, and a concentration >= 0 (a fluorometer
-// cannot measure less than nothing; a negative value is a fault, not clean water).
+// cannot measure less than nothing; a negative value is a fault, not clean water). An accepted
+// concentration then has the sensor's response undone (ResponseCompensator, with
+// `response_time_s`; off at 0) before it is thresholded: newest_concentration() is that
+// estimate, newest_reading() the sensor's own value.
 //
 // The caller may pass the vehicle's position at the sample, so that the last detection's
 // position is at hand when the behaviour records an LCDP.
 #include <cstdint>
 
 #include "firmware/sensing/chemical_detector_params.hpp"
+#include "firmware/sensing/response_compensator.hpp"
 #include "firmware/sensing/sample_verdict.hpp"
 #include "firmware/sensing/sensor_health.hpp"
 #include "hal/chemical_sensor.hpp"
@@ -55,8 +59,11 @@ class ChemicalDetector {
   bool detecting(std::uint64_t now_us) const {
     return newest_is_detection_ && health_.is_fresh(now_us, params_.max_age_us);
   }
-  // The newest accepted concentration (for telemetry and the trace; 0 before the first).
+  // The newest accepted concentration, compensated for the sensor's response: what the
+  // threshold, the trace focus and the near-source rule see (0 before the first).
   double newest_concentration() const { return newest_concentration_; }
+  // The newest accepted reading as the sensor gave it (0 before the first).
+  double newest_reading() const { return newest_reading_; }
 
   bool has_detection() const { return detections_ > 0; }
   // The newest detection (check has_detection()).
@@ -83,7 +90,9 @@ class ChemicalDetector {
   SensorHealth health_{};
   Detection last_detection_{};
   Detection last_located_detection_{};
+  ResponseCompensator compensator_{};
   double newest_concentration_ = 0.0;
+  double newest_reading_ = 0.0;
   std::uint32_t detections_ = 0;
   std::uint32_t positions_rejected_non_finite_ = 0;
   bool newest_is_detection_ = false;

@@ -18,13 +18,24 @@ struct ChemicalDetectorParams {
   // Range: [kMinMaxAge_us, kMaxMaxAge_us].
   std::uint64_t max_age_us = 1'000'000;
 
+  // The sensor's first-order response time, in seconds, which ResponseCompensator undoes
+  // before anything thresholds a sample (response_compensator.hpp); 0 uses each reading as it
+  // is. Take it from the instrument's datasheet or a step test; too large a value overshoots
+  // every rise and amplifies noise. Range: [0, kMaxResponseTime_s].
+  double response_time_s = 0.0;
+
   static constexpr std::uint64_t kMinMaxAge_us = 1'000;       // below a tick of any task
   static constexpr std::uint64_t kMaxMaxAge_us = 60'000'000;  // a minute-old odour hit is history
+  static constexpr double kMaxResponseTime_s = 10.0;          // slower is not a plume sensor
 
   // kInvalidArgument unless every field is inside its documented range.
   hal::Status validate() const {
     if (!std::isfinite(threshold) || threshold <= 0.0) return hal::Status::kInvalidArgument;
     if (max_age_us < kMinMaxAge_us || max_age_us > kMaxMaxAge_us) {
+      return hal::Status::kInvalidArgument;
+    }
+    if (!std::isfinite(response_time_s) || response_time_s < 0.0 ||
+        response_time_s > kMaxResponseTime_s) {
       return hal::Status::kInvalidArgument;
     }
     return hal::Status::kOk;

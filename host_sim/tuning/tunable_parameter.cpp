@@ -46,6 +46,7 @@ constexpr CatalogueEntry kEntries[] = {
     {"cloverleaf.leaf_length_m", "m", 13.0, 40.0, Scale::kLinear},
     {"cloverleaf.repetitions", "", 1.0, 4.0, Scale::kLinear},
     {"detector.threshold", "sensor units", 1e8, 1e10, Scale::kLog10},
+    {"detector.response_time_s", "s", 0.0, 1.5, Scale::kLinear},
     {"find_plume.lane_spacing_m", "m", 5.0, 50.0, Scale::kLinear},
     {"find_plume.trace_threshold", "sensor units", 3e8, 5e9, Scale::kLog10},
     {"find_plume.focus_half_width_m", "m", 5.0, 50.0, Scale::kLinear},

@@ -8,7 +8,7 @@ add_subdirectory(no_heap)
 add_subdirectory(link_check)
 cpt_add_test(sensing_test
   SOURCES sensing/sensor_health_test.cpp sensing/chemical_detector_test.cpp
-          sensing/flow_estimator_test.cpp
+          sensing/flow_estimator_test.cpp sensing/response_compensator_test.cpp
   LIBS cpt::firmware)
 cpt_add_test(behaviour_test
   SOURCES behaviour/transition_table_test.cpp behaviour/behaviour_machine_test.cpp

@@ -31,6 +31,7 @@ TEST(SensingChemicalDetector, DefaultsAreValidAndAsDocumented) {
   EXPECT_EQ(p.validate(), Status::kOk);
   EXPECT_EQ(p.threshold, 100.0);
   EXPECT_EQ(p.max_age_us, 1'000'000u);
+  EXPECT_EQ(p.response_time_s, 0.0);  // readings used as they are
   EXPECT_EQ(ChemicalDetector{}.params().threshold, 100.0);
   static_assert(std::is_aggregate_v<ChemicalDetectorParams>);
 }
@@ -56,6 +57,20 @@ TEST(SensingChemicalDetector, ParamsRejectAMaxAgeOutsideItsRange) {
   EXPECT_EQ(p.validate(), Status::kOk);
   p.max_age_us = ChemicalDetectorParams::kMaxMaxAge_us;
   EXPECT_EQ(p.validate(), Status::kOk);
+}
+
+TEST(SensingChemicalDetector, ParamsRejectAResponseTimeOutsideItsRange) {
+  for (double bad : {-1e-9, -1.0, ChemicalDetectorParams::kMaxResponseTime_s * 1.000001, kNaN,
+                     kInf}) {
+    ChemicalDetectorParams p;
+    p.response_time_s = bad;
+    EXPECT_EQ(p.validate(), Status::kInvalidArgument) << bad;
+  }
+  for (double good : {0.0, 0.5, ChemicalDetectorParams::kMaxResponseTime_s}) {
+    ChemicalDetectorParams p;
+    p.response_time_s = good;
+    EXPECT_EQ(p.validate(), Status::kOk) << good;
+  }
 }
 
 TEST(SensingChemicalDetector, ConfigureKeepsThePreviousParametersOnError) {
@@ -263,6 +278,52 @@ TEST(SensingChemicalDetector, ResetForgetsEverythingButTheParameters) {
   EXPECT_EQ(d.health().counters().accepted, 0u);
   EXPECT_EQ(d.update(sample(500, 8.0), 500), SampleVerdict::kAccepted);  // no "out of order"
   EXPECT_TRUE(d.newest_is_detection());
+}
+
+TEST(SensingChemicalDetector, WithAResponseTimeTheThresholdSeesTheCompensatedConcentration) {
+  // A 0.5 s lag read at 10 Hz: the compensated estimate is (y_k - a y_{k-1}) / (1 - a), with
+  // a = exp(-0.2). A rise from 50 to 80 reads below the threshold of 100 but is a detection.
+  ChemicalDetector d;
+  ChemicalDetectorParams p;
+  p.threshold = kThreshold;
+  p.response_time_s = 0.5;
+  ASSERT_EQ(d.configure(p), Status::kOk);
+  ASSERT_EQ(d.update(sample(1'000'000, 50.0), 1'000'000), SampleVerdict::kAccepted);
+  EXPECT_EQ(d.newest_concentration(), 50.0);  // the first reading passes through
+  ASSERT_EQ(d.update(sample(1'100'000, 80.0), 1'100'000), SampleVerdict::kAccepted);
+  const double a = std::exp(-0.2);
+  EXPECT_DOUBLE_EQ(d.newest_concentration(), (80.0 - a * 50.0) / (1.0 - a));
+  EXPECT_EQ(d.newest_reading(), 80.0);
+  EXPECT_TRUE(d.newest_is_detection());
+  EXPECT_EQ(d.detections(), 1u);
+}
+
+TEST(SensingChemicalDetector, ARejectedSampleDoesNotEnterTheCompensation) {
+  // A dropout between two readings: the estimate spans the 0.2 s from the last accepted one.
+  ChemicalDetector d;
+  ChemicalDetectorParams p;
+  p.threshold = kThreshold;
+  p.response_time_s = 0.5;
+  ASSERT_EQ(d.configure(p), Status::kOk);
+  ASSERT_EQ(d.update(sample(1'000'000, 50.0), 1'000'000), SampleVerdict::kAccepted);
+  ASSERT_EQ(d.update(sample(1'100'000, kNaN), 1'100'000), SampleVerdict::kRejectedNonFinite);
+  ASSERT_EQ(d.update(sample(1'200'000, 60.0), 1'200'000), SampleVerdict::kAccepted);
+  const double a = std::exp(-0.4);
+  EXPECT_DOUBLE_EQ(d.newest_concentration(), (60.0 - a * 50.0) / (1.0 - a));
+}
+
+TEST(SensingChemicalDetector, ResetStartsTheCompensationAfresh) {
+  ChemicalDetector d;
+  ChemicalDetectorParams p;
+  p.threshold = kThreshold;
+  p.response_time_s = 0.5;
+  ASSERT_EQ(d.configure(p), Status::kOk);
+  ASSERT_EQ(d.update(sample(1'000'000, 50.0), 1'000'000), SampleVerdict::kAccepted);
+  d.reset();
+  ASSERT_EQ(d.update(sample(1'100'000, 80.0), 1'100'000), SampleVerdict::kAccepted);
+  EXPECT_EQ(d.newest_concentration(), 80.0);  // no reading before it in this mission
+  ASSERT_EQ(d.update(sample(1'200'000, 80.0), 1'200'000), SampleVerdict::kAccepted);
+  EXPECT_DOUBLE_EQ(d.newest_concentration(), 80.0);  // steady: the lag has nothing to undo
 }
 
 }  // namespace

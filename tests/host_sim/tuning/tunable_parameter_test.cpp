@@ -52,7 +52,8 @@ TEST(TuningCatalogue, HoldsTheDocumentedParameters) {
             "behaviour.track_in_s, behaviour.cast_deg, near_source.concentration, "
             "near_source.upflow_shift_m, near_source.confirm_samples, deadline.min_concentration, "
             "cloverleaf.leaf_length_m, "
-            "cloverleaf.repetitions, detector.threshold, find_plume.lane_spacing_m, "
+            "cloverleaf.repetitions, detector.threshold, detector.response_time_s, "
+            "find_plume.lane_spacing_m, "
             "find_plume.trace_threshold, find_plume.focus_half_width_m");
   for (const char* n :
        {"siz.n_min", "siz.n_ini", "siz.cross_flow_front_count", "near_source.confirm_samples",
@@ -64,6 +65,7 @@ TEST(TuningCatalogue, HoldsTheDocumentedParameters) {
   EXPECT_EQ(entry("find_plume.trace_threshold").scale, Scale::kLog10);
   EXPECT_EQ(entry("near_source.concentration").scale, Scale::kLog10);
   EXPECT_EQ(entry("near_source.upflow_shift_m").scale, Scale::kLinear);
+  EXPECT_EQ(entry("detector.response_time_s").scale, Scale::kLinear);  // 0 (off) is in range
   EXPECT_EQ(find_parameter("siz.eps"), nullptr);
 }
 
