@@ -395,6 +395,43 @@ struct NearSourceOverTimeAppTest : NearSourceAppTest {
   }
 };
 
+// The same, with the fluorometer's 0.5 s response undone (detector.response_time_s): the
+// rule sees the compensated concentration, not the reading.
+struct CompensatedNearSourceAppTest : NearSourceAppTest {
+  void SetUp() override {
+    params.detector.response_time_s = 0.5;
+    NearSourceAppTest::SetUp();
+  }
+};
+
+TEST_F(CompensatedNearSourceAppTest, AReadingThatRisesFasterThanTheLagAllowsDeclares) {
+  run(0.5, params.mission.home_m);
+  run(0.5, {95, 40});
+  ASSERT_EQ(behaviour(), Behaviour::kFindPlume);
+  // From clean water to a third of the threshold between two samples 20 ms apart (the acquire
+  // task's period): through a 0.5 s lag only a concentration about 25 times that reading rises
+  // so fast.
+  run(0.05, {30, 5}, params.near_source.concentration / 3.0);
+  ASSERT_TRUE(app->telemetry().source_declared);
+  EXPECT_EQ(app->telemetry().declared_by, cpt::app::DeclaredBy::kNearSource);
+}
+
+TEST_F(CompensatedNearSourceAppTest, ALaggedRiseToBelowTheThresholdDeclaresNothing) {
+  // The reading of a 0.5 s lag in water at 0.9 times the threshold: the compensation recovers
+  // that concentration, a detection, and nothing more.
+  run(0.5, params.mission.home_m);
+  run(0.5, {95, 40});
+  const double water = 0.9 * params.near_source.concentration;
+  for (int i = 1; i <= 300; ++i) {
+    hal.now += 10'000;
+    hal.sense({50, 0}, 0.0, water * (1.0 - std::exp(-0.01 * i / 0.5)));
+    app->run_once(hal.now);
+  }
+  EXPECT_FALSE(app->telemetry().source_declared);
+  EXPECT_EQ(behaviour(), Behaviour::kTrackIn);
+  EXPECT_NEAR(app->telemetry().concentration, water, 1e-6 * water);
+}
+
 TEST_F(NearSourceOverTimeAppTest, NeitherBeforeTheStartNorOnTheWayHome) {
   run(0.5, {50, 0}, strong());
   EXPECT_EQ(behaviour(), Behaviour::kIdle);
