@@ -57,6 +57,8 @@ struct Telemetry {
   bool navigation_ok = false;
   hal::NavigationSample navigation{};
   bool detecting = false;
+  // The newest accepted concentration, with the sensor's lag undone when
+  // detector.response_time_s > 0 (what the thresholds saw).
   double concentration = 0.0;
   sensing::FlowEstimate flow{};
   double upflow_rad = 0.0;  // the one guidance uses (the last valid estimate)

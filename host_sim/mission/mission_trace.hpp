@@ -16,7 +16,7 @@ struct TraceRow {
   hal::Vec2 believed_m;            // the firmware's navigation
   behaviour::Behaviour behaviour = behaviour::Behaviour::kIdle;
   bool detecting = false;
-  double concentration = 0.0;      // as the firmware last read it
+  double concentration = 0.0;      // as the firmware last used it (Telemetry::concentration)
   bool flow_valid = false;
   double upflow_rad = 0.0;         // the firmware's filtered up-flow direction
   hal::Vec2 true_flow_mps;         // the water at the vehicle, truth
