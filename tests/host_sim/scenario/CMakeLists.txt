@@ -8,3 +8,5 @@ cpt_add_test(scenario_json_keys_test
 cpt_add_test(board_reader_agreement_test
   SOURCES board_reader_agreement_test.cpp
   LIBS cpt::scenario_json cpt::firmware)
+target_compile_definitions(board_reader_agreement_test PRIVATE
+  CPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
