@@ -19,7 +19,6 @@ ContentCheck check_content(const hal::ChemicalSample& sample) {
 hal::Status ChemicalDetector::configure(const ChemicalDetectorParams& params) {
   if (!hal::ok(params.validate())) return hal::Status::kInvalidArgument;
   params_ = params;
-  compensator_.configure(params_.response_time_s, params_.max_age_us);
   return hal::Status::kOk;
 }
 
@@ -39,7 +38,8 @@ SampleVerdict ChemicalDetector::ingest(const hal::ChemicalSample& sample, std::u
   if (!accepted(verdict)) return verdict;
 
   newest_reading_ = sample.concentration;
-  newest_concentration_ = compensator_.update(sample.concentration, sample.time_us);
+  newest_concentration_ = compensator_.update(sample.concentration, sample.time_us,
+                                              params_.response_time_s, params_.max_age_us);
   newest_is_detection_ = newest_concentration_ > params_.threshold;
   if (!newest_is_detection_) return verdict;
 
@@ -71,7 +71,6 @@ void ChemicalDetector::reset() {
   const ChemicalDetectorParams kept = params_;
   *this = ChemicalDetector{};
   params_ = kept;
-  compensator_.configure(params_.response_time_s, params_.max_age_us);
 }
 
 }  // namespace cpt::sensing

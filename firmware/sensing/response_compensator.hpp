@@ -28,24 +28,23 @@
 
 namespace cpt::sensing {
 
+// It holds only the previous reading: the response time and the longest gap are the caller's
+// parameters (ChemicalDetectorParams), passed with each reading, so a new configuration applies
+// from the next reading on and there is no second copy of it to keep in step.
 class ResponseCompensator {
  public:
-  // tau_s >= 0 (finite) and max_gap_us > 0; ChemicalDetectorParams::validate() checks them.
-  void configure(double tau_s, std::uint64_t max_gap_us) {
-    tau_s_ = tau_s;
-    max_gap_us_ = max_gap_us;
-  }
-
   // The compensated concentration of a reading y (finite, >= 0) taken at time_us, which must
-  // be later than the previous reading's (SensorHealth guarantees it for accepted samples).
-  double update(double y, std::uint64_t time_us) {
+  // be later than the previous reading's (SensorHealth guarantees it for accepted samples),
+  // for a response time tau_s (finite, >= 0; 0: off) and a longest gap max_gap_us.
+  // ChemicalDetectorParams::validate() checks both.
+  double update(double y, std::uint64_t time_us, double tau_s, std::uint64_t max_gap_us) {
     const bool continuous = has_previous_ && time_us > previous_time_us_ &&
-                            time_us - previous_time_us_ <= max_gap_us_;
+                            time_us - previous_time_us_ <= max_gap_us;
     double c = y;
-    if (tau_s_ > 0.0 && continuous) {
+    if (tau_s > 0.0 && continuous) {
       const double dt_s = static_cast<double>(time_us - previous_time_us_) * 1e-6;
-      const double a = std::exp(-dt_s / tau_s_);
-      c = (y - a * previous_) / (1.0 - a);  // a < 1: dt_s > 0 and tau_s_ finite
+      const double a = std::exp(-dt_s / tau_s);
+      c = (y - a * previous_) / (1.0 - a);  // a < 1: dt_s > 0 and tau_s finite
       if (!(c > 0.0)) c = 0.0;
     }
     previous_ = y;
@@ -54,12 +53,10 @@ class ResponseCompensator {
     return c;
   }
 
-  // Forgets the previous reading (the next one passes through); keeps the configuration.
+  // Forgets the previous reading (the next one passes through).
   void reset() { has_previous_ = false; }
 
  private:
-  double tau_s_ = 0.0;
-  std::uint64_t max_gap_us_ = 1;
   double previous_ = 0.0;
   std::uint64_t previous_time_us_ = 0;
   bool has_previous_ = false;

@@ -14,6 +14,7 @@ using cpt::sensing::ResponseCompensator;
 
 constexpr std::uint64_t kInterval_us = 100'000;  // 10 Hz
 constexpr std::uint64_t kMaxGap_us = 1'000'000;
+constexpr double kTau_s = 0.5;  // the simulated fluorometer's response time
 
 // A first-order lag with time constant tau_s, fed a concentration held over each interval:
 // what the instrument reads at the end of the interval.
@@ -24,14 +25,13 @@ double lagged(double previous_reading, double concentration, double dt_s, double
 
 TEST(SensingResponseCompensator, RecoversTheConcentrationBehindALaggedReading) {
   ResponseCompensator c;
-  c.configure(0.5, kMaxGap_us);
   // A filament crossed in one interval: 1e11 for 0.1 s, then clean water.
   const double truth[] = {0.0, 0.0, 1e11, 0.0, 0.0, 3e9, 3e9, 3e9};
   double reading = 0.0;
   std::uint64_t t = 1'000'000;
   for (double concentration : truth) {
     reading = lagged(reading, concentration, 0.1, 0.5);
-    const double estimate = c.update(reading, t);
+    const double estimate = c.update(reading, t, kTau_s, kMaxGap_us);
     EXPECT_NEAR(estimate, concentration, 1e-3 * 1e11) << "at t = " << t;
     t += kInterval_us;
   }
@@ -42,74 +42,65 @@ TEST(SensingResponseCompensator, ALaggedPeakReadsAFifthOfTheFilamentAndTheEstima
   const double reading = lagged(0.0, 1e11, 0.1, 0.5);
   EXPECT_LT(reading, 0.2e11);
   ResponseCompensator c;
-  c.configure(0.5, kMaxGap_us);
-  EXPECT_EQ(c.update(0.0, 0), 0.0);
-  EXPECT_NEAR(c.update(reading, kInterval_us), 1e11, 1.0);
+  EXPECT_EQ(c.update(0.0, 0, kTau_s, kMaxGap_us), 0.0);
+  EXPECT_NEAR(c.update(reading, kInterval_us, kTau_s, kMaxGap_us), 1e11, 1.0);
 }
 
 TEST(SensingResponseCompensator, UsesTheActualIntervalBetweenReadings) {
   // A lost sample makes a 0.2 s interval; the estimate uses 0.2 s, not the nominal 0.1 s.
   ResponseCompensator c;
-  c.configure(0.5, kMaxGap_us);
-  EXPECT_EQ(c.update(1e9, 0), 1e9);
+  EXPECT_EQ(c.update(1e9, 0, kTau_s, kMaxGap_us), 1e9);
   const double reading = lagged(1e9, 5e10, 0.2, 0.5);
-  EXPECT_NEAR(c.update(reading, 2 * kInterval_us), 5e10, 1.0);
+  EXPECT_NEAR(c.update(reading, 2 * kInterval_us, kTau_s, kMaxGap_us), 5e10, 1.0);
 }
 
 TEST(SensingResponseCompensator, OffPassesEveryReadingThrough) {
   ResponseCompensator c;
-  c.configure(0.0, kMaxGap_us);
-  EXPECT_EQ(c.update(0.0, 0), 0.0);
-  EXPECT_EQ(c.update(7e9, kInterval_us), 7e9);
-  EXPECT_EQ(c.update(2e9, 2 * kInterval_us), 2e9);
+  EXPECT_EQ(c.update(0.0, 0, 0.0, kMaxGap_us), 0.0);
+  EXPECT_EQ(c.update(7e9, kInterval_us, 0.0, kMaxGap_us), 7e9);
+  EXPECT_EQ(c.update(2e9, 2 * kInterval_us, 0.0, kMaxGap_us), 2e9);
 }
 
 TEST(SensingResponseCompensator, TheFirstReadingAndOneAfterAGapPassThrough) {
   ResponseCompensator c;
-  c.configure(0.5, kMaxGap_us);
-  EXPECT_EQ(c.update(4e9, 5'000'000), 4e9);  // nothing before it
+  EXPECT_EQ(c.update(4e9, 5'000'000, kTau_s, kMaxGap_us), 4e9);  // nothing before it
   // Exactly the longest gap still compensates; one microsecond more does not: the lag's state
   // over a gap that long is unknown.
-  EXPECT_NE(c.update(8e9, 5'000'000 + kMaxGap_us), 8e9);
-  EXPECT_EQ(c.update(9e9, 5'000'000 + 2 * kMaxGap_us + 1), 9e9);
+  EXPECT_NE(c.update(8e9, 5'000'000 + kMaxGap_us, kTau_s, kMaxGap_us), 8e9);
+  EXPECT_EQ(c.update(9e9, 5'000'000 + 2 * kMaxGap_us + 1, kTau_s, kMaxGap_us), 9e9);
 }
 
 TEST(SensingResponseCompensator, AReadingAtOrBeforeThePreviousPassesThrough) {
   // The detector only passes newer samples, but the compensator does not divide by zero or
   // wrap an unsigned difference if it is handed one.
   ResponseCompensator c;
-  c.configure(0.5, kMaxGap_us);
-  EXPECT_EQ(c.update(4e9, 1'000'000), 4e9);
-  EXPECT_EQ(c.update(6e9, 1'000'000), 6e9);
-  EXPECT_EQ(c.update(5e9, 900'000), 5e9);
+  EXPECT_EQ(c.update(4e9, 1'000'000, kTau_s, kMaxGap_us), 4e9);
+  EXPECT_EQ(c.update(6e9, 1'000'000, kTau_s, kMaxGap_us), 6e9);
+  EXPECT_EQ(c.update(5e9, 900'000, kTau_s, kMaxGap_us), 5e9);
 }
 
 TEST(SensingResponseCompensator, AFallFasterThanTheLagIsClampedToZero) {
   // A reading that falls faster than the lag allows (noise, or a model mismatch) would give a
   // negative concentration; the estimate is 0, which the detector accepts as clean water.
   ResponseCompensator c;
-  c.configure(0.5, kMaxGap_us);
-  EXPECT_EQ(c.update(1e10, 0), 1e10);
-  EXPECT_EQ(c.update(1e9, kInterval_us), 0.0);
+  EXPECT_EQ(c.update(1e10, 0, kTau_s, kMaxGap_us), 1e10);
+  EXPECT_EQ(c.update(1e9, kInterval_us, kTau_s, kMaxGap_us), 0.0);
 }
 
 TEST(SensingResponseCompensator, ResetForgetsThePreviousReading) {
   ResponseCompensator c;
-  c.configure(0.5, kMaxGap_us);
-  EXPECT_EQ(c.update(1e9, 0), 1e9);
+  EXPECT_EQ(c.update(1e9, 0, kTau_s, kMaxGap_us), 1e9);
   c.reset();
-  EXPECT_EQ(c.update(3e9, kInterval_us), 3e9);
+  EXPECT_EQ(c.update(3e9, kInterval_us, kTau_s, kMaxGap_us), 3e9);
 }
 
 TEST(SensingResponseCompensator, TheSameReadingsGiveTheSameEstimatesBitForBit) {
   ResponseCompensator a;
   ResponseCompensator b;
-  a.configure(0.37, kMaxGap_us);
-  b.configure(0.37, kMaxGap_us);
   std::uint64_t t = 0;
   for (int i = 0; i < 200; ++i) {
     const double reading = 1e9 * (1.0 + std::sin(0.3 * i));
-    EXPECT_EQ(a.update(reading, t), b.update(reading, t));
+    EXPECT_EQ(a.update(reading, t, 0.37, kMaxGap_us), b.update(reading, t, 0.37, kMaxGap_us));
     t += kInterval_us + static_cast<std::uint64_t>(i % 3) * 1'000;
   }
 }
