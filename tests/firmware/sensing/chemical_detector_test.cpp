@@ -280,14 +280,20 @@ TEST(SensingChemicalDetector, ResetForgetsEverythingButTheParameters) {
   EXPECT_TRUE(d.newest_is_detection());
 }
 
-TEST(SensingChemicalDetector, WithAResponseTimeTheThresholdSeesTheCompensatedConcentration) {
-  // A 0.5 s lag read at 10 Hz: the compensated estimate is (y_k - a y_{k-1}) / (1 - a), with
-  // a = exp(-0.2). A rise from 50 to 80 reads below the threshold of 100 but is a detection.
-  ChemicalDetector d;
+// A detector with the threshold of 100 that undoes a 0.5 s sensor lag.
+ChemicalDetector compensating_detector() {
   ChemicalDetectorParams p;
   p.threshold = kThreshold;
   p.response_time_s = 0.5;
-  ASSERT_EQ(d.configure(p), Status::kOk);
+  ChemicalDetector d;
+  EXPECT_EQ(d.configure(p), Status::kOk);
+  return d;
+}
+
+TEST(SensingChemicalDetector, WithAResponseTimeTheThresholdSeesTheCompensatedConcentration) {
+  // A 0.5 s lag read at 10 Hz: the compensated estimate is (y_k - a y_{k-1}) / (1 - a), with
+  // a = exp(-0.2). A rise from 50 to 80 reads below the threshold of 100 but is a detection.
+  ChemicalDetector d = compensating_detector();
   ASSERT_EQ(d.update(sample(1'000'000, 50.0), 1'000'000), SampleVerdict::kAccepted);
   EXPECT_EQ(d.newest_concentration(), 50.0);  // the first reading passes through
   ASSERT_EQ(d.update(sample(1'100'000, 80.0), 1'100'000), SampleVerdict::kAccepted);
@@ -300,11 +306,7 @@ TEST(SensingChemicalDetector, WithAResponseTimeTheThresholdSeesTheCompensatedCon
 
 TEST(SensingChemicalDetector, ARejectedSampleDoesNotEnterTheCompensation) {
   // A dropout between two readings: the estimate spans the 0.2 s from the last accepted one.
-  ChemicalDetector d;
-  ChemicalDetectorParams p;
-  p.threshold = kThreshold;
-  p.response_time_s = 0.5;
-  ASSERT_EQ(d.configure(p), Status::kOk);
+  ChemicalDetector d = compensating_detector();
   ASSERT_EQ(d.update(sample(1'000'000, 50.0), 1'000'000), SampleVerdict::kAccepted);
   ASSERT_EQ(d.update(sample(1'100'000, kNaN), 1'100'000), SampleVerdict::kRejectedNonFinite);
   ASSERT_EQ(d.update(sample(1'200'000, 60.0), 1'200'000), SampleVerdict::kAccepted);
@@ -313,11 +315,7 @@ TEST(SensingChemicalDetector, ARejectedSampleDoesNotEnterTheCompensation) {
 }
 
 TEST(SensingChemicalDetector, ResetStartsTheCompensationAfresh) {
-  ChemicalDetector d;
-  ChemicalDetectorParams p;
-  p.threshold = kThreshold;
-  p.response_time_s = 0.5;
-  ASSERT_EQ(d.configure(p), Status::kOk);
+  ChemicalDetector d = compensating_detector();
   ASSERT_EQ(d.update(sample(1'000'000, 50.0), 1'000'000), SampleVerdict::kAccepted);
   d.reset();
   ASSERT_EQ(d.update(sample(1'100'000, 80.0), 1'100'000), SampleVerdict::kAccepted);
