@@ -206,28 +206,23 @@ TEST(BoardReaderAgreement, OnHandWrittenEdgeCases) {
 }
 
 // The params files the README points users at are what the board would fly: both readers
-// accept each one and read the same parameters from it.
+// accept each one and read the same parameters from it. compensated.json undoes the simulated
+// fluorometer's 0.5 s lag; the others do not.
 TEST(BoardReaderAgreement, OnTheShippedExampleFilesBothReadTheSameParameters) {
-  for (const char* name : {"tuned.json", "compensated.json", "searched.json"}) {
+  for (const auto& [name, response_time_s] :
+       {std::pair{"tuned.json", 0.0}, std::pair{"compensated.json", 0.5},
+        std::pair{"searched.json", 0.0}}) {
     const std::string path = std::string(CPT_SOURCE_DIR) + "/examples/params/" + name;
     std::ifstream in(path, std::ios::binary);
     ASSERT_TRUE(in.good()) << path;
     const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     const Verdict host = host_verdict(text);
     const Verdict board = board_verdict(text);
-    EXPECT_TRUE(host.ok) << name << ": " << host.key;
+    ASSERT_TRUE(host.ok) << name << ": " << host.key;
     EXPECT_TRUE(board.ok) << name << ": " << board.key;
     EXPECT_EQ(host.params, board.params) << name;
-  }
-  // compensated.json undoes the simulated fluorometer's 0.5 s lag; the others do not.
-  cpt::config::ParamsTextReader reader;
-  for (const auto& [name, response_time_s] :
-       {std::pair{"tuned.json", 0.0}, std::pair{"compensated.json", 0.5}}) {
-    std::ifstream in(std::string(CPT_SOURCE_DIR) + "/examples/params/" + name, std::ios::binary);
-    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    PayloadParams p;
-    ASSERT_TRUE(reader.read(text, p).ok()) << name;
-    EXPECT_EQ(p.detector.response_time_s, response_time_s) << name;
+    EXPECT_EQ(ordered_json::parse(host.params)["detector"]["response_time_s"], response_time_s)
+        << name;
   }
 }
 
