@@ -94,8 +94,11 @@ void PayloadApp::acquire_chemistry(std::uint64_t now_us) {
   if (detector_.newest_is_detection()) pending_detection_ = true;
   // A faint trace (too weak for a detection) focuses the search for the plume.
   const double trace = params_.find_plume.trace_threshold;
+  const double trace_value = params_.find_plume.trace_on_sensor_reading
+                                 ? detector_.newest_reading()
+                                 : detector_.newest_concentration();
   if (machine_.behaviour == Behaviour::kFindPlume && located && trace > 0.0 &&
-      detector_.newest_concentration() > trace) {
+      trace_value > trace) {
     find_plume_.focus(navigation_.position_m);
   }
   if (!located) {

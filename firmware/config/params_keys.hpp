@@ -110,6 +110,7 @@ void visit(V& v, guidance::FindPlumeParams& p) {
   v.number("trace_threshold", p.trace_threshold, 0, 1e30);
   v.number("focus_half_width_m", p.focus_half_width_m, 0, 1000, Bound::kExclusive);
   v.number("focus_widen_m", p.focus_widen_m, 0, 1000);
+  v.boolean("trace_on_sensor_reading", p.trace_on_sensor_reading);
   v.boolean("go_to_suspected_source", p.go_to_suspected_source);
   v.point("suspected_source_m", p.suspected_source_m.x, p.suspected_source_m.y);
   v.integer("suspected_source_passes", p.suspected_source_passes, 1,

@@ -39,6 +39,14 @@ struct FindPlumeParams {
   double trace_threshold = 0.0;
   double focus_half_width_m = 20.0;
   double focus_widen_m = 10.0;
+  // Which value the trace test reads when the detector undoes the sensor's lag
+  // (ChemicalDetectorParams::response_time_s > 0): false, the compensated estimate, as every
+  // other threshold does; true, the sensor's own reading. The old plume's filaments are wide,
+  // so the lag lowers them little, and it averages the reading noise that the compensation
+  // multiplies (about 7-fold at 10 Hz and 0.5 s), which near the trace threshold turns into
+  // false traces that pull the search around. The same value either way when the lag is not
+  // undone.
+  bool trace_on_sensor_reading = false;
   // A suspected source (an outfall, a vent a survey charted): with go_to_suspected_source
   // set, the mission's first search (every search, also one after a failed Reacquire,
   // whatever restart_at_last_detection says, with suspected_source_every_search: right for a

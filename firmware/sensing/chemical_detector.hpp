@@ -2,7 +2,8 @@
 // The binary chemical detector of the moth-inspired strategies: the fluorometer's
 // concentration thresholded into "detection" or "no detection". The behaviours react to
 // detections and their absence only; the concentration's size is used by the Find-Plume trace
-// focus and the near-source rule, which read newest_concentration().
+// focus and the near-source rule, which read newest_concentration() (the trace focus can be
+// set to read newest_reading() instead: FindPlumeParams::trace_on_sensor_reading).
 //
 //   detection  <=>  concentration > threshold      (equal to the threshold is NOT a detection)
 //
@@ -62,7 +63,8 @@ class ChemicalDetector {
   // The newest accepted concentration, compensated for the sensor's response: what the
   // threshold, the trace focus and the near-source rule see (0 before the first).
   double newest_concentration() const { return newest_concentration_; }
-  // The newest accepted reading as the sensor gave it (0 before the first).
+  // The newest accepted reading as the sensor gave it (0 before the first): what the trace
+  // focus sees with FindPlumeParams::trace_on_sensor_reading.
   double newest_reading() const { return newest_reading_; }
 
   bool has_detection() const { return detections_ > 0; }

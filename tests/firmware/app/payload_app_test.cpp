@@ -162,6 +162,54 @@ TEST_F(TraceFocusAppTest, ClearWaterAndTracesOutsideFindPlumeChangeNothing) {
   EXPECT_NEAR(app->telemetry().goal_m.y, -45.0, 1e-6);
 }
 
+// The same, with the fluorometer's 0.5 s response undone (detector.response_time_s). A
+// reading that jumps between two samples is compensated to about 25 times the jump (20 ms
+// apart through a 0.5 s lag), as a noise spike would be.
+struct CompensatedTraceFocusAppTest : TraceFocusAppTest {
+  void SetUp() override {
+    params.detector.response_time_s = 0.5;
+    TraceFocusAppTest::SetUp();
+  }
+  void trace_on_sensor_reading() {
+    params.find_plume.trace_on_sensor_reading = true;
+    ASSERT_EQ(app->configure(params), cpt::hal::Status::kOk);
+  }
+  // A jump from clean water to a reading a tenth of the trace threshold: a trace only once
+  // compensated (and not a detection).
+  static constexpr double kJumpOfTheTrace = 0.1;
+};
+
+TEST_F(CompensatedTraceFocusAppTest, AJumpThatOnlyTheCompensationLiftsIsATraceByDefault) {
+  start_searching();
+  run(0.3, {70, 10}, kJumpOfTheTrace * params.find_plume.trace_threshold);
+  EXPECT_EQ(behaviour(), Behaviour::kFindPlume);
+  EXPECT_NEAR(app->telemetry().goal_m.y, 10.0 - params.find_plume.focus_half_width_m, 1e-6);
+}
+
+TEST_F(CompensatedTraceFocusAppTest, ReadOnTheSensorTheSameJumpIsNoTrace) {
+  trace_on_sensor_reading();
+  start_searching();
+  run(0.3, {70, 10}, kJumpOfTheTrace * params.find_plume.trace_threshold);
+  EXPECT_EQ(behaviour(), Behaviour::kFindPlume);
+  EXPECT_NEAR(app->telemetry().goal_m.y, -45.0, 1e-6);  // the lane as it was
+}
+
+TEST_F(CompensatedTraceFocusAppTest, ReadOnTheSensorAReadingRisingAboveTheThresholdIsATrace) {
+  trace_on_sensor_reading();
+  start_searching();
+  // The lag's own rise toward water at twice the trace threshold (half the detector's): the
+  // compensation sees that water throughout, no detection; the reading crosses the trace
+  // threshold after about 0.35 s.
+  const double water = 2.0 * params.find_plume.trace_threshold;
+  for (int i = 1; i <= 100; ++i) {
+    hal.now += 10'000;
+    hal.sense({70, 10}, 0.0, water * (1.0 - std::exp(-0.01 * i / 0.5)));
+    app->run_once(hal.now);
+  }
+  EXPECT_EQ(behaviour(), Behaviour::kFindPlume);
+  EXPECT_NEAR(app->telemetry().goal_m.y, 10.0 - params.find_plume.focus_half_width_m, 1e-6);
+}
+
 // The same application told where the source is suspected to be
 // (FindPlumeParams::go_to_suspected_source).
 struct SuspectedSourceAppTest : AppTest {
