@@ -286,3 +286,25 @@ TEST(ExampleFiles, TheSmallMeanderScenarioChangesOnlyTheMeander) {
   s.plume.meander = d.plume.meander;
   EXPECT_EQ(cpt::sim::scenario_to_json(s).dump(), cpt::sim::scenario_to_json(d).dump());
 }
+
+// The sensor variants under "Undoing the fluorometer's lag" and "What limits it" in the README
+// change the fluorometer and nothing else (the told-source one also tells Find-Plume where
+// the source is, as source_known.json does).
+TEST(ExampleFiles, TheFluorometerScenariosChangeOnlyTheFluorometer) {
+  const Scenario d;
+  const std::string dir = std::string(CPT_EXAMPLES_DIR) + "/scenarios/";
+  Scenario fast = cpt::sim::load_scenario(dir + "fluorometer_50hz.json", "");
+  EXPECT_DOUBLE_EQ(fast.world.fluorometer.sample_rate_hz, 50.0);
+  Scenario noisy = cpt::sim::load_scenario(dir + "fluorometer_noise.json", "");
+  EXPECT_DOUBLE_EQ(noisy.world.fluorometer.noise_std, 3e8);
+  for (Scenario* s : {&fast, &noisy}) {
+    s->world.fluorometer = d.world.fluorometer;
+    EXPECT_EQ(cpt::sim::scenario_to_json(*s).dump(), cpt::sim::scenario_to_json(d).dump());
+  }
+  Scenario told = cpt::sim::load_scenario(dir + "fluorometer_50hz_source_known.json", "");
+  const Scenario source_known = cpt::sim::load_scenario(dir + "source_known.json", "");
+  EXPECT_DOUBLE_EQ(told.world.fluorometer.sample_rate_hz, 50.0);
+  told.world.fluorometer = d.world.fluorometer;
+  EXPECT_EQ(cpt::sim::scenario_to_json(told).dump(),
+            cpt::sim::scenario_to_json(source_known).dump());
+}
