@@ -206,23 +206,32 @@ TEST(BoardReaderAgreement, OnHandWrittenEdgeCases) {
 }
 
 // The params files the README points users at are what the board would fly: both readers
-// accept each one and read the same parameters from it. compensated.json undoes the simulated
-// fluorometer's 0.5 s lag; the others do not.
+// accept each one and read the same parameters from it. compensated.json and robust.json undo
+// the simulated fluorometer's 0.5 s lag, and robust.json reads its traces on the sensor's own
+// reading; the others do neither.
+struct ShippedFile {
+  const char* name;
+  double response_time_s;
+  bool trace_on_sensor_reading;
+};
+
 TEST(BoardReaderAgreement, OnTheShippedExampleFilesBothReadTheSameParameters) {
-  for (const auto& [name, response_time_s] :
-       {std::pair{"tuned.json", 0.0}, std::pair{"compensated.json", 0.5},
-        std::pair{"searched.json", 0.0}}) {
-    const std::string path = std::string(CPT_SOURCE_DIR) + "/examples/params/" + name;
+  for (const ShippedFile& file :
+       {ShippedFile{"tuned.json", 0.0, false}, ShippedFile{"compensated.json", 0.5, false},
+        ShippedFile{"robust.json", 0.5, true}, ShippedFile{"searched.json", 0.0, false}}) {
+    const std::string path = std::string(CPT_SOURCE_DIR) + "/examples/params/" + file.name;
     std::ifstream in(path, std::ios::binary);
     ASSERT_TRUE(in.good()) << path;
     const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     const Verdict host = host_verdict(text);
     const Verdict board = board_verdict(text);
-    ASSERT_TRUE(host.ok) << name << ": " << host.key;
-    EXPECT_TRUE(board.ok) << name << ": " << board.key;
-    EXPECT_EQ(host.params, board.params) << name;
-    EXPECT_EQ(ordered_json::parse(host.params)["detector"]["response_time_s"], response_time_s)
-        << name;
+    ASSERT_TRUE(host.ok) << file.name << ": " << host.key;
+    EXPECT_TRUE(board.ok) << file.name << ": " << board.key;
+    EXPECT_EQ(host.params, board.params) << file.name;
+    const ordered_json read = ordered_json::parse(host.params);
+    EXPECT_EQ(read["detector"]["response_time_s"], file.response_time_s) << file.name;
+    EXPECT_EQ(read["find_plume"]["trace_on_sensor_reading"], file.trace_on_sensor_reading)
+        << file.name;
   }
 }
 
