@@ -61,7 +61,8 @@ class ChemicalDetector {
     return newest_is_detection_ && health_.is_fresh(now_us, params_.max_age_us);
   }
   // The newest accepted concentration, compensated for the sensor's response: what the
-  // threshold, the trace focus and the near-source rule see (0 before the first).
+  // threshold and the near-source rule see, and the trace focus unless
+  // FindPlumeParams::trace_on_sensor_reading (0 before the first).
   double newest_concentration() const { return newest_concentration_; }
   // The newest accepted reading as the sensor gave it (0 before the first): what the trace
   // focus sees with FindPlumeParams::trace_on_sensor_reading.

@@ -176,12 +176,12 @@ struct CompensatedTraceFocusAppTest : TraceFocusAppTest {
   }
   // A jump from clean water to a reading a tenth of the trace threshold: a trace only once
   // compensated (and not a detection).
-  static constexpr double kJumpOfTheTrace = 0.1;
+  static constexpr double kJumpFractionOfTrace = 0.1;
 };
 
 TEST_F(CompensatedTraceFocusAppTest, AJumpThatOnlyTheCompensationLiftsIsATraceByDefault) {
   start_searching();
-  run(0.3, {70, 10}, kJumpOfTheTrace * params.find_plume.trace_threshold);
+  run(0.3, {70, 10}, kJumpFractionOfTrace * params.find_plume.trace_threshold);
   EXPECT_EQ(behaviour(), Behaviour::kFindPlume);
   EXPECT_NEAR(app->telemetry().goal_m.y, 10.0 - params.find_plume.focus_half_width_m, 1e-6);
 }
@@ -189,7 +189,7 @@ TEST_F(CompensatedTraceFocusAppTest, AJumpThatOnlyTheCompensationLiftsIsATraceBy
 TEST_F(CompensatedTraceFocusAppTest, ReadOnTheSensorTheSameJumpIsNoTrace) {
   trace_on_sensor_reading();
   start_searching();
-  run(0.3, {70, 10}, kJumpOfTheTrace * params.find_plume.trace_threshold);
+  run(0.3, {70, 10}, kJumpFractionOfTrace * params.find_plume.trace_threshold);
   EXPECT_EQ(behaviour(), Behaviour::kFindPlume);
   EXPECT_NEAR(app->telemetry().goal_m.y, -45.0, 1e-6);  // the lane as it was
 }
@@ -197,15 +197,20 @@ TEST_F(CompensatedTraceFocusAppTest, ReadOnTheSensorTheSameJumpIsNoTrace) {
 TEST_F(CompensatedTraceFocusAppTest, ReadOnTheSensorAReadingRisingAboveTheThresholdIsATrace) {
   trace_on_sensor_reading();
   start_searching();
-  // The lag's own rise toward water at twice the trace threshold (half the detector's): the
-  // compensation sees that water throughout, no detection; the reading crosses the trace
-  // threshold after about 0.35 s.
+  // The lag's own rise toward water at twice the trace threshold (two fifths of the
+  // detector's): the compensation sees that water from the first sample on, no detection;
+  // the reading crosses the trace threshold only after about 0.35 s.
   const double water = 2.0 * params.find_plume.trace_threshold;
-  for (int i = 1; i <= 100; ++i) {
-    hal.now += 10'000;
-    hal.sense({70, 10}, 0.0, water * (1.0 - std::exp(-0.01 * i / 0.5)));
-    app->run_once(hal.now);
-  }
+  const auto rise = [&](int from_step, int to_step) {
+    for (int i = from_step; i <= to_step; ++i) {
+      hal.now += 10'000;
+      hal.sense({70, 10}, 0.0, water * (1.0 - std::exp(-0.01 * i / 0.5)));
+      app->run_once(hal.now);
+    }
+  };
+  rise(1, 30);  // the reading at 0.3 s: 0.9 times the trace threshold
+  EXPECT_NEAR(app->telemetry().goal_m.y, -45.0, 1e-6);
+  rise(31, 100);
   EXPECT_EQ(behaviour(), Behaviour::kFindPlume);
   EXPECT_NEAR(app->telemetry().goal_m.y, 10.0 - params.find_plume.focus_half_width_m, 1e-6);
 }

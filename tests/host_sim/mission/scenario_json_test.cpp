@@ -273,7 +273,7 @@ TEST(ExampleFiles, EveryShippedParamsAndScenarioFileLoads) {
     EXPECT_NO_THROW((void)cpt::sim::load_scenario(entry.path().string(), "")) << entry.path();
     ++loaded;
   }
-  EXPECT_GE(loaded, 3u);  // searched.json, tuned.json, small_meander.json
+  EXPECT_GE(loaded, 10u);  // the four params files and the six scenarios
 }
 
 TEST(ExampleFiles, TheSmallMeanderScenarioChangesOnlyTheMeander) {
@@ -297,14 +297,15 @@ TEST(ExampleFiles, TheFluorometerScenariosChangeOnlyTheFluorometer) {
   EXPECT_DOUBLE_EQ(fast.world.fluorometer.sample_rate_hz, 50.0);
   Scenario noisy = cpt::sim::load_scenario(dir + "fluorometer_noise.json", "");
   EXPECT_DOUBLE_EQ(noisy.world.fluorometer.noise_std, 3e8);
-  for (Scenario* s : {&fast, &noisy}) {
-    s->world.fluorometer = d.world.fluorometer;
+  fast.world.fluorometer.sample_rate_hz = d.world.fluorometer.sample_rate_hz;
+  noisy.world.fluorometer.noise_std = d.world.fluorometer.noise_std;
+  for (const Scenario* s : {&fast, &noisy}) {
     EXPECT_EQ(cpt::sim::scenario_to_json(*s).dump(), cpt::sim::scenario_to_json(d).dump());
   }
   Scenario told = cpt::sim::load_scenario(dir + "fluorometer_50hz_source_known.json", "");
   const Scenario source_known = cpt::sim::load_scenario(dir + "source_known.json", "");
   EXPECT_DOUBLE_EQ(told.world.fluorometer.sample_rate_hz, 50.0);
-  told.world.fluorometer = d.world.fluorometer;
+  told.world.fluorometer.sample_rate_hz = d.world.fluorometer.sample_rate_hz;
   EXPECT_EQ(cpt::sim::scenario_to_json(told).dump(),
             cpt::sim::scenario_to_json(source_known).dump());
 }
