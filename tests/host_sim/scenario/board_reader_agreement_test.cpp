@@ -5,12 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cstddef>
-#include <fstream>
-#include <iterator>
 #include <random>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -219,10 +216,8 @@ TEST(BoardReaderAgreement, OnTheShippedExampleFilesBothReadTheSameParameters) {
   for (const ShippedFile& file :
        {ShippedFile{"tuned.json", 0.0, false}, ShippedFile{"compensated.json", 0.5, false},
         ShippedFile{"robust.json", 0.5, true}, ShippedFile{"searched.json", 0.0, false}}) {
-    const std::string path = std::string(CPT_SOURCE_DIR) + "/examples/params/" + file.name;
-    std::ifstream in(path, std::ios::binary);
-    ASSERT_TRUE(in.good()) << path;
-    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const std::string text = cpt::sim::read_whole_file(std::string(CPT_SOURCE_DIR) +
+                                                       "/examples/params/" + file.name);
     const Verdict host = host_verdict(text);
     const Verdict board = board_verdict(text);
     ASSERT_TRUE(host.ok) << file.name << ": " << host.key;
