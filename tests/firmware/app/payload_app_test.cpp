@@ -29,6 +29,15 @@ struct AppTest : ::testing::Test {
   void run(double seconds, Vec2 p, double concentration = 0.0, double heading = 0.0) {
     hal.run(*app, seconds, p, heading, concentration);
   }
+  // Runs the main loop every 10 ms over steps from_step..to_step of what a sensor with a 0.5 s
+  // first-order lag reads on entering `water` (step i: i * 10 ms after), the vehicle held at p.
+  void lagged_rise(Vec2 p, double water, int from_step, int to_step) {
+    for (int i = from_step; i <= to_step; ++i) {
+      hal.now += 10'000;
+      hal.sense(p, 0.0, water * (1.0 - std::exp(-0.01 * i / 0.5)));
+      app->run_once(hal.now);
+    }
+  }
   Behaviour behaviour() const { return app->telemetry().behaviour; }
 };
 
@@ -201,16 +210,9 @@ TEST_F(CompensatedTraceFocusAppTest, ReadOnTheSensorAReadingRisingAboveTheThresh
   // detector's): the compensation sees that water from the first sample on, no detection;
   // the reading crosses the trace threshold only after about 0.35 s.
   const double water = 2.0 * params.find_plume.trace_threshold;
-  const auto rise = [&](int from_step, int to_step) {
-    for (int i = from_step; i <= to_step; ++i) {
-      hal.now += 10'000;
-      hal.sense({70, 10}, 0.0, water * (1.0 - std::exp(-0.01 * i / 0.5)));
-      app->run_once(hal.now);
-    }
-  };
-  rise(1, 30);  // the reading at 0.3 s: 0.9 times the trace threshold
+  lagged_rise({70, 10}, water, 1, 30);  // the reading at 0.3 s: 0.9 times the trace threshold
   EXPECT_NEAR(app->telemetry().goal_m.y, -45.0, 1e-6);
-  rise(31, 100);
+  lagged_rise({70, 10}, water, 31, 100);
   EXPECT_EQ(behaviour(), Behaviour::kFindPlume);
   EXPECT_NEAR(app->telemetry().goal_m.y, 10.0 - params.find_plume.focus_half_width_m, 1e-6);
 }
@@ -475,11 +477,7 @@ TEST_F(CompensatedNearSourceAppTest, ALaggedRiseToBelowTheThresholdDeclaresNothi
   run(0.5, params.mission.home_m);
   run(0.5, {95, 40});
   const double water = 0.9 * params.near_source.concentration;
-  for (int i = 1; i <= 300; ++i) {
-    hal.now += 10'000;
-    hal.sense({50, 0}, 0.0, water * (1.0 - std::exp(-0.01 * i / 0.5)));
-    app->run_once(hal.now);
-  }
+  lagged_rise({50, 0}, water, 1, 300);
   EXPECT_FALSE(app->telemetry().source_declared);
   EXPECT_EQ(behaviour(), Behaviour::kTrackIn);
   EXPECT_NEAR(app->telemetry().concentration, water, 1e-6 * water);
