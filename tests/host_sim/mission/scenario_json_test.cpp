@@ -273,7 +273,7 @@ TEST(ExampleFiles, EveryShippedParamsAndScenarioFileLoads) {
     EXPECT_NO_THROW((void)cpt::sim::load_scenario(entry.path().string(), "")) << entry.path();
     ++loaded;
   }
-  EXPECT_GE(loaded, 10u);  // the four params files and the six scenarios
+  EXPECT_GE(loaded, 12u);  // the five params files and the seven scenarios
 }
 
 TEST(ExampleFiles, TheSmallMeanderScenarioChangesOnlyTheMeander) {
@@ -285,6 +285,17 @@ TEST(ExampleFiles, TheSmallMeanderScenarioChangesOnlyTheMeander) {
   EXPECT_DOUBLE_EQ(s.plume.meander.damping, 0.071);
   s.plume.meander = d.plume.meander;
   EXPECT_EQ(cpt::sim::scenario_to_json(s).dump(), cpt::sim::scenario_to_json(d).dump());
+}
+
+// The README's "The paper's figures, in a plume and with a sensor it may have had" flies the
+// small meander with the fluorometer read at 50 Hz: both changes, and nothing else.
+TEST(ExampleFiles, TheSmallMeander50HzScenarioIsTheSmallMeanderReadAt50Hz) {
+  const std::string dir = std::string(CPT_EXAMPLES_DIR) + "/scenarios/";
+  const Scenario small = cpt::sim::load_scenario(dir + "small_meander.json", "");
+  Scenario s = cpt::sim::load_scenario(dir + "small_meander_50hz.json", "");
+  EXPECT_DOUBLE_EQ(s.world.fluorometer.sample_rate_hz, 50.0);
+  s.world.fluorometer.sample_rate_hz = small.world.fluorometer.sample_rate_hz;
+  EXPECT_EQ(cpt::sim::scenario_to_json(s).dump(), cpt::sim::scenario_to_json(small).dump());
 }
 
 // The sensor variants under "Undoing the fluorometer's lag" and "What limits it" in the README

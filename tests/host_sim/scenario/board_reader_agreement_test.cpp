@@ -203,9 +203,9 @@ TEST(BoardReaderAgreement, OnHandWrittenEdgeCases) {
 }
 
 // The params files the README points users at are what the board would fly: both readers
-// accept each one and read the same parameters from it. compensated.json and robust.json undo
-// the simulated fluorometer's 0.5 s lag, and robust.json reads its traces on the sensor's own
-// reading; the others do neither.
+// accept each one and read the same parameters from it. compensated.json, robust.json and
+// small_meander_50hz.json undo the simulated fluorometer's 0.5 s lag, and robust.json reads its
+// traces on the sensor's own reading; the others do neither.
 struct ShippedFile {
   const char* name;
   double response_time_s;
@@ -215,7 +215,8 @@ struct ShippedFile {
 TEST(BoardReaderAgreement, OnTheShippedExampleFilesBothReadTheSameParameters) {
   for (const ShippedFile& file :
        {ShippedFile{"tuned.json", 0.0, false}, ShippedFile{"compensated.json", 0.5, false},
-        ShippedFile{"robust.json", 0.5, true}, ShippedFile{"searched.json", 0.0, false}}) {
+        ShippedFile{"robust.json", 0.5, true}, ShippedFile{"searched.json", 0.0, false},
+        ShippedFile{"small_meander_50hz.json", 0.5, false}}) {
     const std::string text = cpt::sim::read_whole_file(std::string(CPT_SOURCE_DIR) +
                                                        "/examples/params/" + file.name);
     const Verdict host = host_verdict(text);
