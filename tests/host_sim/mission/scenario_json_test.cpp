@@ -287,7 +287,7 @@ TEST(ExampleFiles, TheSmallMeanderScenarioChangesOnlyTheMeander) {
   EXPECT_EQ(cpt::sim::scenario_to_json(s).dump(), cpt::sim::scenario_to_json(d).dump());
 }
 
-// The README's "The paper's figures, in a plume and with a sensor it may have had" flies the
+// The README's "The paper's figures, in the small meander with a faster sensor" flies the
 // small meander with the fluorometer read at 50 Hz: both changes, and nothing else.
 TEST(ExampleFiles, TheSmallMeander50HzScenarioIsTheSmallMeanderReadAt50Hz) {
   const std::string dir = std::string(CPT_EXAMPLES_DIR) + "/scenarios/";
@@ -296,6 +296,17 @@ TEST(ExampleFiles, TheSmallMeander50HzScenarioIsTheSmallMeanderReadAt50Hz) {
   EXPECT_DOUBLE_EQ(s.world.fluorometer.sample_rate_hz, 50.0);
   s.world.fluorometer.sample_rate_hz = small.world.fluorometer.sample_rate_hz;
   EXPECT_EQ(cpt::sim::scenario_to_json(s).dump(), cpt::sim::scenario_to_json(small).dump());
+}
+
+// The set made for it keeps the 25 m lanes instead of the tuner's 27.3 m, which fitted the
+// lanes to where the paper's source lies (README, same section); it undoes the 0.5 s lag.
+TEST(ExampleFiles, TheSmallMeander50HzSetKeepsTheLanesAt25m) {
+  const Scenario s = cpt::sim::load_scenario(
+      std::string(CPT_EXAMPLES_DIR) + "/scenarios/small_meander_50hz.json",
+      std::string(CPT_EXAMPLES_DIR) + "/params/small_meander_50hz.json");
+  EXPECT_DOUBLE_EQ(s.firmware.find_plume.lane_spacing_m, 25.0);
+  EXPECT_DOUBLE_EQ(s.firmware.detector.response_time_s, 0.5);
+  EXPECT_FALSE(s.firmware.find_plume.go_to_suspected_source);
 }
 
 // The sensor variants under "Undoing the fluorometer's lag" and "What limits it" in the README
