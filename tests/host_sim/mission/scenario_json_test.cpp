@@ -299,13 +299,14 @@ TEST(ExampleFiles, TheSmallMeander50HzScenarioIsTheSmallMeanderReadAt50Hz) {
 }
 
 // The set made for it keeps the 25 m lanes instead of the tuner's 27.3 m, which fitted the
-// lanes to where the paper's source lies (README, same section); it undoes the 0.5 s lag.
+// lanes to where the paper's source lies (README, same section), and is not told the source.
+// (Its 0.5 s response time is checked with the other shipped files in
+// board_reader_agreement_test.cpp.)
 TEST(ExampleFiles, TheSmallMeander50HzSetKeepsTheLanesAt25m) {
   const Scenario s = cpt::sim::load_scenario(
       std::string(CPT_EXAMPLES_DIR) + "/scenarios/small_meander_50hz.json",
       std::string(CPT_EXAMPLES_DIR) + "/params/small_meander_50hz.json");
   EXPECT_DOUBLE_EQ(s.firmware.find_plume.lane_spacing_m, 25.0);
-  EXPECT_DOUBLE_EQ(s.firmware.detector.response_time_s, 0.5);
   EXPECT_FALSE(s.firmware.find_plume.go_to_suspected_source);
 }
 
