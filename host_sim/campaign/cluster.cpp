@@ -33,12 +33,14 @@ RecordWords encode(const RunRecord& r) {
   w[7] = m.lcdps;
   w[8] = std::bit_cast<std::uint64_t>(m.distance_m);
   w[9] = std::bit_cast<std::uint64_t>(m.mission_time_s);
-  w[10] = check_word(w);
+  w[10] = std::bit_cast<std::uint64_t>(m.true_source_m.x);
+  w[11] = std::bit_cast<std::uint64_t>(m.true_source_m.y);
+  w[kRecordWords - 1] = check_word(w);
   return w;
 }
 
 RunRecord decode(const RecordWords& w) {
-  if (w[10] != check_word(w)) throw std::runtime_error("campaign record: bad check word");
+  if (w[kRecordWords - 1] != check_word(w)) throw std::runtime_error("campaign record: bad check word");
   const std::uint64_t flags = w[2];
   if ((flags & 0xFF) > static_cast<std::uint64_t>(Outcome::kAborted) ||
       (flags >> 10) > static_cast<std::uint64_t>(app::DeclaredBy::kDeadline) ||
@@ -63,6 +65,8 @@ RunRecord decode(const RecordWords& w) {
   m.lcdps = static_cast<std::uint32_t>(w[7]);
   m.distance_m = std::bit_cast<double>(w[8]);
   m.mission_time_s = std::bit_cast<double>(w[9]);
+  m.true_source_m.x = std::bit_cast<double>(w[10]);
+  m.true_source_m.y = std::bit_cast<double>(w[11]);
   return r;
 }
 

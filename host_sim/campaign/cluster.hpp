@@ -21,14 +21,15 @@ struct RunRecord {
   MissionResult result;
 };
 
-// The fixed-size wire form of a RunRecord: 11 unsigned 64-bit words (doubles by their bit
+// The fixed-size wire form of a RunRecord: 13 unsigned 64-bit words (doubles by their bit
 // pattern), so the records of all ranks travel as one MPI_UINT64_T array and come back
 // bit-identical:
 //   [0] position  [1] seed
 //   [2] outcome | declared << 8 | home_reached << 9 | declared_by << 10
 //   [3] source x  [4] source y  [5] error  [6] identification time  [7] lcdps
-//   [8] distance  [9] mission time  [10] a check word (a hash of words 0..9)
-inline constexpr std::size_t kRecordWords = 11;
+//   [8] distance  [9] mission time  [10] true source x  [11] true source y
+//   [12] a check word (a hash of words 0..11)
+inline constexpr std::size_t kRecordWords = 13;
 using RecordWords = std::array<std::uint64_t, kRecordWords>;
 RecordWords encode(const RunRecord& r);
 // Throws std::runtime_error for words that no encode() produced (bad check word or fields).

@@ -24,7 +24,8 @@ void write_runs_csv(std::ostream& out, const CampaignRuns& runs) {
     }
     out << ',' << r.lcdps << ',' << shortest_number(r.distance_m) << ',' << (r.home_reached ? 1 : 0)
         << ',' << shortest_number(r.mission_time_s) << ','
-        << (r.declared ? app::to_string(r.declared_by) : "") << '\n';
+        << (r.declared ? app::to_string(r.declared_by) : "") << ','
+        << shortest_number(r.true_source_m.x) << ',' << shortest_number(r.true_source_m.y) << '\n';
   }
 }
 

@@ -182,7 +182,7 @@ void add_campaign_command(CLI::App& app, MissionFactory factory) {
   cmd->add_option("--csv", options->csv,
                   "write one CSV row per completed run to FILE (index, seed, outcome, declared, "
                   "source_x_m, source_y_m, error_m, identification_time_s, lcdps, distance_m, "
-                  "home_reached, mission_time_s, declared_by)")
+                  "home_reached, mission_time_s, declared_by, true_source_x_m, true_source_y_m)")
       ->type_name("FILE");
   cmd->add_option("--json", options->json,
                   "write the summary as JSON to FILE; '-' prints it on stdout instead of the "

@@ -39,6 +39,7 @@ nlohmann::ordered_json to_json(const MissionResult& r) {
   j["error_m"] = r.declared ? nlohmann::ordered_json(r.error_m) : nlohmann::ordered_json(nullptr);
   j["identification_time_s"] = r.declared ? nlohmann::ordered_json(r.identification_time_s)
                                           : nlohmann::ordered_json(nullptr);
+  j["true_source"] = nlohmann::ordered_json::array({r.true_source_m.x, r.true_source_m.y});
   j["lcdps"] = r.lcdps;
   j["distance_m"] = r.distance_m;
   j["home_reached"] = r.home_reached;
@@ -46,18 +47,20 @@ nlohmann::ordered_json to_json(const MissionResult& r) {
   return j;
 }
 
-void print_text(const MissionResult& r, const Scenario& sc) {
+void print_text(const MissionResult& r) {
   std::cout << std::fixed << std::setprecision(2);
   std::cout << "outcome:             " << to_string(r.outcome) << '\n';
   if (r.declared) {
     std::cout << "declared source:     (" << r.source_m.x << ", " << r.source_m.y << ") m, by "
               << app::to_string(r.declared_by) << "\n"
-              << "true source:         (" << true_source(sc).x << ", " << true_source(sc).y
+              << "true source:         (" << r.true_source_m.x << ", " << r.true_source_m.y
               << ") m\n"
               << "error:               " << r.error_m << " m\n"
               << "identification time: " << r.identification_time_s << " s\n";
   } else {
-    std::cout << "declared source:     none\n";
+    std::cout << "declared source:     none\n"
+              << "true source:         (" << r.true_source_m.x << ", " << r.true_source_m.y
+              << ") m\n";
   }
   std::cout << "LCDPs:               " << r.lcdps << '\n'
             << "distance travelled:  " << r.distance_m << " m\n"
@@ -66,7 +69,8 @@ void print_text(const MissionResult& r, const Scenario& sc) {
 }
 
 void run(const RunOptions& o) {
-  const Scenario scenario = load_scenario(o.scenario_file, o.params_file);
+  // The run's own scenario: its source drawn, when the scenario draws one per run.
+  const Scenario scenario = load_scenario(o.scenario_file, o.params_file).for_run(o.seed);
   MissionTrace trace;
   MissionOptions options;
   const bool want_trace = !o.svg_file.empty() || !o.csv_file.empty();
@@ -89,7 +93,7 @@ void run(const RunOptions& o) {
   if (o.json) {
     std::cout << to_json(result).dump() << '\n';
   } else {
-    print_text(result, scenario);
+    print_text(result);
   }
 }
 
@@ -112,7 +116,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--csv", o->csv_file, "write the trace (one row per control step) here");
   cmd->add_flag("--json", o->json,
                 "print the outcome as one JSON object: outcome, source, error_m, "
-                "declared_by, identification_time_s, lcdps, distance_m, home_reached, mission_time_s");
+                "declared_by, identification_time_s, true_source, lcdps, distance_m, "
+                "home_reached, mission_time_s");
   cmd->callback([o] { run(*o); });
 }
 

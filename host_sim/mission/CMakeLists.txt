@@ -3,6 +3,7 @@
 find_package(fmt REQUIRED CONFIG)
 add_library(cpt_mission STATIC
   scenario.cpp
+  source_placement.cpp
   scenario_json.cpp
   mission_runner.cpp
   mission_csv.cpp

@@ -26,6 +26,7 @@ constexpr const char* to_string(Outcome o) {
 
 struct MissionResult {
   std::uint64_t seed = 0;
+  hal::Vec2 true_source_m{};           // where this run's source was (Scenario::for_run)
   Outcome outcome = Outcome::kAborted;
   bool declared = false;
   app::DeclaredBy declared_by = app::DeclaredBy::kNone;  // which rule; kNone when not declared

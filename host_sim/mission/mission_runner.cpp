@@ -73,6 +73,7 @@ MissionResult outcome_of(const Scenario& sc, const app::Telemetry& t, const Worl
                          double distance_m, std::uint64_t seed) {
   MissionResult r;
   r.seed = seed;
+  r.true_source_m = true_source(sc);
   r.lcdps = t.lcdps;
   r.distance_m = distance_m;
   r.mission_time_s = seconds(world.now_us() - t.mission_start_us);
@@ -99,9 +100,10 @@ MissionResult outcome_of(const Scenario& sc, const app::Telemetry& t, const Worl
 
 }  // namespace
 
-MissionResult run_mission(const Scenario& scenario, std::uint64_t seed,
+MissionResult run_mission(const Scenario& placed, std::uint64_t seed,
                           const MissionOptions& options) {
-  scenario.validate();
+  placed.validate();
+  const Scenario scenario = placed.for_run(seed);
   auto plume = std::make_unique<PlumeModel>(scenario.plume, seed);
   const PlumeModel& plume_view = *plume;
   const double dt = scenario.world.dt_s;

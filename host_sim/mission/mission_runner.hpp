@@ -22,7 +22,9 @@ struct MissionOptions {
   std::function<void(const PlumeModel&, const MissionResult&)> at_end;
 };
 
-// Runs the scenario with `seed` (which determines the plume, the sensors' noise, everything).
+// Runs the scenario with `seed` (which determines the plume, the sensors' noise, everything,
+// and the source itself when the scenario's placement draws it: the run flies
+// scenario.for_run(seed), and the result says where its source was).
 // Throws std::invalid_argument for an invalid scenario.
 MissionResult run_mission(const Scenario& scenario, std::uint64_t seed,
                           const MissionOptions& options = {});

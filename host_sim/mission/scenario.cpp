@@ -160,6 +160,7 @@ app::PayloadParams Scenario::default_firmware() {
 
 void Scenario::validate() const {
   plume.validate();
+  source_placement.validate(plume);
   world.validate();
   // The physics step must divide the 10 ms grid the firmware's tasks and the sensors run on
   // (otherwise no control step lands on the trace's clock), and the vehicle and wind
@@ -176,6 +177,13 @@ void Scenario::validate() const {
   require(std::isfinite(return_limit_s) && return_limit_s > 0 && return_limit_s <= 1e5,
           "return_limit_s", "must be in (0, 1e5]");
   require(std::isfinite(home_radius_m) && home_radius_m > 0, "home_radius_m", "must be > 0");
+}
+
+Scenario Scenario::for_run(std::uint64_t run_seed) const {
+  Scenario run = *this;
+  run.plume.source_m = source_placement.source_for_run(plume, run_seed);
+  run.source_placement.mode = SourcePlacement::Mode::kFixed;
+  return run;
 }
 
 }  // namespace cpt::sim

@@ -5,12 +5,15 @@
 // T_max 1000 s, a run starting and ending at home.
 #include "firmware/app/payload_params.hpp"
 #include "host_sim/plume/plume_params.hpp"
+#include "host_sim/mission/source_placement.hpp"
 #include "host_sim/sim_hal/world.hpp"
 
 namespace cpt::sim {
 
 struct Scenario {
   PlumeParams plume = default_plume();
+  // Where each run's source lies: plume.source_m (fixed, the default) or drawn per run.
+  SourcePlacement source_placement;
   // Physics step, vehicle and sensor models (its seed is replaced by each run's).
   WorldConfig world = default_world_config();
   // The firmware's parameters for this scenario: its calibrated detector threshold and the
@@ -29,6 +32,10 @@ struct Scenario {
   // Throws std::invalid_argument naming the bad field.
   void validate() const;
 
+  // The scenario the run with this seed flies: this one with plume.source_m set to the run's
+  // source and the placement fixed, so calling it again changes nothing.
+  Scenario for_run(std::uint64_t run_seed) const;
+
   static WorldConfig default_world_config();
   // The paper scenario's plume, its source at the survey depth of the firmware's default
   // mission: the paper's plume is two-dimensional, so the vehicle must fly in its plane.
@@ -36,7 +43,7 @@ struct Scenario {
   static app::PayloadParams default_firmware();
 };
 
-// The true source position of a scenario.
+// The true source position of a scenario (of a run's: see Scenario::for_run).
 inline hal::Vec2 true_source(const Scenario& s) { return s.plume.source_m; }
 
 }  // namespace cpt::sim

@@ -51,6 +51,15 @@ void visit(V& v, PlumeParams& p) {
 }
 
 template <typename V>
+void visit(V& v, SourcePlacement& p) {
+  const std::string mode =
+      v.choice("mode", to_string(p.mode), {"fixed", "uniform"});
+  p.mode = mode == "uniform" ? SourcePlacement::Mode::kUniform : SourcePlacement::Mode::kFixed;
+  v.point("min_m", p.min_m.x, p.min_m.y);
+  v.point("max_m", p.max_m.x, p.max_m.y);
+}
+
+template <typename V>
 void visit(V& v, VehicleParams& p) {
   for (const VehicleParamField& f : vehicle_param_fields()) {
     const std::string key(f.name);
@@ -105,6 +114,7 @@ void visit_top(V& v, Scenario& s) {
   v.number("return_limit_s", s.return_limit_s, 0, 1e5, Bound::kExclusive);
   v.number("home_radius_m", s.home_radius_m, 0, 1e4, Bound::kExclusive);
   section(v, "plume", s.plume);
+  section(v, "source_placement", s.source_placement);
   section(v, "vehicle", s.world.vehicle);
   section(v, "fluorometer", s.world.fluorometer);
   section(v, "dvl", s.world.dvl);

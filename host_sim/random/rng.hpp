@@ -26,6 +26,7 @@ enum class StreamPurpose : std::uint64_t {
   kNavigationNoise = 6,
   kSensorDropouts = 7,
   kScenario = 8,
+  kSourcePlacement = 9,
 };
 
 constexpr std::uint64_t splitmix64(std::uint64_t& state) {

@@ -500,12 +500,12 @@ TEST(CampaignRunCsv, HasAHeaderAndOneRowPerRun) {
   const auto lines = split(csv, '\n');
   ASSERT_EQ(lines.size(), 58u);
   EXPECT_EQ(lines[0], kRunCsvHeader);
-  EXPECT_EQ(split(lines[0], ',').size(), 13u);
+  EXPECT_EQ(split(lines[0], ',').size(), 15u);
   std::size_t undeclared = 0;
   std::size_t by_near_source = 0;
   for (std::size_t k = 1; k < lines.size(); ++k) {
     const auto f = split(lines[k], ',');
-    ASSERT_EQ(f.size(), 13u) << lines[k];
+    ASSERT_EQ(f.size(), 15u) << lines[k];
     const MissionResult& r = runs.results[k - 1];
     EXPECT_EQ(f[0], std::to_string(k - 1));
     EXPECT_EQ(f[1], std::to_string(r.seed));
@@ -526,6 +526,8 @@ TEST(CampaignRunCsv, HasAHeaderAndOneRowPerRun) {
     EXPECT_EQ(f[8], std::to_string(r.lcdps));
     EXPECT_EQ(std::stod(f[9]), r.distance_m);
     EXPECT_EQ(std::stod(f[11]), r.mission_time_s);
+    EXPECT_EQ(std::stod(f[13]), r.true_source_m.x);
+    EXPECT_EQ(std::stod(f[14]), r.true_source_m.y);
   }
   EXPECT_GT(undeclared, 0u);
   EXPECT_GT(by_near_source, 0u);
@@ -632,6 +634,7 @@ TEST(CampaignRecordCodec, RoundTripsEveryBit) {
   r.position = 123456;
   r.result = cpt::test::synthetic_mission(77, 0);
   r.result.source_m = {-0.0, std::numeric_limits<double>::denorm_min()};
+  r.result.true_source_m = {std::numeric_limits<double>::max(), -0.0};
   r.result.error_m = std::nan("0x1234");
   r.result.lcdps = 0xFFFF'FFFFu;
   r.result.home_reached = true;
@@ -648,6 +651,8 @@ TEST(CampaignRecordCodec, RoundTripsEveryBit) {
     EXPECT_EQ(back.result.declared, r.result.declared);
     EXPECT_EQ(back.result.declared_by, r.result.declared_by);
     EXPECT_TRUE(std::signbit(back.result.source_m.x));
+    EXPECT_EQ(back.result.true_source_m.x, std::numeric_limits<double>::max());
+    EXPECT_TRUE(std::signbit(back.result.true_source_m.y));
     EXPECT_TRUE(std::isnan(back.result.error_m));
   }
   RecordWords w = encode(r);

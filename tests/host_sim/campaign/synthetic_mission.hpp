@@ -52,6 +52,7 @@ inline sim::MissionResult synthetic_mission(std::uint64_t seed, std::size_t inde
   if (o.throw_at && *o.throw_at == index) throw std::runtime_error("synthetic failure");
   sim::MissionResult r;
   r.seed = seed;
+  r.true_source_m = {10.0, 0.0};  // the declared sources below lie around it
   const double u = rng.uniform();
   const double rest = (u - o.success_probability) / (1.0 - o.success_probability);
   if (u < o.success_probability) {

@@ -1,5 +1,6 @@
 cpt_add_test(scenario_json_test SOURCES scenario_json_test.cpp LIBS cpt::mission)
 target_compile_definitions(scenario_json_test PRIVATE CPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+cpt_add_test(source_placement_test SOURCES source_placement_test.cpp LIBS cpt::mission)
 
 # Closed-loop missions. The allocation counter replaces malloc, which the sanitizers own.
 if(NOT CPT_SANITIZE)

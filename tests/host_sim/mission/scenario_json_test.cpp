@@ -226,10 +226,36 @@ TEST(ScenarioJson, WhatIsWrittenReadsBackTheSame) {
   s.firmware.behaviour.lambda_s = 6.5;
   s.world.navigation.dropout_probability = 0.01;
   s.plume.tide_rotation_rad_s = 0.001;
+  s.source_placement.mode = cpt::sim::SourcePlacement::Mode::kUniform;
+  s.source_placement.min_m = {5, -40};
   const json written = json::parse(cpt::sim::scenario_to_json(s).dump());
   const Scenario back = cpt::sim::scenario_from_json(written);
   EXPECT_EQ(cpt::sim::scenario_to_json(back).dump(), cpt::sim::scenario_to_json(s).dump());
   EXPECT_DOUBLE_EQ(back.firmware.siz.eps_f_m, 2.25);
+}
+
+TEST(ScenarioJson, TheSourcePlacementIsASectionOfItsOwn) {
+  using Mode = cpt::sim::SourcePlacement::Mode;
+  EXPECT_EQ(Scenario{}.source_placement.mode, Mode::kFixed);
+  const Scenario s = cpt::sim::scenario_from_json(json::parse(
+      R"({"source_placement": {"mode": "uniform", "min_m": [5, -40], "max_m": [50, 40]}})"));
+  EXPECT_EQ(s.source_placement.mode, Mode::kUniform);
+  EXPECT_EQ(s.source_placement.min_m, (cpt::hal::Vec2{5, -40}));
+  EXPECT_EQ(s.source_placement.max_m, (cpt::hal::Vec2{50, 40}));
+  EXPECT_EQ(s.plume.source_m, (cpt::hal::Vec2{10, 0}));  // kept, but no run flies it
+  EXPECT_NE(error_of(json::parse(R"({"source_placement": {"mode": "random"}})"))
+                .find("source_placement.mode: must be one of"),
+            std::string::npos);
+  EXPECT_EQ(error_of(json::parse(R"({"source_placement": {"mode": "uniform",
+                                      "min_m": [50, -40], "max_m": [5, 40]}})")),
+            "source_placement.max_m: must be >= min_m on both axes");
+  EXPECT_EQ(error_of(json::parse(R"({"source_placement": {"mode": "uniform",
+                                      "max_m": [120, 40]}})")),
+            "source_placement.max_m: must lie inside the filament domain (area plus "
+            "plume.filament_margin_m)");
+  EXPECT_NE(error_of(json::parse(R"({"source_placement": {"centre_m": [1, 2]}})"))
+                .find("source_placement.centre_m"),
+            std::string::npos);
 }
 
 TEST(ParamsFile, AMissingOrBrokenFileIsAnErrorNamingIt) {
@@ -273,7 +299,7 @@ TEST(ExampleFiles, EveryShippedParamsAndScenarioFileLoads) {
     EXPECT_NO_THROW((void)cpt::sim::load_scenario(entry.path().string(), "")) << entry.path();
     ++loaded;
   }
-  EXPECT_GE(loaded, 12u);  // the five params files and the seven scenarios
+  EXPECT_GE(loaded, 13u);  // the five params files and the eight scenarios
 }
 
 TEST(ExampleFiles, TheSmallMeanderScenarioChangesOnlyTheMeander) {
@@ -284,6 +310,19 @@ TEST(ExampleFiles, TheSmallMeanderScenarioChangesOnlyTheMeander) {
   EXPECT_DOUBLE_EQ(s.plume.meander.bandwidth_rad_s, 0.71);
   EXPECT_DOUBLE_EQ(s.plume.meander.damping, 0.071);
   s.plume.meander = d.plume.meander;
+  EXPECT_EQ(cpt::sim::scenario_to_json(s).dump(), cpt::sim::scenario_to_json(d).dump());
+}
+
+// The README's "The source elsewhere in the area" draws each run's source in the up-flow half
+// of the paper's area, 10 m inside its cross-flow edges, and changes nothing else.
+TEST(ExampleFiles, TheRandomSourceScenarioDrawsTheSourceInTheUpFlowHalf) {
+  const Scenario d;
+  Scenario s = cpt::sim::load_scenario(
+      std::string(CPT_EXAMPLES_DIR) + "/scenarios/random_source.json", "");
+  EXPECT_EQ(s.source_placement.mode, cpt::sim::SourcePlacement::Mode::kUniform);
+  EXPECT_EQ(s.source_placement.min_m, (cpt::hal::Vec2{5, -40}));
+  EXPECT_EQ(s.source_placement.max_m, (cpt::hal::Vec2{50, 40}));
+  s.source_placement = d.source_placement;
   EXPECT_EQ(cpt::sim::scenario_to_json(s).dump(), cpt::sim::scenario_to_json(d).dump());
 }
 

@@ -1,0 +1,44 @@
+#include "host_sim/mission/source_placement.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "host_sim/random/rng.hpp"
+
+namespace cpt::sim {
+namespace {
+
+void require(bool ok, const std::string& field, const std::string& what) {
+  if (!ok) throw std::invalid_argument("source_placement." + field + ": " + what);
+}
+
+bool finite(hal::Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+}  // namespace
+
+void SourcePlacement::validate(const PlumeParams& plume) const {
+  if (mode == Mode::kFixed) return;
+  require(finite(min_m), "min_m", "must be finite");
+  require(finite(max_m), "max_m", "must be finite");
+  require(min_m.x <= max_m.x && min_m.y <= max_m.y, "max_m", "must be >= min_m on both axes");
+  const double m = plume.filament_margin_m;
+  require(min_m.x >= plume.area_x_min_m - m && min_m.y >= plume.area_y_min_m - m, "min_m",
+          "must lie inside the filament domain (area plus plume.filament_margin_m)");
+  require(max_m.x <= plume.area_x_max_m + m && max_m.y <= plume.area_y_max_m + m, "max_m",
+          "must lie inside the filament domain (area plus plume.filament_margin_m)");
+}
+
+hal::Vec2 SourcePlacement::source_for_run(const PlumeParams& plume,
+                                          std::uint64_t run_seed) const {
+  if (mode == Mode::kFixed) return plume.source_m;
+  Xoshiro256pp rng(stream_seed(run_seed, StreamPurpose::kSourcePlacement));
+  const double u = rng.uniform();
+  const double v = rng.uniform();
+  return {min_m.x + u * (max_m.x - min_m.x), min_m.y + v * (max_m.y - min_m.y)};
+}
+
+std::string to_string(SourcePlacement::Mode mode) {
+  return mode == SourcePlacement::Mode::kUniform ? "uniform" : "fixed";
+}
+
+}  // namespace cpt::sim
