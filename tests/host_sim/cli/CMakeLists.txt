@@ -14,6 +14,7 @@ if(CPT_WITH_MPI AND NOT CPT_SANITIZE)
       "-DCPT_SIM=$<TARGET_FILE:cpt-sim>"
       "-DMPIEXEC=${mpi_launch_arg}"
       "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/mpi_campaign_work"
+      "-DSCENARIO=${PROJECT_SOURCE_DIR}/examples/scenarios/random_source.json"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_campaign_compare.cmake)
   set_tests_properties(cli_campaign_mpi_two_ranks PROPERTIES TIMEOUT 600 ENVIRONMENT "${mpi_env}")
 endif()
