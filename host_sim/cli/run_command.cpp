@@ -52,15 +52,15 @@ void print_text(const MissionResult& r) {
   std::cout << "outcome:             " << to_string(r.outcome) << '\n';
   if (r.declared) {
     std::cout << "declared source:     (" << r.source_m.x << ", " << r.source_m.y << ") m, by "
-              << app::to_string(r.declared_by) << "\n"
-              << "true source:         (" << r.true_source_m.x << ", " << r.true_source_m.y
-              << ") m\n"
-              << "error:               " << r.error_m << " m\n"
-              << "identification time: " << r.identification_time_s << " s\n";
+              << app::to_string(r.declared_by) << "\n";
   } else {
-    std::cout << "declared source:     none\n"
-              << "true source:         (" << r.true_source_m.x << ", " << r.true_source_m.y
-              << ") m\n";
+    std::cout << "declared source:     none\n";
+  }
+  std::cout << "true source:         (" << r.true_source_m.x << ", " << r.true_source_m.y
+            << ") m\n";
+  if (r.declared) {
+    std::cout << "error:               " << r.error_m << " m\n"
+              << "identification time: " << r.identification_time_s << " s\n";
   }
   std::cout << "LCDPs:               " << r.lcdps << '\n'
             << "distance travelled:  " << r.distance_m << " m\n"

@@ -21,10 +21,10 @@ void SourcePlacement::validate(const PlumeParams& plume) const {
   require(finite(min_m), "min_m", "must be finite");
   require(finite(max_m), "max_m", "must be finite");
   require(min_m.x <= max_m.x && min_m.y <= max_m.y, "max_m", "must be >= min_m on both axes");
-  const double m = plume.filament_margin_m;
-  require(min_m.x >= plume.area_x_min_m - m && min_m.y >= plume.area_y_min_m - m, "min_m",
+  // Ordered corners: the rectangle is inside the domain when both corners are.
+  require(plume.in_filament_domain(min_m), "min_m",
           "must lie inside the filament domain (area plus plume.filament_margin_m)");
-  require(max_m.x <= plume.area_x_max_m + m && max_m.y <= plume.area_y_max_m + m, "max_m",
+  require(plume.in_filament_domain(max_m), "max_m",
           "must lie inside the filament domain (area plus plume.filament_margin_m)");
 }
 

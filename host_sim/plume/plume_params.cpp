@@ -50,10 +50,7 @@ void PlumeParams::validate() const {
   }
   finite("source_m.x", source_m.x);
   finite("source_m.y", source_m.y);
-  if (source_m.x < area_x_min_m - filament_margin_m ||
-      source_m.x > area_x_max_m + filament_margin_m ||
-      source_m.y < area_y_min_m - filament_margin_m ||
-      source_m.y > area_y_max_m + filament_margin_m) {
+  if (!in_filament_domain(source_m)) {
     bad("source_m", "must lie inside the filament domain (area plus filament_margin_m)");
   }
   non_negative("source_depth_m", source_depth_m);

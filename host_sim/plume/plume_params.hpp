@@ -112,6 +112,13 @@ struct PlumeParams {
   double grid_x_max_m() const { return area_x_max_m + wind_margin_x_max_m; }
   double grid_y_min_m() const { return area_y_min_m - wind_margin_y_min_m; }
   double grid_y_max_m() const { return area_y_max_m + wind_margin_y_max_m; }
+
+  // Whether p lies in the filament domain (the area plus filament_margin_m), where a source
+  // may lie.
+  bool in_filament_domain(hal::Vec2 p) const {
+    return p.x >= area_x_min_m - filament_margin_m && p.x <= area_x_max_m + filament_margin_m &&
+           p.y >= area_y_min_m - filament_margin_m && p.y <= area_y_max_m + filament_margin_m;
+  }
 };
 
 // The paper scenario with the chosen meander.
