@@ -116,6 +116,7 @@ void visit(V& v, guidance::FindPlumeParams& p) {
   v.integer("suspected_source_passes", p.suspected_source_passes, 1,
             guidance::FindPlumeParams::kMaxSuspectedSourcePasses);
   v.number("suspected_source_cast_m", p.suspected_source_cast_m, 0, 1000, Bound::kExclusive);
+  v.number("suspected_source_downflow_m", p.suspected_source_downflow_m, 0, 1000);
   v.boolean("suspected_source_every_search", p.suspected_source_every_search);
 }
 

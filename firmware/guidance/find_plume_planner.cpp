@@ -30,7 +30,8 @@ hal::Status FindPlumeParams::validate() const {
   if (!hal::is_finite(suspected_source_m) || suspected_source_passes < 1 ||
       suspected_source_passes > kMaxSuspectedSourcePasses ||
       !std::isfinite(suspected_source_cast_m) || suspected_source_cast_m <= 0.0 ||
-      suspected_source_cast_m > 1000.0) {
+      suspected_source_cast_m > 1000.0 || !std::isfinite(suspected_source_downflow_m) ||
+      suspected_source_downflow_m < 0.0 || suspected_source_downflow_m > 1000.0) {
     return hal::Status::kInvalidArgument;
   }
   return hal::Status::kOk;
@@ -59,7 +60,8 @@ void FindPlumePlanner::start(hal::Vec2 from_m, double upflow_rad) {
   first_search_ = false;
   passes_left_ = approach ? params_.suspected_source_passes : 0;
   approach_leg_ = 0;
-  suspect_ = clamp_into(area_, params_.suspected_source_m);
+  suspect_ = clamp_into(area_, params_.suspected_source_m -
+                                   params_.suspected_source_downflow_m * unit(upflow_rad));
   lay_lanes(approach ? suspect_ : from_m, upflow_rad);
   plan_legs();
   focused_ = false;

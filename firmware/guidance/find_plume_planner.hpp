@@ -58,13 +58,18 @@ struct FindPlumeParams {
   // suspected_source_passes times. Then the lanes start from it. The point and the legs'
   // ends are kept inside the lanes' area (edge_margin_m inside the operation area): the
   // point is clamped into it, and an end that would leave it is brought in along its leg,
-  // which so still crosses the point. Traces on the way are counted but do not divert it;
+  // which so still crosses the point. With suspected_source_downflow_m the point flown is
+  // that far down-flow of suspected_source_m (along the flow estimate when the search
+  // starts): a source's plume begins at it, so legs across the source itself meet only the
+  // filaments just released there, and legs a few metres down-flow cross the young plume.
+  // Traces on the way are counted but do not divert it;
   // a detection ends the search as always. It is also how the simulator measures what a
   // search that knew the source would cost (README, "What limits it").
   bool go_to_suspected_source = false;
   hal::Vec2 suspected_source_m{0.0, 0.0};
   std::uint8_t suspected_source_passes = 3;
   double suspected_source_cast_m = 20.0;
+  double suspected_source_downflow_m = 0.0;  // 0: through the point itself
   bool suspected_source_every_search = false;
   static constexpr std::uint8_t kMaxSuspectedSourcePasses = 100;
 

@@ -161,6 +161,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "find_plume.suspected_source_passes"},
         Refusal{R"({"find_plume": {"suspected_source_cast_m": 0}})", ParamsError::kOutOfRange,
                 "find_plume.suspected_source_cast_m"},
+        Refusal{R"({"find_plume": {"suspected_source_downflow_m": -1}})",
+                ParamsError::kOutOfRange, "find_plume.suspected_source_downflow_m"},
         Refusal{R"({"find_plume": {"suspected_source_m": [10]}})", ParamsError::kNotAPoint,
                 "find_plume.suspected_source_m"},
         Refusal{R"({"find_plume": {"go_to_suspected_source": true,

@@ -312,6 +312,40 @@ TEST(FindPlume, SuspectedSourceLegsLieAcrossTheFlowWhateverItsDirection) {
   }
 }
 
+// A source's plume begins at it: the legs can cross it some metres down-flow instead, along
+// the flow estimate the search starts with, and still lie across that flow.
+TEST(FindPlume, SuspectedSourceLegsCanCrossThePlumeDownFlowOfThePoint) {
+  FindPlumeParams params;
+  params.go_to_suspected_source = true;
+  params.suspected_source_m = {50, 0};
+  params.suspected_source_passes = 3;
+  params.suspected_source_downflow_m = 2.5;
+  FindPlumePlanner p;
+  ASSERT_EQ(p.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
+  const double upflow = kPi - 0.6;
+  p.start({95, 35}, upflow);
+  const Vec2 crossed = Vec2{50, 0} - 2.5 * unit(upflow);
+  expect_at(p.current(), crossed);
+  p.advance();
+  for (int leg = 0; leg < 2; ++leg) {
+    const Vec2 d = p.current() - crossed;
+    EXPECT_NEAR(cpt::hal::norm(d), params.suspected_source_cast_m, 1e-9) << leg;
+    EXPECT_NEAR(cpt::hal::dot(d, unit(upflow)), 0.0, 1e-9) << leg;
+    p.advance();
+  }
+  // Still kept inside the lanes' area: a point at its up-flow edge, moved down-flow, stays
+  // where it is when the flow runs the other way (it would leave the area).
+  params.edge_margin_m = 12.5;
+  params.suspected_source_m = {12.5, 0};
+  ASSERT_EQ(p.configure(params, {{0, -50}, {100, 50}}), Status::kOk);
+  p.start({95, 35}, 0.0);  // flow toward -x: down-flow is -x, outside the lanes' area
+  expect_at(p.current(), {12.5, 0});
+  for (const double bad : {-0.1, 1000.5, std::nan("")}) {
+    params.suspected_source_downflow_m = bad;
+    EXPECT_EQ(params.validate(), Status::kInvalidArgument) << bad;
+  }
+}
+
 TEST_F(SuspectedSourceSearch, TracesOnTheWayAreCountedButDoNotDivertIt) {
   planner.focus({70, 10});
   EXPECT_EQ(planner.traces(), 1u);
