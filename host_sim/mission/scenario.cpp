@@ -161,6 +161,7 @@ app::PayloadParams Scenario::default_firmware() {
 void Scenario::validate() const {
   plume.validate();
   source_placement.validate(plume);
+  source_placement.validate_told(plume, firmware.mission.operation_area);
   world.validate();
   // The physics step must divide the 10 ms grid the firmware's tasks and the sensors run on
   // (otherwise no control step lands on the trace's clock), and the vehicle and wind
@@ -183,6 +184,9 @@ Scenario Scenario::for_run(std::uint64_t run_seed) const {
   Scenario run = *this;
   run.plume.source_m = source_placement.source_for_run(plume, run_seed);
   run.source_placement.mode = SourcePlacement::Mode::kFixed;
+  if (source_placement.tell_firmware) {
+    run.firmware.find_plume.suspected_source_m = run.plume.source_m;
+  }
   return run;
 }
 

@@ -33,7 +33,8 @@ struct Scenario {
   void validate() const;
 
   // The scenario the run with this seed flies: this one with plume.source_m set to the run's
-  // source and the placement fixed, so calling it again changes nothing.
+  // source (and, with source_placement.tell_firmware, the firmware's suspected source too) and
+  // the placement fixed, so calling it again changes nothing.
   Scenario for_run(std::uint64_t run_seed) const;
 
   static WorldConfig default_world_config();

@@ -57,6 +57,7 @@ void visit(V& v, SourcePlacement& p) {
   p.mode = mode == "uniform" ? SourcePlacement::Mode::kUniform : SourcePlacement::Mode::kFixed;
   v.point("min_m", p.min_m.x, p.min_m.y);
   v.point("max_m", p.max_m.x, p.max_m.y);
+  v.boolean("tell_firmware", p.tell_firmware);
 }
 
 template <typename V>
@@ -183,6 +184,13 @@ Scenario load_scenario(const std::string& scenario_file, const std::string& para
   if (!params_file.empty()) {
     s.firmware = load_params_file(params_file, s.firmware);
     start_at_home(s);
+    // The rules that tie the firmware to the rest of the scenario (a told source in the
+    // operation area) hold for the params file's firmware too.
+    try {
+      s.validate();
+    } catch (const std::invalid_argument& e) {
+      throw ScenarioError(params_file + ": " + e.what());
+    }
   }
   return s;
 }

@@ -28,6 +28,17 @@ void SourcePlacement::validate(const PlumeParams& plume) const {
           "must lie inside the filament domain (area plus plume.filament_margin_m)");
 }
 
+void SourcePlacement::validate_told(const PlumeParams& plume,
+                                    const guidance::Rect& operation_area) const {
+  if (!tell_firmware) return;
+  const bool ok = mode == Mode::kFixed ? guidance::contains(operation_area, plume.source_m)
+                                       : guidance::contains(operation_area, min_m) &&
+                                             guidance::contains(operation_area, max_m);
+  require(ok, "tell_firmware",
+          mode == Mode::kFixed ? "plume.source_m must lie in firmware.mission's operation area"
+                               : "min_m and max_m must lie in firmware.mission's operation area");
+}
+
 hal::Vec2 SourcePlacement::source_for_run(const PlumeParams& plume,
                                           std::uint64_t run_seed) const {
   if (mode == Mode::kFixed) return plume.source_m;

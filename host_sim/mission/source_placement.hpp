@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <string>
 
+#include "firmware/guidance/geofence.hpp"
 #include "hal/vec2.hpp"
 #include "host_sim/plume/plume_params.hpp"
 
@@ -24,11 +25,19 @@ struct SourcePlacement {
   Mode mode = Mode::kFixed;
   hal::Vec2 min_m{0.0, -50.0};  // the rectangle's corners; the default is the paper's area
   hal::Vec2 max_m{100.0, 50.0};
+  // Tell the firmware where the run's source is: firmware.find_plume.suspected_source_m is set
+  // to it. With go_to_suspected_source (and suspected_source_every_search) that is the "source
+  // known" oracle of README's "What limits it", which then follows a drawn source; without it
+  // the point is set but not flown.
+  bool tell_firmware = false;
 
   // Throws std::invalid_argument naming the bad field: a uniform rectangle must be finite,
   // have min <= max on both axes and lie inside the plume's filament domain (the area plus
   // filament_margin_m), where a source is allowed.
   void validate(const PlumeParams& plume) const;
+  // With tell_firmware, every source it can give must lie in the firmware's operation area
+  // (where the firmware accepts a suspected source); throws std::invalid_argument otherwise.
+  void validate_told(const PlumeParams& plume, const guidance::Rect& operation_area) const;
 
   // The source of the run with this seed: plume.source_m when fixed.
   hal::Vec2 source_for_run(const PlumeParams& plume, std::uint64_t run_seed) const;

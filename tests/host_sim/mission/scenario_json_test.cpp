@@ -228,6 +228,7 @@ TEST(ScenarioJson, WhatIsWrittenReadsBackTheSame) {
   s.plume.tide_rotation_rad_s = 0.001;
   s.source_placement.mode = cpt::sim::SourcePlacement::Mode::kUniform;
   s.source_placement.min_m = {5, -40};
+  s.source_placement.tell_firmware = true;
   const json written = json::parse(cpt::sim::scenario_to_json(s).dump());
   const Scenario back = cpt::sim::scenario_from_json(written);
   EXPECT_EQ(cpt::sim::scenario_to_json(back).dump(), cpt::sim::scenario_to_json(s).dump());
@@ -243,6 +244,16 @@ TEST(ScenarioJson, TheSourcePlacementIsASectionOfItsOwn) {
   EXPECT_EQ(s.source_placement.min_m, (cpt::hal::Vec2{5, -40}));
   EXPECT_EQ(s.source_placement.max_m, (cpt::hal::Vec2{50, 40}));
   EXPECT_EQ(s.plume.source_m, (cpt::hal::Vec2{10, 0}));  // kept, but no run flies it
+  EXPECT_FALSE(s.source_placement.tell_firmware);
+  EXPECT_TRUE(cpt::sim::scenario_from_json(
+                  json::parse(R"({"source_placement": {"tell_firmware": true}})"))
+                  .source_placement.tell_firmware);
+  EXPECT_EQ(error_of(json::parse(R"({"source_placement": {"tell_firmware": 1}})")),
+            "source_placement.tell_firmware: must be true or false");
+  EXPECT_EQ(error_of(json::parse(R"({"source_placement": {"mode": "uniform", "tell_firmware": true},
+                                     "firmware": {"mission": {"area_min_m": [20, -50]}}})")),
+            "source_placement.tell_firmware: min_m and max_m must lie in firmware.mission's "
+            "operation area");
   EXPECT_NE(error_of(json::parse(R"({"source_placement": {"mode": "random"}})"))
                 .find("source_placement.mode: must be one of"),
             std::string::npos);
@@ -299,7 +310,7 @@ TEST(ExampleFiles, EveryShippedParamsAndScenarioFileLoads) {
     EXPECT_NO_THROW((void)cpt::sim::load_scenario(entry.path().string(), "")) << entry.path();
     ++loaded;
   }
-  EXPECT_GE(loaded, 13u);  // the five params files and the eight scenarios
+  EXPECT_GE(loaded, 14u);  // the five params files and the nine scenarios
 }
 
 TEST(ExampleFiles, TheSmallMeanderScenarioChangesOnlyTheMeander) {
@@ -324,6 +335,25 @@ TEST(ExampleFiles, TheRandomSourceScenarioDrawsTheSourceInTheUpFlowHalf) {
   EXPECT_EQ(s.source_placement.max_m, (cpt::hal::Vec2{50, 40}));
   s.source_placement = d.source_placement;
   EXPECT_EQ(cpt::sim::scenario_to_json(s).dump(), cpt::sim::scenario_to_json(d).dump());
+}
+
+// Its oracle (README, "What limits it") is the same draw with the firmware told each run's
+// source and the paper oracle's Find-Plume keys, its legs 2.5 m down-flow of the point.
+TEST(ExampleFiles, TheRandomSourceKnownScenarioTellsTheFirmwareTheDrawnSource) {
+  const std::string dir = std::string(CPT_EXAMPLES_DIR) + "/scenarios/";
+  const Scenario drawn = cpt::sim::load_scenario(dir + "random_source.json", "");
+  const Scenario known = cpt::sim::load_scenario(dir + "source_known.json", "");
+  Scenario s = cpt::sim::load_scenario(dir + "random_source_known.json", "");
+  EXPECT_TRUE(s.source_placement.tell_firmware);
+  EXPECT_DOUBLE_EQ(s.firmware.find_plume.suspected_source_downflow_m, 2.5);
+  const Scenario run = s.for_run(21);
+  EXPECT_EQ(run.firmware.find_plume.suspected_source_m, drawn.for_run(21).plume.source_m);
+  s.source_placement.tell_firmware = false;
+  s.firmware.find_plume.suspected_source_downflow_m = 0.0;
+  Scenario expected = drawn;
+  expected.firmware.find_plume = known.firmware.find_plume;
+  expected.firmware.find_plume.suspected_source_m = s.firmware.find_plume.suspected_source_m;
+  EXPECT_EQ(cpt::sim::scenario_to_json(s).dump(), cpt::sim::scenario_to_json(expected).dump());
 }
 
 // The README's "The paper's figures, in the small meander with a faster sensor" flies the

@@ -160,4 +160,70 @@ TEST(SourcePlacement, AMissionIsJudgedAgainstItsOwnDrawnSource) {
   EXPECT_EQ(r.outcome == cpt::sim::Outcome::kSuccess, r.error_m <= s.success_radius_m);
 }
 
+// The "source known" oracle follows the run's source when the placement tells the firmware.
+TEST(SourcePlacement, ToldTheFirmwareSetsItsSuspectedSourceToTheRunsSource) {
+  Scenario s;
+  s.source_placement = uniform({20, -30}, {45, 30});
+  EXPECT_EQ(s.for_run(3).firmware.find_plume.suspected_source_m,
+            s.firmware.find_plume.suspected_source_m);  // untold: as the file put it
+  s.source_placement.tell_firmware = true;
+  for (std::uint64_t seed : {3ull, 4ull}) {
+    const Scenario run = s.for_run(seed);
+    EXPECT_EQ(run.firmware.find_plume.suspected_source_m, run.plume.source_m);
+    EXPECT_EQ(run.for_run(seed + 1).firmware.find_plume.suspected_source_m, run.plume.source_m);
+  }
+  // A fixed placement tells the plume's own source.
+  Scenario fixed;
+  fixed.source_placement.tell_firmware = true;
+  EXPECT_EQ(fixed.for_run(9).firmware.find_plume.suspected_source_m, (Vec2{10, 0}));
+}
+
+TEST(SourcePlacement, ASourceToldTheFirmwareMustLieInItsOperationArea) {
+  Scenario s;
+  s.source_placement = uniform({5, -40}, {50, 40});
+  s.source_placement.tell_firmware = true;
+  EXPECT_NO_THROW(s.validate());
+  s.firmware.mission.operation_area.min_m = {20, -50};  // the rectangle reaches x = 5
+  try {
+    s.validate();
+    ADD_FAILURE() << "a told source outside the operation area was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "source_placement.tell_firmware: min_m and max_m must lie in "
+                           "firmware.mission's operation area");
+  }
+  s.source_placement.tell_firmware = false;  // untold, the firmware never sees it
+  EXPECT_NO_THROW(s.validate());
+  Scenario fixed;
+  fixed.source_placement.tell_firmware = true;
+  fixed.firmware.mission.operation_area.min_m = {20, -50};  // the paper's source at x = 10
+  EXPECT_THROW(fixed.validate(), std::invalid_argument);
+}
+
+// Flown with the oracle on, the told firmware flies to each run's drawn source instead of
+// laying lanes, and so declares sooner (an undeclared run counts as T_max) and no less often.
+TEST(SourcePlacement, TheOracleToldADrawnSourceFindsItSoonerThanTheLanes) {
+  Scenario lanes;
+  lanes.source_placement = uniform({20, -30}, {45, 30});
+  Scenario told = lanes;
+  told.source_placement.tell_firmware = true;
+  told.firmware.find_plume.go_to_suspected_source = true;
+  told.firmware.find_plume.suspected_source_every_search = true;
+  told.firmware.find_plume.suspected_source_passes = 100;
+  told.firmware.find_plume.suspected_source_downflow_m = 2.5;  // across the young plume
+  double lanes_s = 0, told_s = 0;
+  int lanes_ok = 0, told_ok = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const MissionResult a = cpt::sim::run_mission(lanes, seed);
+    const MissionResult b = cpt::sim::run_mission(told, seed);
+    EXPECT_EQ(a.true_source_m, b.true_source_m);  // the same drawn source
+    lanes_ok += a.outcome == cpt::sim::Outcome::kSuccess;
+    told_ok += b.outcome == cpt::sim::Outcome::kSuccess;
+    const double t_max_s = lanes.firmware.behaviour.t_max_s;
+    lanes_s += a.declared ? a.identification_time_s : t_max_s;
+    told_s += b.declared ? b.identification_time_s : t_max_s;
+  }
+  EXPECT_GE(told_ok, lanes_ok);
+  EXPECT_LT(told_s, lanes_s);
+}
+
 }  // namespace
