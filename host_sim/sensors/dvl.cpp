@@ -18,6 +18,12 @@ hal::Vec2 to_world(double psi, double fwd, double port) {
   return {c * fwd - s * port, s * fwd + c * port};
 }
 
+// A world-frame vector as a compass `bias` too far counter-clockwise sees it.
+hal::Vec2 turned(hal::Vec2 v, double bias) {
+  if (bias == 0.0) return v;  // exactly as without a bias
+  return to_world(bias, v.x, v.y);
+}
+
 }  // namespace
 
 void DvlParams::validate() const {
@@ -32,19 +38,27 @@ void DvlParams::validate() const {
           "in [0, 1]");
 }
 
-Dvl::Dvl(const DvlParams& params, std::uint64_t noise_seed, std::uint64_t dropout_seed)
+Dvl::Dvl(const DvlParams& params, std::uint64_t noise_seed, std::uint64_t dropout_seed,
+         double compass_bias_rad)
     : params_((params.validate(), params)),
+      compass_bias_rad_((require(std::isfinite(compass_bias_rad), "compass bias", "finite"),
+                         compass_bias_rad)),
       clock_(params.ping_rate_hz, "DvlParams.ping_rate_hz"),
       noise_(noise_seed),
       dropouts_(dropout_seed) {}
 
 void Dvl::update(std::uint64_t now_us, const VehicleTruth& vehicle, const FlowField& flow) {
   if (!clock_.due(now_us)) return;
-  const double psi = vehicle.heading_rad;
+  // The compass heading the body-frame velocities are rotated with.
+  const double psi = compass_bias_rad_ == 0.0 ? vehicle.heading_rad
+                                              : vehicle.heading_rad + compass_bias_rad_;
   const hal::Vec2 current = flow.velocity_at(vehicle.position_m.x, vehicle.position_m.y);
   // Velocity through the water from the vehicle, over ground with the current at the ping.
   const hal::Vec2 relative = vehicle.water_velocity_mps;
   const hal::Vec2 ground = relative + current;
+  // Both as the instrument reports them, rotated with the biased compass.
+  const hal::Vec2 ground_seen = turned(ground, compass_bias_rad_);
+  const hal::Vec2 relative_seen = turned(relative, compass_bias_rad_);
   // Four normals per ping, always drawn, so the stream does not depend on the dropouts.
   const double nb_f = noise_.normal(), nb_p = noise_.normal();
   const double nw_f = noise_.normal(), nw_p = noise_.normal();
@@ -59,12 +73,12 @@ void Dvl::update(std::uint64_t now_us, const VehicleTruth& vehicle, const FlowFi
   s.water_valid = !water_lost;
   s.bottom_velocity_mps =
       bottom_lost ? hal::Vec2{kNaN, kNaN}
-                  : ground + to_world(psi, params_.bottom_noise_std_mps * nb_f,
-                                      params_.bottom_noise_std_mps * nb_p);
+                  : ground_seen + to_world(psi, params_.bottom_noise_std_mps * nb_f,
+                                           params_.bottom_noise_std_mps * nb_p);
   s.water_velocity_mps =
       water_lost ? hal::Vec2{kNaN, kNaN}
-                 : relative + to_world(psi, params_.water_noise_std_mps * nw_f,
-                                       params_.water_noise_std_mps * nw_p);
+                 : relative_seen + to_world(psi, params_.water_noise_std_mps * nw_f,
+                                            params_.water_noise_std_mps * nw_p);
   latest_ = s;
 }
 

@@ -7,8 +7,10 @@
 //   => bottom - water = current(layer) + n_b - n_w.
 //
 // The noise is white, Gaussian and independent per axis in the instrument (body) frame; the
-// back end rotates both velocities to the world frame with the true heading at the ping (the
-// HAL's DvlSample is in the world frame). The plume's flow field is depth-uniform, so the
+// back end rotates both velocities to the world frame with the vehicle's compass heading at
+// the ping (the HAL's DvlSample is in the world frame): the true heading plus a constant
+// compass bias, `compass_bias_rad` (the scenario's navigation.heading_bias_deg), which so turns
+// both velocities, and the flow over ground with them, by the bias. The plume's flow field is depth-uniform, so the
 // layer's current is the current at the vehicle's horizontal position. Each track of a ping
 // is lost independently with `dropout_probability` (valid = false, values NaN).
 #include <cstdint>
@@ -35,7 +37,8 @@ struct DvlParams {
 
 class Dvl {
  public:
-  Dvl(const DvlParams& params, std::uint64_t noise_seed, std::uint64_t dropout_seed);
+  Dvl(const DvlParams& params, std::uint64_t noise_seed, std::uint64_t dropout_seed,
+      double compass_bias_rad = 0.0);
 
   // Call once per physics step, after the vehicle and the environment have advanced to now_us.
   void update(std::uint64_t now_us, const VehicleTruth& vehicle, const FlowField& flow);
@@ -43,6 +46,7 @@ class Dvl {
 
  private:
   DvlParams params_;
+  double compass_bias_rad_;
   SampleClock clock_;
   Xoshiro256pp noise_;
   Xoshiro256pp dropouts_;

@@ -27,6 +27,10 @@ struct NavigationParams {
   double drift_random_walk_m_per_sqrt_s = 0.02;   // ~0.6 m (1 sigma) after 1000 s (assumed)
   hal::Vec2 drift_velocity_mps{};                 // systematic drift, e.g. a compass bias
   double heading_noise_std_rad = 0.0087;          // 0.5 deg (assumed)
+  // The compass's bias: also what the DVL's velocities are rotated to the world frame with and
+  // what the vehicle's heading autopilot holds (World passes it to both), so it turns the
+  // measured flow and the vehicle's course. The white heading noise is the navigation
+  // solution's alone.
   double heading_bias_rad = 0.0;
   double depth_noise_std_m = 0.02;                // (assumed)
   double dropout_probability = 0.0;               // per report

@@ -76,10 +76,13 @@ class SimNavigation final : public hal::NavigationSource {
 
 // Forwards the payload's set-points to the vehicle's autopilots, as the CAN link to the
 // vehicle computer does. Rejects non-finite set-points; set_busy(true) makes it answer
-// kWouldBlock (a full CAN transmit queue) for fault-injection tests.
+// kWouldBlock (a full CAN transmit queue) for fault-injection tests. The vehicle's heading
+// autopilot holds the set-point on its compass, which reads `compass_bias_rad` more than the
+// true heading (navigation.heading_bias_deg): it so flies the set-point minus the bias.
 class SimVehicleCommandSink final : public hal::VehicleCommandSink {
  public:
-  explicit SimVehicleCommandSink(Vehicle& vehicle) : vehicle_(vehicle) {}
+  explicit SimVehicleCommandSink(Vehicle& vehicle, double compass_bias_rad = 0.0)
+      : vehicle_(vehicle), compass_bias_rad_(compass_bias_rad) {}
   hal::Status send(const hal::VehicleCommand& c) override {
     if (!std::isfinite(c.heading_rad) || !std::isfinite(c.speed_mps) ||
         !std::isfinite(c.depth_m)) {
@@ -90,7 +93,9 @@ class SimVehicleCommandSink final : public hal::VehicleCommandSink {
       ++rejected_;
       return hal::Status::kWouldBlock;
     }
-    vehicle_.set_setpoint({c.heading_rad, c.speed_mps, c.depth_m});
+    const double true_heading_rad =
+        compass_bias_rad_ == 0.0 ? c.heading_rad : c.heading_rad - compass_bias_rad_;
+    vehicle_.set_setpoint({true_heading_rad, c.speed_mps, c.depth_m});
     last_ = c;
     ++accepted_;
     return hal::Status::kOk;
@@ -102,6 +107,7 @@ class SimVehicleCommandSink final : public hal::VehicleCommandSink {
 
  private:
   Vehicle& vehicle_;
+  double compass_bias_rad_;
   hal::VehicleCommand last_{};
   std::uint64_t accepted_ = 0;
   std::uint64_t rejected_ = 0;

@@ -280,6 +280,31 @@ TEST(Dvl, WithoutNoiseTheDifferenceIsTheCurrentInTheWorldFrame) {
   EXPECT_NEAR((s.bottom_velocity_mps - s.water_velocity_mps).y, current.y, 1e-15);
 }
 
+// The instrument measures in its own frame and is rotated to the world with the compass:
+// a compass bias turns both velocities, and the flow over ground, by the bias.
+TEST(Dvl, ACompassBiasTurnsTheVelocitiesAndTheFlowByIt) {
+  DvlParams p;
+  p.bottom_noise_std_mps = 0.0;
+  p.water_noise_std_mps = 0.0;
+  const Vec2 current{1.0, 0.0};
+  const UniformCurrent flow(current);
+  const VehicleTruth v = moving_vehicle(2.0, current);
+  const double bias = 10.0 * std::numbers::pi / 180.0;
+  Dvl biased(p, 1, 2, bias);
+  biased.update(0, v, flow);
+  const Vec2 seen = biased.latest()->bottom_velocity_mps - biased.latest()->water_velocity_mps;
+  EXPECT_NEAR(std::atan2(seen.y, seen.x), bias, 1e-12);  // the flow toward +x, seen at +10 deg
+  EXPECT_NEAR(cpt::hal::norm(seen), 1.0, 1e-12);
+  const Vec2 ground = biased.latest()->bottom_velocity_mps;
+  EXPECT_NEAR(std::atan2(ground.y, ground.x),
+              std::atan2(v.ground_velocity_mps.y, v.ground_velocity_mps.x) + bias, 1e-12);
+  // No bias, no rotation at all: the samples are the truth's bits.
+  Dvl unbiased(p, 1, 2, 0.0);
+  unbiased.update(0, v, flow);
+  EXPECT_EQ(unbiased.latest()->bottom_velocity_mps, v.ground_velocity_mps);
+  EXPECT_THROW(Dvl(p, 1, 2, std::nan("")), std::invalid_argument);
+}
+
 TEST(Dvl, PingsAtItsRateAndDropsTracksAtTheConfiguredRate) {
   DvlParams p;
   EXPECT_EQ(p.ping_rate_hz, 2.5);

@@ -106,6 +106,21 @@ TEST(SimVehicleCommandSink, ForwardsFiniteSetpointsToTheAutopilots) {
   EXPECT_EQ(sink.rejected(), 2u);
 }
 
+// The vehicle's autopilot holds the set-point on a compass that reads the bias too high, so
+// the heading it flies is the set-point minus the bias; the payload's command is kept as sent.
+TEST(SimVehicleCommandSink, AVehicleWithACompassBiasFliesTheSetpointMinusIt) {
+  Vehicle vehicle(VehicleParams{});
+  SimVehicleCommandSink sink(vehicle, 0.25);
+  cpt::hal::VehicleCommand c;
+  c.heading_rad = 1.0;
+  c.speed_mps = 1.5;
+  c.depth_m = 3.0;
+  ASSERT_EQ(sink.send(c), Status::kOk);
+  EXPECT_DOUBLE_EQ(vehicle.setpoint().heading_rad, 0.75);
+  EXPECT_EQ(sink.last().heading_rad, 1.0);
+  EXPECT_EQ(vehicle.setpoint().speed_mps, 1.5);
+}
+
 TEST(SimSensors, ReportNoDataBeforeTheFirstSample) {
   Fluorometer f(FluorometerParams{}, 1, 2);
   Dvl d(DvlParams{}, 1, 2);

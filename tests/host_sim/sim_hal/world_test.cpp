@@ -162,6 +162,29 @@ TEST(World, EachPurposeHasItsOwnStream) {
   EXPECT_TRUE(chem_differs);
 }
 
+// The navigation's heading bias is the vehicle's compass error, and the compass is what the
+// DVL's velocities are rotated with and what the heading autopilot holds: the flow the payload
+// measures turns by the bias, and the vehicle flies its set-point minus the bias.
+TEST(World, TheHeadingBiasIsTheCompassOfTheDvlAndTheAutopilot) {
+  WorldConfig config;
+  config.dvl.bottom_noise_std_mps = 0.0;
+  config.dvl.water_noise_std_mps = 0.0;
+  config.navigation.heading_bias_rad = 0.2;
+  const Vec2 current{0.5, 0.2};
+  World world(std::make_unique<TestEnvironment>(current), config);
+  cpt::hal::VehicleCommand c;
+  c.heading_rad = 1.0;
+  c.speed_mps = 2.0;
+  c.depth_m = 1.0;
+  ASSERT_EQ(world.hal().vehicle_command.send(c), cpt::hal::Status::kOk);
+  world.run_for(60.0);
+  EXPECT_NEAR(world.vehicle().truth().heading_rad, 0.8, 0.01);
+  const auto& dvl = *world.dvl().latest();
+  const Vec2 flow = dvl.bottom_velocity_mps - dvl.water_velocity_mps;
+  EXPECT_NEAR(std::atan2(flow.y, flow.x), std::atan2(current.y, current.x) + 0.2, 1e-9);
+  EXPECT_NEAR(cpt::hal::norm(flow), cpt::hal::norm(current), 1e-9);
+}
+
 TEST(World, StepsInLockStepAndRunsTheFirmwareAtTheNewTime) {
   WorldConfig config;
   auto env = std::make_unique<TestEnvironment>(Vec2{0.0, 0.0});
