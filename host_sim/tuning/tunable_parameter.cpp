@@ -45,11 +45,16 @@ constexpr CatalogueEntry kEntries[] = {
     {"deadline.min_concentration", "sensor units", 6e9, 5e10, Scale::kLog10},
     {"cloverleaf.leaf_length_m", "m", 13.0, 40.0, Scale::kLinear},
     {"cloverleaf.repetitions", "", 1.0, 4.0, Scale::kLinear},
+    {"cloverleaf.leaves", "", 2.0, 5.0, Scale::kLinear},
     {"detector.threshold", "sensor units", 1e8, 1e10, Scale::kLog10},
     {"detector.response_time_s", "s", 0.0, 1.5, Scale::kLinear},
     {"find_plume.lane_spacing_m", "m", 5.0, 50.0, Scale::kLinear},
     {"find_plume.trace_threshold", "sensor units", 3e8, 5e9, Scale::kLog10},
     {"find_plume.focus_half_width_m", "m", 5.0, 50.0, Scale::kLinear},
+    {"find_plume.focus_widen_m", "m", 0.0, 20.0, Scale::kLinear},
+    // Where the lanes turn: one turning radius inside the area by default, which the paper's
+    // source at x = 10 happens to suit (README, "The source elsewhere in the area").
+    {"find_plume.edge_margin_m", "m", 5.0, 25.0, Scale::kLinear},
 };
 
 std::vector<TunableParameter> build_catalogue() {

@@ -52,12 +52,13 @@ TEST(TuningCatalogue, HoldsTheDocumentedParameters) {
             "behaviour.track_in_s, behaviour.cast_deg, near_source.concentration, "
             "near_source.upflow_shift_m, near_source.confirm_samples, deadline.min_concentration, "
             "cloverleaf.leaf_length_m, "
-            "cloverleaf.repetitions, detector.threshold, detector.response_time_s, "
-            "find_plume.lane_spacing_m, "
-            "find_plume.trace_threshold, find_plume.focus_half_width_m");
+            "cloverleaf.repetitions, cloverleaf.leaves, detector.threshold, "
+            "detector.response_time_s, find_plume.lane_spacing_m, "
+            "find_plume.trace_threshold, find_plume.focus_half_width_m, "
+            "find_plume.focus_widen_m, find_plume.edge_margin_m");
   for (const char* n :
        {"siz.n_min", "siz.n_ini", "siz.cross_flow_front_count", "near_source.confirm_samples",
-        "cloverleaf.repetitions"}) {
+        "cloverleaf.repetitions", "cloverleaf.leaves"}) {
     EXPECT_TRUE(entry(n).integer) << n;
   }
   EXPECT_FALSE(entry("siz.eps_f_m").integer);
