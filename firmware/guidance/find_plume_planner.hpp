@@ -59,8 +59,9 @@ struct FindPlumeParams {
   // ends are kept inside the lanes' area (edge_margin_m inside the operation area): the
   // point is clamped into it, and an end that would leave it is brought in along its leg,
   // which so still crosses the point. With suspected_source_downflow_m the point flown is
-  // that far down-flow of suspected_source_m (along the flow estimate when the search
-  // starts): a source's plume begins at it, so legs across the source itself meet only the
+  // that far down-flow of suspected_source_m (against the up-flow direction the search starts
+  // with: the flow estimate's, or before the first estimate the firmware's fallback, the
+  // vehicle's heading): a source's plume begins at it, so legs across the source itself meet only the
   // filaments just released there, and legs a few metres down-flow cross the young plume.
   // Traces on the way are counted but do not divert it;
   // a detection ends the search as always. It is also how the simulator measures what a

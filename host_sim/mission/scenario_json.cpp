@@ -144,6 +144,12 @@ Scenario scenario_from_json(const nlohmann::json& j) {
   Scenario s;
   JsonReader r(j, "");
   visit_top(r, s);
+  // A told firmware's suspected source is each run's own (Scenario::for_run): until then it is
+  // one the placement can give, so the firmware's check that it lies in the operation area
+  // judges a point that can be flown, not a placeholder the file need not give.
+  if (s.source_placement.tell_firmware) {
+    s.firmware.find_plume.suspected_source_m = s.source_placement.any_source(s.plume);
+  }
   JsonReader fw = r.child("firmware");
   read_firmware_params(fw, s.firmware);
   r.finish();

@@ -39,6 +39,13 @@ struct SourcePlacement {
   // (where the firmware accepts a suspected source); throws std::invalid_argument otherwise.
   void validate_told(const PlumeParams& plume, const guidance::Rect& operation_area) const;
 
+  // One source it can give, whatever the run: plume.source_m when fixed, the rectangle's
+  // corner min_m when uniform. With tell_firmware it is the firmware's suspected source until a
+  // run's own replaces it, so that a file need not name a point that is never flown.
+  hal::Vec2 any_source(const PlumeParams& plume) const {
+    return mode == Mode::kFixed ? plume.source_m : min_m;
+  }
+
   // The source of the run with this seed: plume.source_m when fixed.
   hal::Vec2 source_for_run(const PlumeParams& plume, std::uint64_t run_seed) const;
 };

@@ -294,6 +294,37 @@ TEST(ScenarioJson, AParamsFileThatMovesHomeMovesTheVehiclesStartToo) {
   EXPECT_DOUBLE_EQ(s.world.initial_pose.depth_m, 3.0);
 }
 
+// A told firmware needs no suspected source of the file's: the point it is checked with is
+// one the placement can give. A params file that narrows the operation area is checked against
+// the told sources too, and the error names it.
+TEST(ScenarioJson, AToldFirmwareIsCheckedAgainstTheToldSourcesAlsoAfterAParamsFile) {
+  const Scenario s = cpt::sim::scenario_from_json(json::parse(R"({
+      "source_placement": {"mode": "uniform", "min_m": [5, -40], "max_m": [50, 40],
+                           "tell_firmware": true},
+      "firmware": {"mission": {"area_min_m": [2, -50]},
+                   "find_plume": {"go_to_suspected_source": true}}})"));
+  EXPECT_EQ(s.firmware.find_plume.suspected_source_m, (cpt::hal::Vec2{5, -40}));
+  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  const std::filesystem::path scenario = dir / "cpt_scenario_json_test_told.json";
+  const std::filesystem::path params = dir / "cpt_scenario_json_test_told_params.json";
+  {
+    std::ofstream(scenario) << R"({"source_placement": {"mode": "uniform", "min_m": [5, -40],
+                                   "max_m": [50, 40], "tell_firmware": true}})";
+    std::ofstream(params) << R"({"mission": {"area_min_m": [20, -50]}})";
+  }
+  std::string error;
+  try {
+    (void)cpt::sim::load_scenario(scenario.string(), params.string());
+  } catch (const ScenarioError& e) {
+    error = e.what();
+  }
+  std::filesystem::remove(scenario);
+  std::filesystem::remove(params);
+  EXPECT_EQ(error, params.string() +
+                       ": source_placement.tell_firmware: min_m and max_m must lie in "
+                       "firmware.mission's operation area");
+}
+
 // The files under examples/ are what the README tells users to fly: each must load, so that a
 // change of a default or a rule (the trace threshold below the detector's, say) that would
 // refuse one is caught here instead of by a user.
