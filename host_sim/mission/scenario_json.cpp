@@ -97,6 +97,7 @@ void visit(V& v, NavigationParams& p) {
   v.degrees("heading_noise_std_deg", p.heading_noise_std_rad, 0, 180);
   v.degrees("heading_bias_deg", p.heading_bias_rad, -180, 180);
   v.number("depth_noise_std_m", p.depth_noise_std_m, 0, 1e3);
+  v.boolean("dead_reckoning", p.dead_reckoning);
   v.number("dropout_probability", p.dropout_probability, 0, 1);
 }
 

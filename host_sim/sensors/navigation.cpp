@@ -40,6 +40,15 @@ NavigationModel::NavigationModel(const NavigationParams& params, std::uint64_t n
       noise_(noise_seed),
       dropouts_(dropout_seed) {}
 
+hal::Vec2 NavigationModel::dead_reckoned(hal::Vec2 true_position_m) const {
+  const double b = params_.heading_bias_rad;
+  if (b == 0.0 || !params_.dead_reckoning) return true_position_m;  // exactly as unbiased
+  // Integrating velocities the compass turned by b turns the whole track by b about its start.
+  const hal::Vec2 d = true_position_m - origin_m_;
+  const double c = std::cos(b), s = std::sin(b);
+  return origin_m_ + hal::Vec2{c * d.x - s * d.y, s * d.x + c * d.y};
+}
+
 void NavigationModel::update(std::uint64_t now_us, const VehicleTruth& vehicle) {
   if (!clock_.due(now_us)) return;
   const double elapsed_s = static_cast<double>(now_us - last_report_us_) * 1e-6;
@@ -55,7 +64,11 @@ void NavigationModel::update(std::uint64_t now_us, const VehicleTruth& vehicle) 
   hal::NavigationSample s;
   s.time_us = now_us;
   s.valid = !lost;
-  s.position_m = vehicle.position_m + drift_m_ +
+  if (!has_origin_) {
+    origin_m_ = vehicle.position_m;
+    has_origin_ = true;
+  }
+  s.position_m = dead_reckoned(vehicle.position_m) + drift_m_ +
                  params_.position_noise_std_m * hal::Vec2{px, py};
   s.heading_rad = sensing::normalize_angle_rad(vehicle.heading_rad + params_.heading_bias_rad +
                                                params_.heading_noise_std_rad * ph);

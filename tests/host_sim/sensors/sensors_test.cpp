@@ -374,6 +374,36 @@ TEST(Navigation, SystematicDriftGrowsLinearly) {
   EXPECT_TRUE(s.valid);
 }
 
+// Dead reckoning integrates velocities the compass turned: a compass bias turns the whole
+// navigated track by the bias about where navigation began, so the error grows with the
+// distance from there (10 deg at 100 m: 17 m), whatever the path between.
+TEST(Navigation, ACompassBiasTurnsTheNavigatedTrackAboutItsStart) {
+  NavigationParams p;
+  p.position_noise_std_m = 0.0;
+  p.drift_random_walk_m_per_sqrt_s = 0.0;
+  p.heading_noise_std_rad = 0.0;
+  p.heading_bias_rad = 10.0 * std::numbers::pi / 180.0;
+  NavigationModel nav(p, 1, 2);
+  const Vec2 home{110.0, 40.0};
+  nav.update(0, vehicle_at(home, 3.0, 2.0));
+  EXPECT_EQ(nav.latest()->position_m, home);  // no error where it began
+  nav.update(1'000'000'000u, vehicle_at({60.0, 90.0}, 3.0, 2.0));
+  nav.update(2'000'000'000u, vehicle_at({10.0, 40.0}, 3.0, 2.0));
+  const Vec2 seen = nav.latest()->position_m;
+  // 100 m due -x of home, turned 10 deg counter-clockwise: (-100 cos b, -100 sin b) from home.
+  const double b = p.heading_bias_rad;
+  EXPECT_NEAR(seen.x, home.x - 100.0 * std::cos(b), 1e-9);
+  EXPECT_NEAR(seen.y, home.y - 100.0 * std::sin(b), 1e-9);
+  EXPECT_NEAR(cpt::hal::norm(seen - Vec2{10.0, 40.0}), 2.0 * 100.0 * std::sin(b / 2.0), 1e-9);
+  // Aided by fixes that do not go through the compass, the position keeps only its truth.
+  p.dead_reckoning = false;
+  NavigationModel aided(p, 1, 2);
+  aided.update(0, vehicle_at(home, 3.0, 2.0));
+  aided.update(2'000'000'000u, vehicle_at({10.0, 40.0}, 3.0, 2.0));
+  EXPECT_EQ(aided.latest()->position_m, (Vec2{10.0, 40.0}));
+  EXPECT_NEAR(aided.latest()->heading_rad, 3.0 + b - 2.0 * std::numbers::pi, 1e-12);  // biased, wrapped
+}
+
 TEST(Navigation, RandomWalkDriftVarianceGrowsWithTime) {
   // Var(drift(T)) = sigma^2 T per axis. 400 independent runs x 2 axes = 800 values: the
   // standard error of the variance is sqrt(2 / 800) = 5 %; tolerance 20 % (4 standard errors).
