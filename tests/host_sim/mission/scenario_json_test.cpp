@@ -341,7 +341,7 @@ TEST(ExampleFiles, EveryShippedParamsAndScenarioFileLoads) {
     EXPECT_NO_THROW((void)cpt::sim::load_scenario(entry.path().string(), "")) << entry.path();
     ++loaded;
   }
-  EXPECT_GE(loaded, 14u);  // the five params files and the nine scenarios
+  EXPECT_GE(loaded, 15u);  // the six params files and the nine scenarios
 }
 
 TEST(ExampleFiles, TheSmallMeanderScenarioChangesOnlyTheMeander) {
