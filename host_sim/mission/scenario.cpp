@@ -170,7 +170,12 @@ void Scenario::validate() const {
   require(world.dt_s > 0 && world.dt_s <= 0.01 + 1e-12 &&
               std::abs(steps_per_10ms - std::round(steps_per_10ms)) < 1e-6,
           "dt_s", "must be 0.01 s or a whole fraction of it (0.005, 0.0025, ...)");
-  require(hal::ok(firmware.validate()), "firmware", "invalid firmware parameters");
+  // A told firmware flies each run's source, not the point it holds until then.
+  app::PayloadParams flown = firmware;
+  if (source_placement.tell_firmware) {
+    flown.find_plume.suspected_source_m = source_placement.any_source(plume);
+  }
+  require(hal::ok(flown.validate()), "firmware", "invalid firmware parameters");
   require(std::isfinite(plume_warmup_s) && plume_warmup_s >= 0 && plume_warmup_s <= 3600,
           "plume_warmup_s", "must be in [0, 3600]");
   require(std::isfinite(success_radius_m) && success_radius_m > 0, "success_radius_m",

@@ -133,6 +133,22 @@ void validate_section(const char* section_name, const T& part) {
   }
 }
 
+// A told firmware's suspected source is each run's own (Scenario::for_run), whatever a file
+// says. Before the firmware's own rules are checked, the told sources are checked against the
+// operation area the file leaves (an error naming the placement), and the point the firmware's
+// check judges becomes one of them.
+FirmwareFixup told_source_fixup(const Scenario& s) {
+  if (!s.source_placement.tell_firmware) return {};
+  return [placement = s.source_placement, plume = s.plume](app::PayloadParams& p) {
+    try {
+      placement.validate_told(plume, p.mission.operation_area);
+    } catch (const std::invalid_argument& e) {
+      throw ScenarioError(e.what());
+    }
+    p.find_plume.suspected_source_m = placement.any_source(plume);
+  };
+}
+
 // The vehicle starts at the firmware's home, at its survey depth: whichever file set them.
 void start_at_home(Scenario& s) {
   s.world.initial_pose.position_m = s.firmware.mission.home_m;
@@ -145,14 +161,8 @@ Scenario scenario_from_json(const nlohmann::json& j) {
   Scenario s;
   JsonReader r(j, "");
   visit_top(r, s);
-  // A told firmware's suspected source is each run's own (Scenario::for_run): until then it is
-  // one the placement can give, so the firmware's check that it lies in the operation area
-  // judges a point that can be flown, not a placeholder the file need not give.
-  if (s.source_placement.tell_firmware) {
-    s.firmware.find_plume.suspected_source_m = s.source_placement.any_source(s.plume);
-  }
   JsonReader fw = r.child("firmware");
-  read_firmware_params(fw, s.firmware);
+  read_firmware_params(fw, s.firmware, told_source_fixup(s));
   r.finish();
   start_at_home(s);
   validate_section("plume", s.plume);
@@ -189,7 +199,7 @@ Scenario load_scenario_file(const std::string& path) {
 Scenario load_scenario(const std::string& scenario_file, const std::string& params_file) {
   Scenario s = scenario_file.empty() ? Scenario{} : load_scenario_file(scenario_file);
   if (!params_file.empty()) {
-    s.firmware = load_params_file(params_file, s.firmware);
+    s.firmware = load_params_file(params_file, s.firmware, told_source_fixup(s));
     start_at_home(s);
     // The rules that tie the firmware to the rest of the scenario (a told source in the
     // operation area) hold for the params file's firmware too.

@@ -113,10 +113,12 @@ void set_numeric_param(app::PayloadParams& params, std::string_view key, double 
   (void)find_numeric(params, key, NumericKeyVisitor::Op::kSet, value);
 }
 
-void read_firmware_params(JsonReader& reader, app::PayloadParams& params) {
+void read_firmware_params(JsonReader& reader, app::PayloadParams& params,
+                          const FirmwareFixup& fixup) {
   app::PayloadParams p = params;
   visit_all(reader, p);
   reader.finish();
+  if (fixup) fixup(p);
   check_cross_field(reader, p);
   params = p;
 }
@@ -133,11 +135,12 @@ namespace {
 
 // The params file `j` (named `name` in messages) read over `base`.
 app::PayloadParams params_from_json(const nlohmann::json& j, const std::string& name,
-                                    const app::PayloadParams& base) {
+                                    const app::PayloadParams& base,
+                                    const FirmwareFixup& fixup = {}) {
   try {
     JsonReader r(j, "");
     app::PayloadParams p = base;
-    read_firmware_params(r, p);
+    read_firmware_params(r, p, fixup);
     return p;
   } catch (const ScenarioError& e) {
     throw ScenarioError(name + ": " + e.what());
@@ -146,8 +149,9 @@ app::PayloadParams params_from_json(const nlohmann::json& j, const std::string& 
 
 }  // namespace
 
-app::PayloadParams load_params_file(const std::string& path, const app::PayloadParams& base) {
-  return params_from_json(parse_json_file(path), path, base);
+app::PayloadParams load_params_file(const std::string& path, const app::PayloadParams& base,
+                                    const FirmwareFixup& fixup) {
+  return params_from_json(parse_json_file(path), path, base, fixup);
 }
 
 app::PayloadParams load_params_text(std::string_view text, const std::string& name,

@@ -1,6 +1,7 @@
 #pragma once
 // The firmware's parameters (cpt::app::PayloadParams) as JSON: the "firmware" section of a
 // scenario, and on its own a params file (`cpt-sim run --params FILE`, the tuner's output).
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -12,9 +13,14 @@
 
 namespace cpt::sim {
 
-// Reads the keys present in `reader` over `params` (keys absent keep their value), then
-// checks every cross-field rule; throws ScenarioError naming the key.
-void read_firmware_params(JsonReader& reader, app::PayloadParams& params);
+// What a caller does to the parameters after their keys are read and before the cross-field
+// rules are checked (a scenario sets what it decides itself; it may throw ScenarioError).
+using FirmwareFixup = std::function<void(app::PayloadParams&)>;
+
+// Reads the keys present in `reader` over `params` (keys absent keep their value), applies
+// `fixup` if given, then checks every cross-field rule; throws ScenarioError naming the key.
+void read_firmware_params(JsonReader& reader, app::PayloadParams& params,
+                          const FirmwareFixup& fixup = {});
 nlohmann::ordered_json firmware_params_to_json(const app::PayloadParams& params);
 
 // One numeric key of a params file ("siz.eps_f_m"), as read_firmware_params checks it: a
@@ -40,7 +46,8 @@ double numeric_param_value(const app::PayloadParams& params, std::string_view ke
 void set_numeric_param(app::PayloadParams& params, std::string_view key, double value);
 
 // A params file: a JSON object with the firmware keys (as in a scenario's "firmware").
-app::PayloadParams load_params_file(const std::string& path, const app::PayloadParams& base);
+app::PayloadParams load_params_file(const std::string& path, const app::PayloadParams& base,
+                                    const FirmwareFixup& fixup = {});
 // The same for a params file's text, named `name` in messages.
 app::PayloadParams load_params_text(std::string_view text, const std::string& name,
                                     const app::PayloadParams& base);

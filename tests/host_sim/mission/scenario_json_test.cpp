@@ -229,6 +229,8 @@ TEST(ScenarioJson, WhatIsWrittenReadsBackTheSame) {
   s.source_placement.mode = cpt::sim::SourcePlacement::Mode::kUniform;
   s.source_placement.min_m = {5, -40};
   s.source_placement.tell_firmware = true;
+  // A told firmware's point is replaced when read (it is each run's source): the reader's.
+  s.firmware.find_plume.suspected_source_m = s.source_placement.any_source(s.plume);
   const json written = json::parse(cpt::sim::scenario_to_json(s).dump());
   const Scenario back = cpt::sim::scenario_from_json(written);
   EXPECT_EQ(cpt::sim::scenario_to_json(back).dump(), cpt::sim::scenario_to_json(s).dump());
@@ -304,12 +306,38 @@ TEST(ScenarioJson, AToldFirmwareIsCheckedAgainstTheToldSourcesAlsoAfterAParamsFi
       "firmware": {"mission": {"area_min_m": [2, -50]},
                    "find_plume": {"go_to_suspected_source": true}}})"));
   EXPECT_EQ(s.firmware.find_plume.suspected_source_m, (cpt::hal::Vec2{5, -40}));
+  // A point the file names is not flown either, so it is not judged: it is replaced.
+  EXPECT_EQ(cpt::sim::scenario_from_json(json::parse(R"({
+      "source_placement": {"mode": "uniform", "min_m": [5, -40], "max_m": [50, 40],
+                           "tell_firmware": true},
+      "firmware": {"find_plume": {"go_to_suspected_source": true,
+                                  "suspected_source_m": [500, 0]}}})"))
+                .firmware.find_plume.suspected_source_m,
+            (cpt::hal::Vec2{5, -40}));
+  // Told sources outside the area are refused by the placement's rule, with the oracle on or
+  // off, inline or from a params file, drawn or fixed.
+  for (const char* go_to : {"false", "true"}) {
+    EXPECT_EQ(error_of(json::parse(std::string(R"({
+        "source_placement": {"mode": "uniform", "min_m": [5, -40], "max_m": [50, 40],
+                             "tell_firmware": true},
+        "firmware": {"mission": {"area_min_m": [20, -50]},
+                     "find_plume": {"go_to_suspected_source": )") + go_to + "}}}")),
+              "source_placement.tell_firmware: min_m and max_m must lie in firmware.mission's "
+              "operation area")
+        << go_to;
+  }
+  EXPECT_EQ(error_of(json::parse(R"({"source_placement": {"tell_firmware": true},
+      "firmware": {"mission": {"area_min_m": [20, -50]},
+                   "find_plume": {"go_to_suspected_source": true}}})")),
+            "source_placement.tell_firmware: plume.source_m must lie in firmware.mission's "
+            "operation area");
   const std::filesystem::path dir = std::filesystem::temp_directory_path();
   const std::filesystem::path scenario = dir / "cpt_scenario_json_test_told.json";
   const std::filesystem::path params = dir / "cpt_scenario_json_test_told_params.json";
   {
     std::ofstream(scenario) << R"({"source_placement": {"mode": "uniform", "min_m": [5, -40],
-                                   "max_m": [50, 40], "tell_firmware": true}})";
+                                   "max_m": [50, 40], "tell_firmware": true},
+                                   "firmware": {"find_plume": {"go_to_suspected_source": true}}})";
     std::ofstream(params) << R"({"mission": {"area_min_m": [20, -50]}})";
   }
   std::string error;
