@@ -201,13 +201,6 @@ Scenario load_scenario(const std::string& scenario_file, const std::string& para
   if (!params_file.empty()) {
     s.firmware = load_params_file(params_file, s.firmware, told_source_fixup(s));
     start_at_home(s);
-    // The rules that tie the firmware to the rest of the scenario (a told source in the
-    // operation area) hold for the params file's firmware too.
-    try {
-      s.validate();
-    } catch (const std::invalid_argument& e) {
-      throw ScenarioError(params_file + ": " + e.what());
-    }
   }
   return s;
 }

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "host_sim/sensors/compass.hpp"
+
 namespace cpt::sim {
 namespace {
 
@@ -16,12 +18,6 @@ void require(bool ok, const char* field, const char* rule) {
 hal::Vec2 to_world(double psi, double fwd, double port) {
   const double c = std::cos(psi), s = std::sin(psi);
   return {c * fwd - s * port, s * fwd + c * port};
-}
-
-// A world-frame vector as a compass `bias` too far counter-clockwise sees it.
-hal::Vec2 turned(hal::Vec2 v, double bias) {
-  if (bias == 0.0) return v;  // exactly as without a bias
-  return to_world(bias, v.x, v.y);
 }
 
 }  // namespace
@@ -57,8 +53,8 @@ void Dvl::update(std::uint64_t now_us, const VehicleTruth& vehicle, const FlowFi
   const hal::Vec2 relative = vehicle.water_velocity_mps;
   const hal::Vec2 ground = relative + current;
   // Both as the instrument reports them, rotated with the biased compass.
-  const hal::Vec2 ground_seen = turned(ground, compass_bias_rad_);
-  const hal::Vec2 relative_seen = turned(relative, compass_bias_rad_);
+  const hal::Vec2 ground_seen = seen_through_compass(ground, compass_bias_rad_);
+  const hal::Vec2 relative_seen = seen_through_compass(relative, compass_bias_rad_);
   // Four normals per ping, always drawn, so the stream does not depend on the dropouts.
   const double nb_f = noise_.normal(), nb_p = noise_.normal();
   const double nw_f = noise_.normal(), nw_p = noise_.normal();

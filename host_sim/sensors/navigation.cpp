@@ -6,6 +6,7 @@
 #include <string>
 
 #include "firmware/sensing/angle.hpp"
+#include "host_sim/sensors/compass.hpp"
 
 namespace cpt::sim {
 namespace {
@@ -44,9 +45,7 @@ hal::Vec2 NavigationModel::dead_reckoned(hal::Vec2 true_position_m) const {
   const double b = params_.heading_bias_rad;
   if (b == 0.0 || !params_.dead_reckoning) return true_position_m;  // exactly as unbiased
   // Integrating velocities the compass turned by b turns the whole track by b about its start.
-  const hal::Vec2 d = true_position_m - origin_m_;
-  const double c = std::cos(b), s = std::sin(b);
-  return origin_m_ + hal::Vec2{c * d.x - s * d.y, s * d.x + c * d.y};
+  return origin_m_ + seen_through_compass(true_position_m - origin_m_, b);
 }
 
 void NavigationModel::update(std::uint64_t now_us, const VehicleTruth& vehicle) {

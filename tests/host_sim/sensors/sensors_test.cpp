@@ -263,10 +263,16 @@ TEST(Dvl, FlowEstimateIsUnbiasedWithTheConfiguredNoise) {
   EXPECT_NEAR(stats(bx).mean, 0.0, 4.0 * 0.01 / std::sqrt(kN));
 }
 
-TEST(Dvl, WithoutNoiseTheDifferenceIsTheCurrentInTheWorldFrame) {
+// A DVL without noise, whose samples are exactly what it is rotated to report.
+DvlParams noiseless_dvl() {
   DvlParams p;
   p.bottom_noise_std_mps = 0.0;
   p.water_noise_std_mps = 0.0;
+  return p;
+}
+
+TEST(Dvl, WithoutNoiseTheDifferenceIsTheCurrentInTheWorldFrame) {
+  const DvlParams p = noiseless_dvl();
   const Vec2 current{-0.4, 0.9};
   const UniformCurrent flow(current);
   Dvl dvl(p, 1, 2);
@@ -283,9 +289,7 @@ TEST(Dvl, WithoutNoiseTheDifferenceIsTheCurrentInTheWorldFrame) {
 // The instrument measures in its own frame and is rotated to the world with the compass:
 // a compass bias turns both velocities, and the flow over ground, by the bias.
 TEST(Dvl, ACompassBiasTurnsTheVelocitiesAndTheFlowByIt) {
-  DvlParams p;
-  p.bottom_noise_std_mps = 0.0;
-  p.water_noise_std_mps = 0.0;
+  const DvlParams p = noiseless_dvl();
   const Vec2 current{1.0, 0.0};
   const UniformCurrent flow(current);
   const VehicleTruth v = moving_vehicle(2.0, current);

@@ -81,13 +81,18 @@ TEST(SimWatchdog, BitesOnlyWhenArmedAndStarved) {
   EXPECT_EQ(dog.first_bite_us(), 1'110'000u);
 }
 
+cpt::hal::VehicleCommand command(double heading_rad, double speed_mps, double depth_m) {
+  cpt::hal::VehicleCommand c;
+  c.heading_rad = heading_rad;
+  c.speed_mps = speed_mps;
+  c.depth_m = depth_m;
+  return c;
+}
+
 TEST(SimVehicleCommandSink, ForwardsFiniteSetpointsToTheAutopilots) {
   Vehicle vehicle(VehicleParams{});
   SimVehicleCommandSink sink(vehicle);
-  cpt::hal::VehicleCommand c;
-  c.heading_rad = 1.0;
-  c.speed_mps = 1.5;
-  c.depth_m = 3.0;
+  cpt::hal::VehicleCommand c = command(1.0, 1.5, 3.0);
   ASSERT_EQ(sink.send(c), Status::kOk);
   EXPECT_EQ(vehicle.setpoint().heading_rad, 1.0);
   EXPECT_EQ(vehicle.setpoint().speed_mps, 1.5);
@@ -111,11 +116,7 @@ TEST(SimVehicleCommandSink, ForwardsFiniteSetpointsToTheAutopilots) {
 TEST(SimVehicleCommandSink, AVehicleWithACompassBiasFliesTheSetpointMinusIt) {
   Vehicle vehicle(VehicleParams{});
   SimVehicleCommandSink sink(vehicle, 0.25);
-  cpt::hal::VehicleCommand c;
-  c.heading_rad = 1.0;
-  c.speed_mps = 1.5;
-  c.depth_m = 3.0;
-  ASSERT_EQ(sink.send(c), Status::kOk);
+  ASSERT_EQ(sink.send(command(1.0, 1.5, 3.0)), Status::kOk);
   EXPECT_DOUBLE_EQ(vehicle.setpoint().heading_rad, 0.75);
   EXPECT_EQ(sink.last().heading_rad, 1.0);
   EXPECT_EQ(vehicle.setpoint().speed_mps, 1.5);
