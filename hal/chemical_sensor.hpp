@@ -1,6 +1,11 @@
 #pragma once
 // The single chemical sensor (a fluorometer for a dye plume). The firmware thresholds its
 // concentration into a binary detection, as the moth-inspired strategies do.
+//
+// Unlike the navigation and the DVL, whose newest sample is all that matters, every chemical
+// sample counts: a young filament may be in one sample only. So the device (a driver's receive
+// FIFO on a board) queues its samples in the order taken and the firmware drains the queue,
+// whatever its own polling period. A sample the queue has no room for is lost, and counted.
 #include <cstdint>
 
 #include "hal/status.hpp"
@@ -15,9 +20,10 @@ struct ChemicalSample {
 
 class ChemicalSensor {
  public:
-  // The newest sample. kNoData when the sensor has produced nothing since start-up. A sample
-  // is returned again until a newer one arrives; its time_us tells the consumer.
-  virtual Status latest(ChemicalSample& out) = 0;
+  // Takes the oldest sample not yet read off the queue. kNoData when none is waiting.
+  virtual Status read(ChemicalSample& out) = 0;
+  // How many samples the device lost to a full queue since start-up (saturating).
+  virtual std::uint32_t overruns() const = 0;
 
  protected:
   ~ChemicalSensor() = default;

@@ -84,8 +84,17 @@ void PayloadApp::acquire_navigation(std::uint64_t now_us) {
 }
 
 void PayloadApp::acquire_chemistry(std::uint64_t now_us) {
-  hal::ChemicalSample s{};
-  if (!hal::ok(hal_.chemical.latest(s))) return;
+  // Drains the sensor's queue, at most kChemicalReadsPerTick samples: what is left waits in the
+  // queue for the next tick, so a burst is delayed, not lost (the queue counts what it drops).
+  for (std::size_t i = 0; i < kChemicalReadsPerTick; ++i) {
+    hal::ChemicalSample s{};
+    if (!hal::ok(hal_.chemical.read(s))) break;
+    take_chemical_sample(s, now_us);
+  }
+  telemetry_.chemical_overruns = hal_.chemical.overruns();
+}
+
+void PayloadApp::take_chemical_sample(const hal::ChemicalSample& s, std::uint64_t now_us) {
   const bool located = navigation_health_.is_fresh(
       now_us, seconds_to_us(params_.mission.navigation_max_age_s));
   const sensing::SampleVerdict v =

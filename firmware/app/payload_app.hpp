@@ -4,7 +4,8 @@
 // the same object runs on the board and in the simulator's lock-step world.
 //
 //   task      period  phase  what
-//   acquire    20 ms   0 ms  read navigation, chemical sensor and DVL; vet every sample
+//   acquire    20 ms   0 ms  read navigation and DVL, drain the chemical sensor's queue; vet
+//                            every sample
 //   control   100 ms  10 ms  step the behaviours, record LCDPs + SIZ_F, guidance, command
 //   health   1000 ms  50 ms  counter snapshot to the mission log
 //
@@ -81,6 +82,7 @@ struct Telemetry {
   siz::DeadlineBasis deadline_basis = siz::DeadlineBasis::kNone;  // what the deadline rule used
   std::uint32_t near_source_rejected_non_finite = 0;  // samples the rule could not place
   // counted troubles
+  std::uint32_t chemical_overruns = 0;  // samples the sensor's queue had no room for (its count)
   std::uint32_t commands_rejected = 0;
   std::uint32_t log_records_dropped = 0;
   std::uint32_t lcdps_without_position = 0;
@@ -96,6 +98,9 @@ class PayloadApp {
  public:
   static constexpr std::size_t kLcdpCapacity = 128;
   static constexpr std::size_t kDetectionPeakCapacity = 64;
+  // The most chemical samples one acquire tick takes off the sensor's queue: 8 per 20 ms keeps
+  // up with a sensor up to 400 Hz and bounds the tick's work.
+  static constexpr std::size_t kChemicalReadsPerTick = 8;
   static constexpr std::size_t kTaskCount = 3;
   static constexpr std::size_t kControlTask = 1;  // index in kTasks, for tracing
 
@@ -129,6 +134,9 @@ class PayloadApp {
 
   void acquire_navigation(std::uint64_t now_us);
   void acquire_chemistry(std::uint64_t now_us);
+  // One sample off the sensor's queue: vetted, thresholded, the trace focus, the detection
+  // peaks and the near-source rule.
+  void take_chemical_sample(const hal::ChemicalSample& s, std::uint64_t now_us);
   void acquire_flow(std::uint64_t now_us);
   void handle_actions(std::uint8_t actions, std::uint64_t now_us);
   // Find-Plume from where the vehicle is, or (after lost contact, if so configured) from

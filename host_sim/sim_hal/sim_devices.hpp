@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <iosfwd>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -35,17 +36,48 @@ class SimClock final : public hal::Clock {
   std::uint64_t now_us_ = 0;
 };
 
+// The fluorometer's receive queue, as a board's serial driver keeps one: the World calls
+// capture() after every physics step, which queues the model's report if it is new; the
+// firmware reads them off in order. A report that finds the queue full is lost and counted.
 class SimChemicalSensor final : public hal::ChemicalSensor {
  public:
-  explicit SimChemicalSensor(const Fluorometer& model) : model_(model) {}
-  hal::Status latest(hal::ChemicalSample& out) override {
-    if (!model_.latest()) return hal::Status::kNoData;
-    out = *model_.latest();
+  static constexpr std::size_t kDefaultCapacity = 64;  // 0.64 s of a 100 Hz sensor
+
+  explicit SimChemicalSensor(const Fluorometer& model, std::size_t capacity = kDefaultCapacity)
+      : model_(model), queue_(capacity == 0 ? 1 : capacity) {}
+
+  // Queues the model's newest report unless it is the one queued last.
+  void capture() {
+    const std::optional<hal::ChemicalSample>& s = model_.latest();
+    if (!s || (captured_any_ && s->time_us == last_captured_us_)) return;
+    captured_any_ = true;
+    last_captured_us_ = s->time_us;
+    if (size_ == queue_.size()) {
+      if (overruns_ < UINT32_MAX) ++overruns_;
+      return;
+    }
+    queue_[(head_ + size_) % queue_.size()] = *s;
+    ++size_;
+  }
+
+  hal::Status read(hal::ChemicalSample& out) override {
+    if (size_ == 0) return hal::Status::kNoData;
+    out = queue_[head_];
+    head_ = (head_ + 1) % queue_.size();
+    --size_;
     return hal::Status::kOk;
   }
+  std::uint32_t overruns() const override { return overruns_; }
+  std::size_t waiting() const { return size_; }
 
  private:
   const Fluorometer& model_;
+  std::vector<hal::ChemicalSample> queue_;  // a ring: size_ samples from head_
+  std::size_t head_ = 0;
+  std::size_t size_ = 0;
+  bool captured_any_ = false;
+  std::uint64_t last_captured_us_ = 0;
+  std::uint32_t overruns_ = 0;
 };
 
 class SimFlowSensor final : public hal::FlowSensor {

@@ -75,6 +75,7 @@ void World::observe() {
   const VehicleTruth truth = vehicle_.truth();
   const std::uint64_t now = clock_.now_us();
   fluorometer_.update(now, dt_s_, truth, environment_->chemistry());
+  chemical_sensor_.capture();
   dvl_.update(now, truth, environment_->flow());
   navigation_.update(now, truth);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // A HAL whose every sample the test sets by hand, and which records what the application
 // sends. For specifying the payload application without any physics.
+#include <deque>
 #include <vector>
 
 #include "firmware/app/payload_app.hpp"
@@ -15,20 +16,23 @@ struct FakeHal final : hal::Clock,
                        hal::MissionLog,
                        hal::Watchdog {
   std::uint64_t now = 0;
-  hal::ChemicalSample chemical{};
+  std::deque<hal::ChemicalSample> chemical;  // the sensor's queue, oldest first
+  std::uint32_t chemical_overruns = 0;
   hal::DvlSample dvl{};
   hal::NavigationSample nav{};
-  bool have_chemical = false, have_dvl = false, have_nav = false;
+  bool have_dvl = false, have_nav = false;
   std::vector<hal::VehicleCommand> commands;
   std::vector<hal::LogRecord> records;
   int kicks = 0;
 
   std::uint64_t now_us() const override { return now; }
-  hal::Status latest(hal::ChemicalSample& out) override {
-    if (!have_chemical) return hal::Status::kNoData;
-    out = chemical;
+  hal::Status read(hal::ChemicalSample& out) override {
+    if (chemical.empty()) return hal::Status::kNoData;
+    out = chemical.front();
+    chemical.pop_front();
     return hal::Status::kOk;
   }
+  std::uint32_t overruns() const override { return chemical_overruns; }
   hal::Status latest(hal::DvlSample& out) override {
     if (!have_dvl) return hal::Status::kNoData;
     out = dvl;
@@ -53,15 +57,15 @@ struct FakeHal final : hal::Clock,
   app::PayloadHal payload_hal() { return {*this, *this, *this, *this, *this, *this, *this}; }
 
   // Fresh samples at `now`: the vehicle at `p` heading `heading`, the flow `flow_mps` (toward
-  // +x at 1 m/s unless a test changes it), and a concentration.
+  // +x at 1 m/s unless a test changes it), and a concentration, queued behind any chemical
+  // sample the application has not read yet.
   hal::Vec2 flow_mps{1.0, 0.0};  // the current the DVL reports (ground minus water velocity)
   void sense(hal::Vec2 p, double heading, double concentration) {
     nav = {now, p, heading, 2.0, true};
     have_nav = true;
     dvl = {now, {2.0, 0.0}, {2.0 - flow_mps.x, -flow_mps.y}, true, true};  // ground - water
     have_dvl = true;
-    chemical = {now, concentration, true};
-    have_chemical = true;
+    chemical.push_back({now, concentration, true});
   }
 
   // Runs `app`'s main loop every 10 ms for `seconds`, the samples fresh at each step as

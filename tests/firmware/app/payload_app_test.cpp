@@ -172,8 +172,8 @@ TEST_F(TraceFocusAppTest, ClearWaterAndTracesOutsideFindPlumeChangeNothing) {
 }
 
 // The same, with the fluorometer's 0.5 s response undone (detector.response_time_s). A
-// reading that jumps between two samples is compensated to about 25 times the jump (20 ms
-// apart through a 0.5 s lag), as a noise spike would be.
+// reading that jumps between two samples is compensated to about 50 times the jump (the fake
+// sensor's samples are 10 ms apart, through a 0.5 s lag), as a noise spike would be.
 struct CompensatedTraceFocusAppTest : TraceFocusAppTest {
   void SetUp() override {
     params.detector.response_time_s = 0.5;
@@ -183,9 +183,9 @@ struct CompensatedTraceFocusAppTest : TraceFocusAppTest {
     params.find_plume.trace_on_sensor_reading = true;
     ASSERT_EQ(app->configure(params), cpt::hal::Status::kOk);
   }
-  // A jump from clean water to a reading a tenth of the trace threshold: a trace only once
-  // compensated (and not a detection).
-  static constexpr double kJumpFractionOfTrace = 0.1;
+  // A jump from clean water to a reading a twentieth of the trace threshold: a trace only
+  // once compensated (2.5 times the trace threshold, not a detection).
+  static constexpr double kJumpFractionOfTrace = 0.05;
 };
 
 TEST_F(CompensatedTraceFocusAppTest, AJumpThatOnlyTheCompensationLiftsIsATraceByDefault) {
@@ -463,9 +463,8 @@ TEST_F(CompensatedNearSourceAppTest, AReadingThatRisesFasterThanTheLagAllowsDecl
   run(0.5, params.mission.home_m);
   run(0.5, {95, 40});
   ASSERT_EQ(behaviour(), Behaviour::kFindPlume);
-  // From clean water to a third of the threshold between two samples 20 ms apart (the acquire
-  // task's period): through a 0.5 s lag only a concentration about 25 times that reading rises
-  // so fast.
+  // From clean water to a third of the threshold between two samples 10 ms apart: through a
+  // 0.5 s lag only a concentration about 50 times that reading rises so fast.
   run(0.05, {30, 5}, params.near_source.concentration / 3.0);
   ASSERT_TRUE(app->telemetry().source_declared);
   EXPECT_EQ(app->telemetry().declared_by, cpt::app::DeclaredBy::kNearSource);
@@ -508,7 +507,7 @@ struct ConfirmingNearSourceAppTest : NearSourceAppTest {
 TEST_F(ConfirmingNearSourceAppTest, OneStrongSampleAloneIsNotEnough) {
   run(0.5, params.mission.home_m);
   run(0.5, {95, 40});
-  // The acquisition task runs every 20 ms: 30 ms of one strong sample is one acquisition.
+  // One strong sample, then clean water: one sample above the rule's threshold.
   for (int i = 0; i < 3; ++i) {
     hal.now += 10'000;
     hal.sense({30, 5}, 0.0, i == 0 ? strong() : 0.0);
@@ -595,7 +594,50 @@ TEST_F(AppTest, InvalidChemicalSamplesAreCountedAndNeverDetections) {
     app->run_once(hal.now);
   }
   EXPECT_NE(behaviour(), Behaviour::kTrackIn);
-  EXPECT_GT(app->detector().health().counters().rejected_non_finite, 0u);
+  EXPECT_EQ(app->detector().health().counters().rejected_non_finite, 50u);  // each one, once
+}
+
+// The fake sensor samples every 10 ms, twice per acquire task: the application drains its
+// queue, so every sample is vetted, once.
+TEST_F(AppTest, EverySampleOfASensorFasterThanTheAcquireTaskIsVetted) {
+  run(0.5, params.mission.home_m);
+  const std::uint32_t before = app->detector().health().counters().accepted;
+  run(1.0, params.mission.home_m);
+  EXPECT_EQ(app->detector().health().counters().accepted - before, 100u);
+  EXPECT_EQ(app->detector().health().counters().duplicates, 0u);
+  EXPECT_TRUE(hal.chemical.empty());
+}
+
+// A burst (a driver handing over a backlog) is read kChemicalReadsPerTick samples per acquire
+// tick, oldest first; the rest waits in the queue for the next ticks, none lost.
+TEST_F(AppTest, ABurstLongerThanOneTicksReadsWaitsForTheNextTicks) {
+  run(0.5, params.mission.home_m);
+  const std::uint32_t before = app->detector().health().counters().accepted;
+  constexpr std::size_t kPerTick = cpt::app::PayloadApp::kChemicalReadsPerTick;
+  const std::size_t burst = 2 * kPerTick + 3;
+  for (std::size_t i = 0; i < burst; ++i) {
+    hal.chemical.push_back({hal.now + 1 + i, 0.0, true});
+  }
+  hal.now += 20'000;  // the next acquire release (20 ms after the last, from t = 0)
+  hal.nav.time_us = hal.now;
+  hal.dvl.time_us = hal.now;
+  app->run_once(hal.now);
+  EXPECT_EQ(app->detector().health().counters().accepted - before, kPerTick);
+  EXPECT_EQ(hal.chemical.size(), burst - kPerTick);
+  run(0.04, params.mission.home_m);  // two more ticks, which also read the 4 samples sensed
+  EXPECT_EQ(app->detector().health().counters().accepted - before, burst + 4);
+  EXPECT_TRUE(hal.chemical.empty());
+  EXPECT_EQ(app->detector().health().counters().rejected(), 0u);
+}
+
+// Samples the sensor's queue had no room for are the HAL's to count; the telemetry carries
+// its count.
+TEST_F(AppTest, TheSensorsOverrunsReachTheTelemetry) {
+  run(0.5, params.mission.home_m);
+  EXPECT_EQ(app->telemetry().chemical_overruns, 0u);
+  hal.chemical_overruns = 7;
+  run(0.1, params.mission.home_m);
+  EXPECT_EQ(app->telemetry().chemical_overruns, 7u);
 }
 
 TEST_F(AppTest, SetPointsNeverLeaveTheGeofence) {

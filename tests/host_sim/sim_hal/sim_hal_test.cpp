@@ -132,9 +132,66 @@ TEST(SimSensors, ReportNoDataBeforeTheFirstSample) {
   cpt::hal::ChemicalSample cs;
   cpt::hal::DvlSample ds;
   cpt::hal::NavigationSample ns;
-  EXPECT_EQ(chem.latest(cs), Status::kNoData);
+  EXPECT_EQ(chem.read(cs), Status::kNoData);
   EXPECT_EQ(flow.latest(ds), Status::kNoData);
   EXPECT_EQ(nav.latest(ns), Status::kNoData);
+}
+
+// The fluorometer's receive queue: each new report queued once, read oldest first; a report
+// that finds the queue full is lost and counted, the queued ones kept.
+class Uniform final : public ChemicalField {
+ public:
+  double concentration_at(double, double, double) const override { return 5.0; }
+};
+
+struct ChemicalQueue : ::testing::Test {
+  // A 100 Hz fluorometer stepped every 10 ms: a report on every step.
+  ChemicalQueue() : model(params(), 1, 2) {}
+  static FluorometerParams params() {
+    FluorometerParams p;
+    p.sample_rate_hz = 100.0;
+    return p;
+  }
+  void step(SimChemicalSensor& sensor) {
+    model.update(now_us, 0.01, VehicleTruth{}, field);
+    sensor.capture();
+    sensor.capture();  // a second look at the same report queues nothing
+    now_us += 10'000;
+  }
+  Uniform field;
+  Fluorometer model;
+  std::uint64_t now_us = 0;
+};
+
+TEST_F(ChemicalQueue, EveryReportIsReadOnceInTheOrderTaken) {
+  SimChemicalSensor sensor(model, 8);
+  for (int i = 0; i < 5; ++i) step(sensor);
+  EXPECT_EQ(sensor.waiting(), 5u);
+  cpt::hal::ChemicalSample s;
+  for (std::uint64_t i = 0; i < 5; ++i) {
+    ASSERT_EQ(sensor.read(s), Status::kOk);
+    EXPECT_EQ(s.time_us, i * 10'000);
+    EXPECT_EQ(s.concentration, 5.0);
+  }
+  EXPECT_EQ(sensor.read(s), Status::kNoData);
+  EXPECT_EQ(sensor.overruns(), 0u);
+}
+
+TEST_F(ChemicalQueue, AReportThatFindsTheQueueFullIsCountedAndTheQueuedOnesKept) {
+  SimChemicalSensor sensor(model, 4);
+  for (int i = 0; i < 7; ++i) step(sensor);
+  EXPECT_EQ(sensor.waiting(), 4u);
+  EXPECT_EQ(sensor.overruns(), 3u);
+  cpt::hal::ChemicalSample s;
+  ASSERT_EQ(sensor.read(s), Status::kOk);
+  EXPECT_EQ(s.time_us, 0u);  // the oldest stays first
+  step(sensor);              // room again: the next report is queued behind the rest
+  EXPECT_EQ(sensor.waiting(), 4u);
+  EXPECT_EQ(sensor.overruns(), 3u);
+  for (std::uint64_t t : {10'000u, 20'000u, 30'000u, 70'000u}) {
+    ASSERT_EQ(sensor.read(s), Status::kOk);
+    EXPECT_EQ(s.time_us, t);
+  }
 }
 
 }  // namespace

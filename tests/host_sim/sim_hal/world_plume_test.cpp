@@ -39,7 +39,7 @@ Record run(std::uint64_t seed) {
   std::uint64_t last_report = 1;
   FunctionTick fw([&](std::uint64_t now) {
     cpt::hal::ChemicalSample c;
-    if (hal.chemical.latest(c) == Status::kOk && c.valid && c.time_us != last_report) {
+    if (hal.chemical.read(c) == Status::kOk && c.valid && c.time_us != last_report) {
       last_report = c.time_us;
       ++r.reports;
       // The report is the plume's concentration at the sensor's mounting point, now.

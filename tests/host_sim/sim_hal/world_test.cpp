@@ -77,7 +77,7 @@ class ZigZagFirmware final : public FirmwareTick {
       seen.push_back(static_cast<double>(dvl.time_us));
     }
     cpt::hal::ChemicalSample chem;
-    if (hal_.chemical.latest(chem) == Status::kOk) {
+    if (hal_.chemical.read(chem) == Status::kOk) {
       seen.push_back(chem.concentration);
       if (chem.valid && chem.concentration > 50.0) {
         (void)hal_.log.write({now_us, cpt::hal::LogEvent::kDetection,
@@ -213,9 +213,14 @@ TEST(World, StepsInLockStepAndRunsTheFirmwareAtTheNewTime) {
   cpt::hal::DvlSample dvl;
   ASSERT_EQ(world.hal().flow.latest(dvl), Status::kOk);
   EXPECT_EQ(dvl.time_us, 800'000u);  // 2.5 Hz: 0, 0.4, 0.8 s
+  // 10 Hz: the reports of 0, 0.1, ..., 1.0 s wait in the fluorometer's queue, in order.
   cpt::hal::ChemicalSample chem;
-  ASSERT_EQ(world.hal().chemical.latest(chem), Status::kOk);
-  EXPECT_EQ(chem.time_us, 1'000'000u);  // 10 Hz
+  for (std::uint64_t i = 0; i <= 10; ++i) {
+    ASSERT_EQ(world.hal().chemical.read(chem), Status::kOk);
+    EXPECT_EQ(chem.time_us, i * 100'000u);
+  }
+  EXPECT_EQ(world.hal().chemical.read(chem), Status::kNoData);
+  EXPECT_EQ(world.hal().chemical.overruns(), 0u);
 }
 
 TEST(World, TheFirmwareSteersTheVehicleThroughTheHal) {
