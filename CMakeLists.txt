@@ -20,6 +20,13 @@ if(CPT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Determinism across targets: GCC's C++ default is -ffp-contract=fast, which fuses a*b+c into
+# one FMA wherever the target has one. aarch64 always has it, x86-64 without -march does not,
+# so the same firmware would round differently on the payload board and on the PC that tuned
+# it (on near-tied LCDPs SIZ_F then picks another one). Off everywhere, each operation rounds
+# as written, on every target and in every plume SIMD clone (host_sim/plume).
+add_compile_options(-ffp-contract=off)
+
 include(cmake/CptWarnings.cmake)
 
 add_subdirectory(hal)

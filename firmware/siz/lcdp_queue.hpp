@@ -16,6 +16,7 @@
 #include "firmware/siz/lcdp.hpp"
 #include "firmware/siz/overwriting_ring.hpp"
 #include "hal/status.hpp"
+#include "hal/vec2.hpp"
 
 namespace cpt::siz {
 
@@ -66,7 +67,8 @@ class LcdpQueue {
       sy += std::sin(a);
     }
     const double n = static_cast<double>(count);
-    if (count == 0 || std::hypot(sx, sy) < kMinMeanResultant * n) return hal::Status::kNoData;
+    // hal::norm, not std::hypot: correctly rounded on every target (sensing/flow_estimator.cpp).
+    if (count == 0 || hal::norm({sx, sy}) < kMinMeanResultant * n) return hal::Status::kNoData;
     out = sensing::direction_rad(sx, sy);  // folds atan2's -pi onto +pi
     return hal::Status::kOk;
   }

@@ -19,10 +19,8 @@ cpt_host_rules(cpt_plume)
 # Neither changes results (no -ffast-math): Debug, RelWithDebInfo and every clone give the
 # same bits for a seed (checked on this machine: baseline, AVX-512 clone and -O0 agree).
 target_compile_options(cpt_plume PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3> -fno-math-errno)
-# Determinism: GCC's C++ default is -ffp-contract=fast, which fuses a*b+c into an FMA wherever
-# the target has one, so the AVX2/AVX-512 clones (simd_clones.hpp) would round differently
-# from the baseline. Off, every clone gives the same bits.
-target_compile_options(cpt_plume PRIVATE -ffp-contract=off)
+# Determinism: the top-level -ffp-contract=off keeps the AVX2/AVX-512 clones (simd_clones.hpp),
+# which have FMA, rounding as the baseline does; with contraction every clone would differ.
 option(CPT_PLUME_SIMD_CLONES "Build the plume model's hot loops for AVX2 and AVX-512 too (x86-64, GCC)" ON)
 if(CPT_PLUME_SIMD_CLONES)
   target_compile_definitions(cpt_plume PRIVATE CPT_PLUME_SIMD_CLONES=1)

@@ -15,6 +15,7 @@ cpt_add_test(behaviour_test
   LIBS cpt::firmware)
 cpt_add_test(guidance_test SOURCES guidance/guidance_test.cpp LIBS cpt::firmware)
 cpt_add_test(payload_app_test SOURCES app/payload_app_test.cpp app/payload_app_deadline_test.cpp
+  app/cross_target_bits_test.cpp
   LIBS cpt::firmware)
 cpt_add_test(config_test
   SOURCES config/params_text_reader_test.cpp config/params_blob_test.cpp
