@@ -15,7 +15,7 @@ enum class LogEvent : std::uint16_t {
   kLcdp,               // values: x, y, up-flow direction (rad), sequence
   kSourceDeclared,     // values: x, y, rule (app::DeclaredBy: 1 SIZ_F, 2 near-source), LCDPs queued
   kFault,              // values: fault code, detail
-  kCounterSnapshot,    // values: counter id, value
+  kCounterSnapshot,    // values: LCDPs, chemical, DVL and navigation samples rejected
 };
 
 struct LogRecord {

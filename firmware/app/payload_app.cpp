@@ -26,6 +26,17 @@ sensing::ContentCheck check_navigation(const hal::NavigationSample& s) {
   return sensing::ContentCheck::kOk;
 }
 
+// Whether a sensor read gave a sample. Nothing new (kNoData, kWouldBlock) is the normal case of
+// a poll; anything else is the device's fault, counted in `errors` (the timeouts and
+// freshness checks then see the sensor as silent).
+bool read_succeeded(hal::Status s, std::uint32_t& errors) {
+  if (hal::ok(s)) return true;
+  if (s != hal::Status::kNoData && s != hal::Status::kWouldBlock) {
+    sensing::saturating_increment(errors);
+  }
+  return false;
+}
+
 }  // namespace
 
 PayloadApp::PayloadApp(const PayloadHal& hal) : hal_(hal), scheduler_(kTasks, hal.clock, *this) {}
@@ -33,37 +44,61 @@ PayloadApp::PayloadApp(const PayloadHal& hal) : hal_(hal), scheduler_(kTasks, ha
 hal::Status PayloadApp::configure(const PayloadParams& params) {
   if (!hal::ok(params.validate())) return hal::Status::kInvalidArgument;
   const MissionParams& m = params.mission;
-  // Configure every module; any refusal leaves the application unconfigured.
+  // Configure copies of the modules and keep them only when every one accepts: a refused set
+  // leaves the application exactly as it was (unconfigured, or flying the previous set).
+  sensing::ChemicalDetector detector = detector_;
+  sensing::FlowEstimator flow = flow_;
+  siz::SizF<kLcdpCapacity> siz = siz_;
+  siz::NearSourceRule near_source = near_source_;
+  guidance::Geofence geofence = geofence_;
+  guidance::FindPlumePlanner find_plume = find_plume_;
+  guidance::CloverleafPlanner cloverleaf = cloverleaf_;
+  guidance::WaypointFollower follower = follower_;
   const hal::Status steps[] = {
-      detector_.configure(params.detector),
-      flow_.configure(params.flow),
-      siz_.configure(params.siz),
-      near_source_.configure(params.near_source),
-      geofence_.configure(m.operation_area, m.home_m, m.geofence_margin_m),
-      find_plume_.configure(params.find_plume, m.operation_area),
-      cloverleaf_.configure(params.cloverleaf),
-      follower_.configure(params.waypoint),
+      detector.configure(params.detector),
+      flow.configure(params.flow),
+      siz.configure(params.siz),
+      near_source.configure(params.near_source),
+      geofence.configure(m.operation_area, m.home_m, m.geofence_margin_m),
+      find_plume.configure(params.find_plume, m.operation_area),
+      cloverleaf.configure(params.cloverleaf),
+      follower.configure(params.waypoint),
   };
   for (const hal::Status s : steps) {
-    if (!hal::ok(s)) {
-      configured_ = false;
-      return hal::Status::kInvalidArgument;
-    }
+    if (!hal::ok(s)) return hal::Status::kInvalidArgument;
   }
+  detector_ = detector;
+  flow_ = flow;
+  siz_ = siz;
+  near_source_ = near_source;
+  geofence_ = geofence;
+  find_plume_ = find_plume;
+  cloverleaf_ = cloverleaf;
+  follower_ = follower;
   params_ = params;
   // Enter the search area at its point nearest home, inset like the search lanes.
   entry_point_m_ = guidance::clamp_into(
       guidance::inset(m.operation_area, params.find_plume.edge_margin_m), m.home_m);
   configured_ = true;
   if (m.auto_start) start_requested_ = true;
-  (void)hal_.watchdog.arm(1000);  // a board without a watchdog reports kNotReady: harmless
+  arm_watchdog();
   return hal::Status::kOk;
 }
 
+void PayloadApp::arm_watchdog() {
+  const hal::Status s = hal_.watchdog.arm(kWatchdogTimeoutMs);
+  // A board without a watchdog reports kNotReady: nothing to arm, nothing wrong.
+  if (hal::ok(s) || s == hal::Status::kNotReady) return;
+  sensing::saturating_increment(telemetry_.watchdog_arm_failures);
+  log(hal::LogEvent::kFault, static_cast<double>(FaultCode::kWatchdogArm),
+      static_cast<double>(s));
+}
+
+// The watchdog is kicked by the control task alone, never here: a pass that runs no task (a
+// clock that stepped back, which the scheduler refuses to run on) must let it bite.
 void PayloadApp::run_once(std::uint64_t now_us) {
-  hal_.watchdog.kick();
   if (!configured_) return;
-  (void)scheduler_.run_once(now_us);
+  (void)scheduler_.run_once(now_us);  // a clock fault is the scheduler's count
 }
 
 // ---- acquisition --------------------------------------------------------------------------
@@ -76,7 +111,7 @@ void PayloadApp::acquire_task(PayloadApp& app, std::uint64_t now_us) {
 
 void PayloadApp::acquire_navigation(std::uint64_t now_us) {
   hal::NavigationSample s{};
-  if (!hal::ok(hal_.navigation.latest(s))) return;  // nothing yet: the timeout will tell
+  if (!read_succeeded(hal_.navigation.latest(s), telemetry_.navigation_device_errors)) return;
   const std::uint64_t max_age = seconds_to_us(params_.mission.navigation_max_age_s);
   if (sensing::accepted(navigation_health_.vet(s.time_us, now_us, max_age, check_navigation(s)))) {
     navigation_ = s;
@@ -88,7 +123,7 @@ void PayloadApp::acquire_chemistry(std::uint64_t now_us) {
   // queue for the next tick, so a burst is delayed, not lost (the queue counts what it drops).
   for (std::size_t i = 0; i < kChemicalReadsPerTick; ++i) {
     hal::ChemicalSample s{};
-    if (!hal::ok(hal_.chemical.read(s))) break;
+    if (!read_succeeded(hal_.chemical.read(s), telemetry_.chemical_device_errors)) break;
     take_chemical_sample(s, now_us);
   }
   telemetry_.chemical_overruns = hal_.chemical.overruns();
@@ -148,7 +183,7 @@ void PayloadApp::declare_source(hal::Vec2 source_m, DeclaredBy rule, std::uint64
 
 void PayloadApp::acquire_flow(std::uint64_t now_us) {
   hal::DvlSample s{};
-  if (!hal::ok(hal_.flow.latest(s))) return;
+  if (!read_succeeded(hal_.flow.latest(s), telemetry_.dvl_device_errors)) return;
   (void)flow_.update(s, now_us);  // every verdict is counted by the estimator's health
 }
 
@@ -203,7 +238,9 @@ void PayloadApp::handle_actions(std::uint8_t actions, std::uint64_t now_us) {
   if (actions & behaviour::kActionRecordLcdp) record_lcdp(now_us);
   if (actions & behaviour::kActionStartCloverleaf) {
     const sensing::Detection& d = detector_.last_located_detection();
-    const hal::Vec2 centre = d.has_position ? d.position_m : navigation_.position_m;
+    const bool newest_located =
+        d.has_position && d.time_us == detector_.last_detection().time_us;
+    const hal::Vec2 centre = newest_located ? d.position_m : navigation_.position_m;
     cloverleaf_.start(centre, current_upflow(now_us) + std::numbers::pi);
   }
   if (actions & behaviour::kActionStartFindPlume) start_find_plume(now_us);
@@ -226,7 +263,9 @@ void PayloadApp::start_find_plume(std::uint64_t now_us) {
 
 void PayloadApp::record_lcdp(std::uint64_t now_us) {
   const sensing::Detection& d = detector_.last_located_detection();
-  if (!d.has_position) {
+  // The last detection must be the located one: an older detection's place is not where the
+  // contact was lost (the newest came while navigation was stale).
+  if (!d.has_position || d.time_us != detector_.last_detection().time_us) {
     sensing::saturating_increment(telemetry_.lcdps_without_position);
     return;
   }
@@ -300,7 +339,7 @@ hal::Vec2 PayloadApp::goal_for_behaviour(hal::Vec2 p, bool& waypoint_goal) const
       const double offset = machine_.behaviour == Behaviour::kTrackIn
                                 ? params_.behaviour.beta_rad
                                 : params_.behaviour.cast_rad;
-      const double heading = upflow_rad_ + machine_.side * offset;
+      const double heading = last_upflow() + machine_.side * offset;
       return p + params_.mission.lookahead_m * guidance::unit(heading);
     }
     case Behaviour::kIdle:
@@ -374,11 +413,12 @@ void PayloadApp::send_command(const hal::VehicleCommand& command) {
       machine_.behaviour == Behaviour::kFindPlume ? find_plume_.suspected_source_passes_left()
                                                   : std::uint8_t{0};
   telemetry_.over_time = machine_.over_time;
-  telemetry_.navigation_ok = navigation_health_.has_accepted();
+  telemetry_.navigation_ok = navigation_health_.is_fresh(
+      command.time_us, seconds_to_us(params_.mission.navigation_max_age_s));
   telemetry_.navigation = navigation_;
-  telemetry_.detecting = detector_.newest_is_detection();
+  telemetry_.detecting = detector_.detecting(command.time_us);
   telemetry_.concentration = detector_.newest_concentration();
-  telemetry_.upflow_rad = upflow_rad_;
+  telemetry_.upflow_rad = last_upflow();
 }
 
 // ---- health -------------------------------------------------------------------------------

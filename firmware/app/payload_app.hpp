@@ -14,6 +14,7 @@
 #include <cstdint>
 
 #include "firmware/app/declared_by.hpp"
+#include "firmware/app/fault_code.hpp"
 #include "firmware/app/payload_params.hpp"
 #include "firmware/behaviour/behaviour_machine.hpp"
 #include "firmware/guidance/cloverleaf_planner.hpp"
@@ -55,14 +56,15 @@ struct Telemetry {
   std::uint64_t mission_start_us = 0;
   bool over_time = false;
   // belief about the vehicle and the water
-  bool navigation_ok = false;
+  bool navigation_ok = false;  // a navigation sample no older than mission.navigation_max_age_s
   hal::NavigationSample navigation{};
-  bool detecting = false;
+  bool detecting = false;  // the newest chemical sample, still fresh, is a detection
   // The newest accepted concentration, with the sensor's lag undone when
   // detector.response_time_s > 0 (what the thresholds saw).
   double concentration = 0.0;
   sensing::FlowEstimate flow{};
-  double upflow_rad = 0.0;  // the one guidance uses (the last valid estimate)
+  double upflow_rad = 0.0;  // the one guidance uses: the last valid estimate, before the
+                            // first one the vehicle's heading
   // what the application asks for
   hal::VehicleCommand command{};
   hal::Vec2 goal_m{};
@@ -83,9 +85,14 @@ struct Telemetry {
   std::uint32_t near_source_rejected_non_finite = 0;  // samples the rule could not place
   // counted troubles
   std::uint32_t chemical_overruns = 0;  // samples the sensor's queue had no room for (its count)
+  // Sensor reads that failed (the device's error: not "nothing new"), per sensor.
+  std::uint32_t navigation_device_errors = 0;
+  std::uint32_t chemical_device_errors = 0;
+  std::uint32_t dvl_device_errors = 0;
+  std::uint32_t watchdog_arm_failures = 0;  // logged as FaultCode::kWatchdogArm
   std::uint32_t commands_rejected = 0;
   std::uint32_t log_records_dropped = 0;
-  std::uint32_t lcdps_without_position = 0;
+  std::uint32_t lcdps_without_position = 0;  // not recorded: the last detection had no position
   std::uint32_t lcdps_overwritten = 0;
   std::uint32_t detection_peaks_overwritten = 0;
   std::uint32_t detection_peaks_rejected_non_finite = 0;
@@ -102,12 +109,16 @@ class PayloadApp {
   // up with a sensor up to 400 Hz and bounds the tick's work.
   static constexpr std::size_t kChemicalReadsPerTick = 8;
   static constexpr std::size_t kTaskCount = 3;
+  // Ten control periods: a control task that stops running (a stuck task, a clock that
+  // stepped back) resets the board within a second.
+  static constexpr std::uint32_t kWatchdogTimeoutMs = 1000;
   static constexpr std::size_t kControlTask = 1;  // index in kTasks, for tracing
 
   explicit PayloadApp(const PayloadHal& hal);
 
-  // Validates and applies every parameter; kInvalidArgument leaves the application
-  // unconfigured (it then runs nothing but the watchdog kick) or as it was.
+  // Validates and applies every parameter; kInvalidArgument leaves the application as it was:
+  // unconfigured (running nothing) before the first accepted set, flying the previous one
+  // after it. Arms the watchdog, which the control task then kicks.
   hal::Status configure(const PayloadParams& params);
   bool configured() const { return configured_; }
 
@@ -132,6 +143,7 @@ class PayloadApp {
   static void control_task(PayloadApp& app, std::uint64_t now_us);
   static void health_task(PayloadApp& app, std::uint64_t now_us);
 
+  void arm_watchdog();
   void acquire_navigation(std::uint64_t now_us);
   void acquire_chemistry(std::uint64_t now_us);
   // One sample off the sensor's queue: vetted, thresholded, the trace focus, the detection
@@ -168,6 +180,9 @@ class PayloadApp {
       {"control", 100'000, 5'000, 10'000, &PayloadApp::control_task},
       {"health", 1'000'000, 2'000, 50'000, &PayloadApp::health_task},
   }};
+  static_assert(sched::is_valid_task_table<PayloadApp>(kTasks));
+  static_assert(kTasks[kControlTask].period_us * 5 <= kWatchdogTimeoutMs * 1000ull,
+                "the control task kicks the watchdog well within its timeout");
 
   PayloadHal hal_;
   PayloadParams params_{};

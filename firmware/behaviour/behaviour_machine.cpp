@@ -65,7 +65,7 @@ Event derive_event(const MachineState& state, const BehaviourInputs& in,
       {Event::kArrived, in.goal_reached},
       {Event::kReacquireDone, in.reacquire_done},
       {Event::kReported, s.behaviour == Behaviour::kDeclareSource},
-      {Event::kStart, in.start_command},
+      {Event::kStart, in.start_command && in.navigation_ok},  // no mission blind
   }};
   for (const auto& [event, applies] : candidates) {
     if (applies && has_transition(s.behaviour, event)) return event;

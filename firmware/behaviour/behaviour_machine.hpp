@@ -4,9 +4,10 @@
 // state: the same sequence of inputs gives the same behaviours bit for bit.
 //
 // Each step derives at most one event: the highest-priority one that has a transition from
-// the current behaviour in kTransitions. Priority, highest first: navigation lost, time up,
-// source declared, detection, Track-In expired / contact lost, arrived, reacquire done,
-// reported, start.
+// the current behaviour in kTransitions. Priority, highest first: navigation lost, source
+// declared (a declaration made before this step was made in time), time up, detection,
+// Track-In expired / contact lost, arrived, reacquire done, reported, start (only with
+// navigation: Idle waits for it).
 #include <cstdint>
 
 #include "firmware/behaviour/behaviour.hpp"

@@ -17,8 +17,8 @@ using B = Behaviour;
 using E = Event;
 
 inline constexpr std::array kTransitions = std::to_array<Transition>({
+    // Idle is stopped already: without navigation it waits (the start waits for navigation).
     {B::kIdle, E::kStart, B::kTransit},
-    {B::kIdle, E::kNavigationLost, B::kAbort},
 
     {B::kTransit, E::kArrived, B::kFindPlume},
     {B::kTransit, E::kDetection, B::kTrackIn},  // crossing the plume on the way in

@@ -21,12 +21,18 @@ struct FakeHal final : hal::Clock,
   hal::DvlSample dvl{};
   hal::NavigationSample nav{};
   bool have_dvl = false, have_nav = false;
+  // A device fault to report instead of the sample (kOk: none), per sensor, and the
+  // watchdog's answer to arm().
+  hal::Status chemical_fault = hal::Status::kOk, dvl_fault = hal::Status::kOk,
+              nav_fault = hal::Status::kOk, arm_answer = hal::Status::kOk;
+  int arms = 0;
   std::vector<hal::VehicleCommand> commands;
   std::vector<hal::LogRecord> records;
   int kicks = 0;
 
   std::uint64_t now_us() const override { return now; }
   hal::Status read(hal::ChemicalSample& out) override {
+    if (!hal::ok(chemical_fault)) return chemical_fault;
     if (chemical.empty()) return hal::Status::kNoData;
     out = chemical.front();
     chemical.pop_front();
@@ -34,11 +40,13 @@ struct FakeHal final : hal::Clock,
   }
   std::uint32_t overruns() const override { return chemical_overruns; }
   hal::Status latest(hal::DvlSample& out) override {
+    if (!hal::ok(dvl_fault)) return dvl_fault;
     if (!have_dvl) return hal::Status::kNoData;
     out = dvl;
     return hal::Status::kOk;
   }
   hal::Status latest(hal::NavigationSample& out) override {
+    if (!hal::ok(nav_fault)) return nav_fault;
     if (!have_nav) return hal::Status::kNoData;
     out = nav;
     return hal::Status::kOk;
@@ -51,7 +59,10 @@ struct FakeHal final : hal::Clock,
     records.push_back(r);
     return hal::Status::kOk;
   }
-  hal::Status arm(std::uint32_t) override { return hal::Status::kOk; }
+  hal::Status arm(std::uint32_t) override {
+    ++arms;
+    return arm_answer;
+  }
   void kick() override { ++kicks; }
 
   app::PayloadHal payload_hal() { return {*this, *this, *this, *this, *this, *this, *this}; }

@@ -63,7 +63,107 @@ TEST_F(AppTest, RejectsInvalidParametersAndThenRunsNothing) {
   other.sense({0, 0}, 0, 0);
   bad.run_once(10'000);
   EXPECT_TRUE(other.commands.empty());
-  EXPECT_EQ(other.kicks, 1);  // the watchdog is still kicked
+  EXPECT_EQ(other.arms, 0);  // no watchdog armed, none kicked
+  EXPECT_EQ(other.kicks, 0);
+}
+
+// A refused set, whichever module refuses it, changes nothing: the application flies on with
+// the set it had (here a detector threshold raised in the same set as a queue it cannot hold).
+TEST_F(AppTest, ARefusedSetLeavesThePreviousOneFlying) {
+  run(0.5, params.mission.home_m);
+  PayloadParams refused = params;
+  refused.detector.threshold = 1e12;
+  refused.siz.n_ini = PayloadApp::kLcdpCapacity + 1;
+  refused.siz.n_min = 3;
+  EXPECT_EQ(app->configure(refused), cpt::hal::Status::kInvalidArgument);
+  EXPECT_TRUE(app->configured());
+  run(0.3, {50, 0}, 1e11);  // above the old threshold, below the refused one
+  EXPECT_EQ(behaviour(), Behaviour::kTrackIn);
+}
+
+// The watchdog is armed by configure() and kicked by the control task: a clock that steps
+// back, on which the scheduler runs nothing, stops the kicks so that the watchdog resets the
+// board instead of leaving it holding its last set-point.
+TEST_F(AppTest, AClockThatStepsBackStopsKickingTheWatchdog) {
+  EXPECT_EQ(hal.arms, 1);
+  run(1.0, params.mission.home_m);
+  EXPECT_EQ(hal.kicks, 10);  // every control step, 10 a second
+  const std::size_t commands = hal.commands.size();
+  hal.now -= 500'000;
+  run(0.4, params.mission.home_m);  // still behind the newest time the scheduler saw
+  EXPECT_EQ(hal.kicks, 10);
+  EXPECT_EQ(hal.commands.size(), commands);
+  EXPECT_EQ(app->scheduler().clock_faults(), 40u);
+}
+
+TEST_F(AppTest, AWatchdogThatRefusesToArmIsCountedAndLogged) {
+  cpt::test::FakeHal other;
+  other.arm_answer = cpt::hal::Status::kIoError;
+  PayloadApp a(other.payload_hal());
+  ASSERT_EQ(a.configure(params), cpt::hal::Status::kOk);  // the mission can still fly
+  EXPECT_EQ(a.telemetry().watchdog_arm_failures, 1u);
+  ASSERT_FALSE(other.records.empty());
+  EXPECT_EQ(other.records.back().event, cpt::hal::LogEvent::kFault);
+  EXPECT_EQ(other.records.back().values[0],
+            static_cast<double>(cpt::app::FaultCode::kWatchdogArm));
+  // A board without a watchdog answers kNotReady: nothing wrong.
+  cpt::test::FakeHal none;
+  none.arm_answer = cpt::hal::Status::kNotReady;
+  PayloadApp b(none.payload_hal());
+  ASSERT_EQ(b.configure(params), cpt::hal::Status::kOk);
+  EXPECT_EQ(b.telemetry().watchdog_arm_failures, 0u);
+  EXPECT_TRUE(none.records.empty());
+}
+
+// A payload that boots before the vehicle computer publishes navigation waits in Idle, and
+// starts once navigation arrives.
+TEST(AppStart, WithoutNavigationTheStartWaitsForIt) {
+  cpt::test::FakeHal hal;
+  PayloadApp app(hal.payload_hal());
+  ASSERT_EQ(app.configure(PayloadParams{}), cpt::hal::Status::kOk);  // auto_start
+  for (int i = 0; i < 800; ++i) {  // 8 s: longer than the navigation timeout
+    hal.now += 10'000;
+    app.run_once(hal.now);
+  }
+  EXPECT_EQ(app.telemetry().behaviour, Behaviour::kIdle);
+  EXPECT_FALSE(app.telemetry().mission_started);
+  hal.run(app, 0.5, PayloadParams{}.mission.home_m, 0.0, 0.0);
+  EXPECT_EQ(app.telemetry().behaviour, Behaviour::kTransit);
+  EXPECT_TRUE(app.telemetry().mission_started);
+}
+
+// A sensor read that fails for the device's own reason is counted per sensor; "nothing new"
+// is not a fault.
+TEST_F(AppTest, SensorDeviceErrorsAreCountedPerSensor) {
+  run(0.5, params.mission.home_m);
+  const auto& t = app->telemetry();
+  EXPECT_EQ(t.chemical_device_errors + t.dvl_device_errors + t.navigation_device_errors, 0u);
+  hal.chemical_fault = cpt::hal::Status::kIoError;
+  hal.dvl_fault = cpt::hal::Status::kCorrupt;
+  run(0.2, params.mission.home_m);  // 10 acquire ticks
+  EXPECT_EQ(t.chemical_device_errors, 10u);
+  EXPECT_EQ(t.dvl_device_errors, 10u);
+  EXPECT_EQ(t.navigation_device_errors, 0u);
+  hal.nav_fault = cpt::hal::Status::kStale;
+  run(0.2, params.mission.home_m);
+  EXPECT_EQ(t.navigation_device_errors, 10u);
+  hal.chemical_fault = cpt::hal::Status::kWouldBlock;  // busy, nothing new: no fault
+  run(0.2, params.mission.home_m);
+  EXPECT_EQ(t.chemical_device_errors, 20u);
+}
+
+// Telemetry's health is current: navigation_ok and detecting go false once their samples age.
+TEST_F(AppTest, TelemetrySaysWhenNavigationAndTheDetectionAreNoLongerFresh) {
+  run(0.5, params.mission.home_m);
+  run(0.2, {50, 0}, 1e11);  // a control step (every 100 ms) after the first detection
+  EXPECT_TRUE(app->telemetry().navigation_ok);
+  EXPECT_TRUE(app->telemetry().detecting);
+  for (int i = 0; i < 150; ++i) {  // 1.5 s of silence from every sensor
+    hal.now += 10'000;
+    app->run_once(hal.now);
+  }
+  EXPECT_FALSE(app->telemetry().navigation_ok);
+  EXPECT_FALSE(app->telemetry().detecting);
 }
 
 TEST_F(AppTest, ADetectionStartsTrackInTowardUpFlowWithTheOffset) {
@@ -99,6 +199,50 @@ TEST_F(AppTest, LosingContactForLambdaRecordsAnLcdpAtTheLastDetection) {
   // The cloverleaf's first leaf points down-flow (+x) from the LCDP.
   const Vec2 g = app->telemetry().goal_m;
   EXPECT_GT(g.x, 41.0);
+}
+
+// Contact lost after a detection made while navigation was stale: that detection has no
+// position and the one before it is not where the contact was lost, so no LCDP is recorded,
+// and the count says so.
+TEST_F(AppTest, NoLcdpAtAnOlderDetectionWhenTheLastOneHadNoPosition) {
+  run(0.5, params.mission.home_m);
+  run(0.2, {40, 3}, 1e6);  // located detections at (40, 3)
+  for (int i = 0; i < 150; ++i) {  // 1.5 s without navigation, still in the plume
+    hal.now += 10'000;
+    hal.dvl.time_us = hal.now;
+    hal.chemical.push_back({hal.now, 1e6, true});
+    app->run_once(hal.now);
+  }
+  run(params.behaviour.lambda_s + 0.5, {45, 3}, 0.0);  // navigation back, contact lost
+  EXPECT_EQ(behaviour(), Behaviour::kReacquire);
+  EXPECT_EQ(app->lcdps().size(), 0u);
+  EXPECT_EQ(app->telemetry().lcdps_without_position, 1u);
+  // The cast starts where the vehicle is, not at the older detection.
+  EXPECT_GT(app->telemetry().goal_m.x, 45.0);
+}
+
+// Before any flow estimate, Track-In steers by the fallback up-flow direction every other
+// behaviour uses, the vehicle's heading, not by an estimate that does not exist (0 rad).
+TEST(AppTrackIn, BeforeTheFirstFlowEstimateTrackInSteersFromTheVehiclesHeading) {
+  cpt::test::FakeHal hal;
+  PayloadApp app(hal.payload_hal());
+  PayloadParams p;
+  ASSERT_EQ(app.configure(p), cpt::hal::Status::kOk);
+  hal.have_dvl = false;
+  const double heading = 2.0;
+  for (int i = 0; i < 30; ++i) {  // no DVL at all: no flow estimate
+    hal.now += 10'000;
+    hal.nav = {hal.now, {50, 0}, heading, 2.0, true};
+    hal.have_nav = true;
+    hal.chemical.push_back({hal.now, i < 15 ? 0.0 : 1e11, true});
+    app.run_once(hal.now);
+  }
+  ASSERT_EQ(app.telemetry().behaviour, Behaviour::kTrackIn);
+  ASSERT_FALSE(app.telemetry().flow.valid);
+  EXPECT_DOUBLE_EQ(app.telemetry().upflow_rad, heading);
+  const double off = std::remainder(app.telemetry().command.heading_rad - heading,
+                                    2 * std::numbers::pi);
+  EXPECT_NEAR(std::abs(off), p.behaviour.beta_rad, 1e-9);
 }
 
 // The same application with Find-Plume restarting below the last detection after a failed

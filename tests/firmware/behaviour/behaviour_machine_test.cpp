@@ -192,6 +192,24 @@ TEST(BehaviourMachine, ASourceDeclaredBeforeTMaxIsReportedEvenOnTheTMaxStep) {
   EXPECT_FALSE(s.state.over_time);
 }
 
+// Idle is stopped already, so no navigation there is no reason to abort: a payload that boots
+// before the vehicle computer publishes its navigation waits, and a start command waits with
+// it (no mission flown blind).
+TEST(BehaviourMachine, IdleWithoutNavigationWaitsAndStartsOnceItReturns) {
+  Script s;
+  BehaviourInputs start;
+  start.start_command = true;
+  s.run_for(3 * s.params.navigation_timeout_s, start, false);
+  EXPECT_EQ(s.state.behaviour, Behaviour::kIdle);
+  EXPECT_TRUE(s.events.empty());
+  const auto r = s.tick(start);
+  EXPECT_EQ(r.event, Event::kStart);
+  EXPECT_EQ(s.state.behaviour, Behaviour::kTransit);
+  EXPECT_EQ(s.state.mission_start_us, s.now_us);  // the mission's clock starts now
+  s.run_for(1);
+  EXPECT_EQ(s.state.behaviour, Behaviour::kTransit);  // the old gap is not held against it
+}
+
 TEST(BehaviourMachine, LostNavigationAbortsAfterItsTimeout) {
   Script s;
   s.start_and_reach_area();

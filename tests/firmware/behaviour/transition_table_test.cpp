@@ -31,7 +31,7 @@ constexpr std::array<Event, kEventCount> kAllEvents{
 // "stays". Abbreviations: Id Tr Fi In Ou Re De Ho Ah Ab.
 constexpr const char* kExpected[kBehaviourCount][kEventCount] = {
     //        none start arrived detect inExp lost  reacqDone declared reported timeUp navLost
-    /*Idle*/ {".", "Tr", ".", ".", ".", ".", ".", ".", ".", ".", "Ab"},
+    /*Idle*/ {".", "Tr", ".", ".", ".", ".", ".", ".", ".", ".", "."},
     /*Tr  */ {".", ".", "Fi", "In", ".", ".", ".", ".", ".", "Ho", "Ab"},
     /*Fi  */ {".", ".", ".", "In", ".", ".", ".", "De", ".", "Ho", "Ab"},
     /*In  */ {".", ".", ".", "In", "Ou", ".", ".", "De", ".", "Ho", "Ab"},
