@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstdio>  // rename
+#include <limits>
 
 namespace cpt::board {
 namespace {
@@ -91,7 +92,7 @@ FileParameterStore::FileParameterStore(std::string_view path) {
 }
 
 hal::Status FileParameterStore::fail(int error) {
-  ++io_errors_;
+  if (io_errors_ < std::numeric_limits<std::uint32_t>::max()) ++io_errors_;  // saturates
   last_errno_ = error;
   return hal::Status::kIoError;
 }
@@ -136,7 +137,10 @@ hal::Status FileParameterStore::store(std::span<const std::byte> blob) {
   }
   if (!hal::ok(result)) {
     // The old blob is untouched; do not leave a half-written file next to it.
-    if (::unlink(temporary_path_.data()) != 0 && errno != ENOENT) ++temporaries_left_;
+    if (::unlink(temporary_path_.data()) != 0 && errno != ENOENT &&
+        temporaries_left_ < std::numeric_limits<std::uint32_t>::max()) {
+      ++temporaries_left_;  // saturates, like every counter of the core
+    }
     return result;
   }
   return sync_directory();
