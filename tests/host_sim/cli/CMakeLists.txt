@@ -4,6 +4,16 @@ target_compile_definitions(cli_test PRIVATE
   CPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 add_dependencies(cli_test cpt-sim)
 
+# `cpt-sim tune` on tiny real problems (a handful of missions each).
+cpt_add_test(tuning_cli_test SOURCES tune_cli_test.cpp run_command.cpp)
+target_compile_definitions(tuning_cli_test PRIVATE CPT_SIM_PATH="$<TARGET_FILE:cpt-sim>")
+add_dependencies(tuning_cli_test cpt-sim)
+# Under the sanitizers a mission is ten times slower: the tests that fly real tunes skip there
+# (the host preset runs them; the tuner's own code is covered by tuning_test on both).
+if(CPT_SANITIZE)
+  target_compile_definitions(tuning_cli_test PRIVATE CPT_SANITIZED_BUILD=1)
+endif()
+
 # `cpt-sim campaign` under `mpirun -n 2` against one process (campaign_mpi_two_ranks covers
 # the engine with a synthetic mission; this one flies the real missions). Skipped under the
 # sanitizers, where a mission is ten times slower.

@@ -1,20 +1,9 @@
 # The tuner: its parameter catalogue, objective, NLopt loop (on synthetic problems) and trace
-# CSV as unit tests; `cpt-sim tune` itself on a tiny real problem (a handful of missions),
-# and (with CPT_WITH_MPI) the same tune under `mpirun -n 2`, and one stopped there by SIGUSR1.
+# CSV as unit tests, and (with CPT_WITH_MPI) a tiny `cpt-sim tune` under `mpirun -n 2`, and
+# one stopped there by SIGUSR1. `cpt-sim tune` in one process is tests/host_sim/cli's.
 cpt_add_test(tuning_test
   SOURCES tunable_parameter_test.cpp objective_test.cpp tuner_test.cpp tune_trace_csv_test.cpp
   LIBS cpt::tuning cpt::mission)
-
-cpt_add_test(tuning_cli_test
-  SOURCES tune_cli_test.cpp ${PROJECT_SOURCE_DIR}/tests/host_sim/cli/run_command.cpp)
-target_include_directories(tuning_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/host_sim/cli)
-target_compile_definitions(tuning_cli_test PRIVATE CPT_SIM_PATH="$<TARGET_FILE:cpt-sim>")
-add_dependencies(tuning_cli_test cpt-sim)
-# Under the sanitizers a mission is ten times slower: the tests that fly real tunes skip there
-# (the host preset runs them; the tuner's own code is covered by tuning_test on both).
-if(CPT_SANITIZE)
-  target_compile_definitions(tuning_cli_test PRIVATE CPT_SANITIZED_BUILD=1)
-endif()
 
 if(CPT_WITH_MPI AND NOT CPT_SANITIZE)
   cpt_mpi_launcher(mpi_launch_arg mpi_env)
