@@ -1,11 +1,13 @@
 #include "host_sim/scenario/json_reader.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <numbers>
 #include <set>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -49,9 +51,18 @@ class DuplicateKeyCheck {
 }  // namespace
 
 std::string read_whole_file(const std::string& path) {
+  // An ifstream opens a directory on Linux, and libstdc++'s first read of it then throws
+  // ios_base::failure ("basic_filebuf::underflow ...: Is a directory"), naming no file.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ScenarioError(path + ": is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path + ": cannot open file");
-  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::string text;
+  try {
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  } catch (const std::ios_base::failure&) {  // the same throw for any other read error
+    throw ScenarioError(path + ": cannot read file");
+  }
   if (in.bad()) throw ScenarioError(path + ": cannot read file");
   return text;
 }

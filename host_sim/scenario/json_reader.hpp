@@ -22,10 +22,10 @@ struct ScenarioError : std::runtime_error {
 
 using config::Bound;
 
-// The whole content of file `path`, byte for byte; ScenarioError "PATH: cannot open file" /
-// "PATH: cannot read file".
+// The whole content of file `path`, byte for byte; ScenarioError "PATH: is a directory" /
+// "PATH: cannot open file" / "PATH: cannot read file".
 std::string read_whole_file(const std::string& path);
-// The JSON in file `path`; ScenarioError "PATH: cannot open file" / "PATH: not valid JSON: ...".
+// The JSON in file `path`; read_whole_file()'s errors, or "PATH: not valid JSON: ...".
 // A key given twice in one object is refused ("PATH: siz.n_min: given twice").
 nlohmann::json parse_json_file(const std::string& path);
 // The same for `text`, named `name` in messages.

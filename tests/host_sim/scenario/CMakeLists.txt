@@ -1,3 +1,6 @@
+# Reading a file whole (host_sim/scenario/json_reader): its bytes, or an error naming it.
+cpt_add_test(json_reader_test SOURCES json_reader_test.cpp LIBS cpt::scenario_json)
+
 # The params-file map (host_sim/scenario/firmware_params_json): its numeric keys as the tuner
 # sees them. Reading and writing whole files is specified in tests/host_sim/mission.
 cpt_add_test(scenario_json_keys_test

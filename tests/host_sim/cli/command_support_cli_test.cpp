@@ -1,0 +1,49 @@
+// The file arguments of cpt-sim's mission commands (run, campaign, tune), as a user meets
+// them: a file that cannot be what the option asks for is refused with status 2, nothing on
+// stdout and one line "cpt-sim: error: ..." that names the file or the option, before
+// anything is flown or written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "run_command.hpp"
+
+namespace {
+
+using cpt::test::CommandResult;
+using cpt::test::run_cpt_sim;
+using cpt::test::temp_dir_path;
+
+// Each mission command with the fewest arguments that fly as little as possible.
+const std::vector<std::vector<std::string>> kCommands = {
+    {"run"},
+    {"campaign", "--runs", "1", "--progress", "none"},
+    {"tune", "--param", "siz.eps_f_m", "--runs", "1", "--max-evals", "1", "--validate-runs", "0",
+     "--out", temp_dir_path() + "/never_written.json"},
+};
+
+std::vector<std::string> with(std::vector<std::string> command, const std::vector<std::string>& extra) {
+  command.insert(command.end(), extra.begin(), extra.end());
+  return command;
+}
+
+void expect_refused(const CommandResult& r, const std::string& message, const std::string& what) {
+  EXPECT_EQ(r.status, 2) << what << "\n" << r.err;
+  EXPECT_TRUE(r.out.empty()) << what << "\n" << r.out;
+  EXPECT_EQ(r.err, "cpt-sim: error: " + message + "\n") << what;
+}
+
+TEST(FileArguments, ADirectoryGivenAsScenarioOrParamsIsNamedAsOne) {
+  const std::string dir = temp_dir_path() + "/dir.json";
+  std::filesystem::create_directories(dir);
+  for (const auto& command : kCommands) {
+    for (const char* option : {"--scenario", "--params"}) {
+      expect_refused(run_cpt_sim(with(command, {option, dir})), dir + ": is a directory",
+                     command[0] + " " + option);
+    }
+  }
+}
+
+}  // namespace
