@@ -191,7 +191,10 @@ void add_campaign_command(CLI::App& app, MissionFactory factory) {
   cmd->add_option("--progress", options->progress, "progress display: auto, bar, lines or none")
       ->type_name("MODE")
       ->capture_default_str();
-  cmd->callback([options, factory = std::move(factory)] { run_campaign_command(*options, factory); });
+  cmd->callback([options, factory = std::move(factory), cmd] {
+    refuse_empty_file_names(*cmd, {"--scenario", "--params", "--csv", "--json"});
+    run_campaign_command(*options, factory);
+  });
 }
 
 }  // namespace cpt::sim

@@ -5,9 +5,19 @@
 #include <optional>
 #include <system_error>
 
+#include <CLI/CLI.hpp>
+
 #include "host_sim/cli/command_error.hpp"
 
 namespace cpt::sim {
+
+void refuse_empty_file_names(const CLI::App& cmd, std::initializer_list<const char*> options) {
+  for (const char* name : options) {
+    for (const std::string& value : cmd.get_option(name)->results()) {
+      if (value.empty()) throw CommandError(std::string(name) + ": empty file name");
+    }
+  }
+}
 
 std::uint64_t parse_u64(const std::string& text, const char* option) {
   std::uint64_t v = 0;

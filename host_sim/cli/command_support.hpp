@@ -1,15 +1,25 @@
 #pragma once
-// The input and output checks that cpt-sim's long-running subcommands (campaign, tune) share:
-// every failure is a CommandError naming the option, raised before any mission is flown
-// where it can be.
+// The input and output checks that cpt-sim's long-running subcommands (campaign, tune) share,
+// and `run` for its file names: every failure is a CommandError naming the option, raised
+// before any mission is flown where it can be.
 #include <cstdint>
 #include <fstream>
+#include <initializer_list>
 #include <memory>
 #include <string>
 
 #include "host_sim/campaign/cluster.hpp"
 
+namespace CLI {
+class App;
+}
+
 namespace cpt::sim {
+
+// A CommandError "OPTION: empty file name" when any of `options` of `cmd` was given as "":
+// an empty name is not "no file" (a script's unset "$VAR" would otherwise quietly fly the
+// defaults, or write nothing).
+void refuse_empty_file_names(const CLI::App& cmd, std::initializer_list<const char*> options);
 
 // `text` as an unsigned 64-bit integer (all of it); otherwise a CommandError naming `option`.
 std::uint64_t parse_u64(const std::string& text, const char* option);

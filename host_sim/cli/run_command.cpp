@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "host_sim/cli/command_error.hpp"
+#include "host_sim/cli/command_support.hpp"
 #include "host_sim/cli/commands.hpp"
 #include "host_sim/mission/mission_csv.hpp"
 #include "host_sim/mission/mission_runner.hpp"
@@ -118,7 +119,10 @@ void add_run_command(CLI::App& app) {
                 "print the outcome as one JSON object: outcome, source, error_m, "
                 "declared_by, identification_time_s, true_source, lcdps, distance_m, "
                 "home_reached, mission_time_s");
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o, cmd] {
+    refuse_empty_file_names(*cmd, {"--scenario", "--params", "--svg", "--csv"});
+    run(*o);
+  });
 }
 
 }  // namespace cpt::sim

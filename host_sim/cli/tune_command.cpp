@@ -458,7 +458,10 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--validate-seed", a->validate_seed,
                   "seed V of the validation runs; must differ from S (default S + 1000)")
       ->type_name("V");
-  cmd->callback([a] { run_tune(*a); });
+  cmd->callback([a, cmd] {
+    refuse_empty_file_names(*cmd, {"--scenario", "--params", "--out", "--trace"});
+    run_tune(*a);
+  });
 }
 
 }  // namespace cpt::sim

@@ -16,18 +16,20 @@ using cpt::test::CommandResult;
 using cpt::test::run_cpt_sim;
 using cpt::test::temp_dir_path;
 
-// Each mission command with the fewest arguments that fly as little as possible.
-const std::vector<std::vector<std::string>> kCommands = {
-    {"run"},
-    {"campaign", "--runs", "1", "--progress", "none"},
-    {"tune", "--param", "siz.eps_f_m", "--runs", "1", "--max-evals", "1", "--validate-runs", "0",
-     "--out", temp_dir_path() + "/never_written.json"},
-};
-
 std::vector<std::string> with(std::vector<std::string> command, const std::vector<std::string>& extra) {
   command.insert(command.end(), extra.begin(), extra.end());
   return command;
 }
+
+// Each mission command with the fewest arguments that fly as little as possible (tune but
+// for its required --out).
+const std::vector<std::string> kTuneWithoutOut = {"tune", "--param", "siz.eps_f_m", "--runs", "1",
+                                                  "--max-evals", "1", "--validate-runs", "0"};
+const std::vector<std::vector<std::string>> kCommands = {
+    {"run"},
+    {"campaign", "--runs", "1", "--progress", "none"},
+    with(kTuneWithoutOut, {"--out", temp_dir_path() + "/never_written.json"}),
+};
 
 void expect_refused(const CommandResult& r, const std::string& message, const std::string& what) {
   EXPECT_EQ(r.status, 2) << what << "\n" << r.err;
@@ -41,6 +43,23 @@ TEST(FileArguments, ADirectoryGivenAsScenarioOrParamsIsNamedAsOne) {
   for (const auto& command : kCommands) {
     for (const char* option : {"--scenario", "--params"}) {
       expect_refused(run_cpt_sim(with(command, {option, dir})), dir + ": is a directory",
+                     command[0] + " " + option);
+    }
+  }
+}
+
+// An empty name is not "no file": `--scenario "$SCENARIO"` with the variable unset must not
+// fly the built-in scenario, nor `--csv "$CSV"` quietly write nothing.
+TEST(FileArguments, AnEmptyFileNameIsRefusedNamingTheOption) {
+  const std::vector<std::vector<std::string>> options = {
+      {"--scenario", "--params", "--svg", "--csv"},
+      {"--scenario", "--params", "--csv", "--json"},
+      {"--scenario", "--params", "--out", "--trace"},
+  };
+  for (std::size_t c = 0; c < kCommands.size(); ++c) {
+    for (const std::string& option : options[c]) {
+      const auto& command = option == "--out" ? kTuneWithoutOut : kCommands[c];
+      expect_refused(run_cpt_sim(with(command, {option, ""})), option + ": empty file name",
                      command[0] + " " + option);
     }
   }
