@@ -268,8 +268,8 @@ void print_result(const tu::TuneResult& r, const TunePlan& plan, const std::stri
   std::cout << "wrote " << out_path << '\n';
 }
 
-// Flies the start and the best parameters on fresh runs; every rank takes part. False when
-// Ctrl-C cut it short.
+// Flies the start (as the tuner flew it, clamped into the bounds) and the best parameters on
+// fresh runs; every rank takes part. False when Ctrl-C cut it short.
 bool validate(const MissionFlier& flier, const app::PayloadParams& start,
               const app::PayloadParams& best, const TunePlan& plan, bool root) {
   const auto seeds = run_seeds(plan.validate_seed, plan.validate_runs);
@@ -366,7 +366,7 @@ void run_tune(const TuneArgs& args) {
     throw CommandInterrupted();
   }
   if (plan.validate_runs > 0 &&
-      !validate(flier, scenario.firmware, result.best_params, plan, root)) {
+      !validate(flier, result.start_params, result.best_params, plan, root)) {
     throw CommandInterrupted();
   }
 }

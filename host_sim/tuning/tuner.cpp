@@ -157,6 +157,7 @@ nlopt::opt Loop::make_optimiser(const std::vector<double>& start_x) {
 
 TuneResult Loop::run() {
   result_.start_values = clamped_values_of(start_, params_);
+  result_.start_params = with_values(start_, params_, result_.start_values);
   std::vector<double> x(params_.size());
   for (std::size_t k = 0; k < params_.size(); ++k) x[k] = params_[k].to_search(result_.start_values[k]);
 

@@ -70,6 +70,10 @@ struct TunerOptions {
 
 struct TuneResult {
   std::vector<double> start_values;  // the start point, clamped into the bounds
+  // The start as the loop flies it: `start` with start_values applied. Compare the best with
+  // this, not with `start` itself, whose values may lie outside the bounds (a rule that is
+  // off, 0, starts on at its lower bound).
+  app::PayloadParams start_params;
   std::vector<TraceRow> trace;
   std::optional<std::size_t> best_row;  // index into trace; empty when nothing was evaluated
   std::vector<double> best_values;      // start_values when nothing was evaluated

@@ -151,6 +151,31 @@ TEST(TuningCli, OneRunAndOneEvaluationAreSingular) {
   }
 }
 
+// The text after `label` on its line of `text` ("" when no line has it).
+std::string rest_of_line(const std::string& text, const std::string& label) {
+  const auto at = text.find(label);
+  if (at == std::string::npos) return "";
+  const auto from = at + label.size();
+  return text.substr(from, text.find('\n', from) - from);
+}
+
+// The validation compares the best with the start the tuner flew, which is the scenario's
+// value clamped into the bounds. With one evaluation the best is that start, so the two
+// validation lines are the same. (The paper scenario's lane spacing lies below [40, 50].)
+TEST(TuningCli, TheValidationFliesTheStartTheTunerFlew) {
+  if (kSanitizedBuild) GTEST_SKIP() << "flies real missions: run by the host preset";
+  const std::string out = write_temp_file("clamped_start.json", "");
+  const auto r = run_cpt_sim(tune({"--param", "find_plume.lane_spacing_m=40:50", "--runs", "1",
+                                   "--max-evals", "1", "--validate-runs", "2", "--jobs", "1",
+                                   "--out", out}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("eval 1/1: find_plume.lane_spacing_m=40:"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("start: find_plume.lane_spacing_m=40\n"), std::string::npos) << r.out;
+  const std::string start = rest_of_line(r.out, "\n  start: ");
+  ASSERT_NE(start, "") << r.out;
+  EXPECT_EQ(start, rest_of_line(r.out, "\n  best:  ")) << r.out;
+}
+
 TEST(TuningCli, CtrlCWritesTheBestSoFarAndExitsWith130) {
   if (kSanitizedBuild) GTEST_SKIP() << "flies real missions: run by the host preset";
   const std::string out = write_temp_file("best_interrupted.json", "");

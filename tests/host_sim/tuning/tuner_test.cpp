@@ -117,6 +117,23 @@ INSTANTIATE_TEST_SUITE_P(LocalAlgorithms, TheFirstEvaluationIsTheStart,
                                            Algorithm::kSbplx, Algorithm::kNelderMead),
                          name_of);
 
+// A start outside the bounds starts clamped into them; start_params is that start, the
+// parameters the first evaluation flies, and keeps every untuned field of the given start.
+TEST(TuningLoop, TheStartIsClampedIntoTheBoundsAndFlownAsStartParams) {
+  PayloadParams start = bad_start();
+  start.siz.eps_f_m = 60.0;  // above [2, 50]
+  start.siz.n_min = 1;       // below [2, 12]
+  CountingEval eval;
+  const TuneResult r = tune(start, eps_and_n_min(), eval.fn(bowl), with(Algorithm::kBobyqa, 3));
+  EXPECT_EQ(r.start_values, (std::vector<double>{50.0, 2.0}));
+  EXPECT_EQ(r.start_params.siz.eps_f_m, 50.0);
+  EXPECT_EQ(r.start_params.siz.n_min, 2);
+  EXPECT_EQ(r.start_params.siz.n_ini, 20);
+  ASSERT_FALSE(eval.seen.empty());
+  EXPECT_EQ(eval.seen.front().siz.eps_f_m, r.start_params.siz.eps_f_m);
+  EXPECT_EQ(eval.seen.front().siz.n_min, r.start_params.siz.n_min);
+}
+
 // Every algorithm at least improves the bad start tenfold within the same budget (the
 // simplex methods and COBYLA may settle on the neighbouring integer).
 class TuningLoopImproves : public ::testing::TestWithParam<Algorithm> {};
