@@ -1,7 +1,8 @@
 # Monte Carlo campaigns: the thread pool, the statistics, the per-run CSV, progress display
 # and (optionally) MPI across ranks. cpt_campaign is built against an abstract MissionFn;
 # cpt_campaign_cli adds the `cpt-sim campaign` subcommand (add_campaign_command) for main()
-# to register once the closed-loop mission exists.
+# to register once the closed-loop mission exists, and the file and argument checks that it
+# shares with `cpt-sim tune` and `run` (command_support, staged_output).
 
 # MPI: ON by default when an MPI implementation (Debian: libopenmpi-dev) is found. Note that
 # the default is decided at the first configure of a build directory. An explicit ON without
@@ -38,7 +39,8 @@ endif()
 target_link_libraries(cpt_campaign PUBLIC cpt::sim_core nlohmann_json::nlohmann_json Threads::Threads)
 cpt_host_rules(cpt_campaign)
 
-add_library(cpt_campaign_cli STATIC ../cli/campaign_command.cpp ../cli/command_support.cpp)
+add_library(cpt_campaign_cli STATIC
+  ../cli/campaign_command.cpp ../cli/command_support.cpp ../cli/staged_output.cpp)
 add_library(cpt::campaign_cli ALIAS cpt_campaign_cli)
 target_link_libraries(cpt_campaign_cli PUBLIC cpt::campaign CLI11::CLI11)
 cpt_host_rules(cpt_campaign_cli)

@@ -11,7 +11,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -28,6 +27,7 @@
 #include "host_sim/cli/command_error.hpp"
 #include "host_sim/cli/command_support.hpp"
 #include "host_sim/cli/commands.hpp"
+#include "host_sim/cli/staged_output.hpp"
 #include "host_sim/mission/mission_runner.hpp"
 #include "host_sim/mission/scenario_json.hpp"
 #include "host_sim/scenario/firmware_params_json.hpp"
@@ -204,15 +204,17 @@ class MissionFlier {
   cg::Cluster& cluster_;
 };
 
-// Rank 0's output files, opened before the first mission so a bad path costs nothing.
+// Rank 0's output files, opened before the first mission so a bad path costs nothing. The
+// trace is written as the evaluations come; the params file takes the place of a file at
+// --out only once it is written, so that an error leaves that file as it was.
 struct Outputs {
-  std::unique_ptr<std::ofstream> out;
   std::unique_ptr<std::ofstream> trace;
+  std::unique_ptr<StagedOutput> out;
 };
 
-void write_params(std::ofstream& f, const std::string& path, const app::PayloadParams& p) {
-  f << firmware_params_to_json(p).dump(2) << '\n';
-  finish_output(f, path);
+void write_params(StagedOutput& out, const app::PayloadParams& p) {
+  out.stream() << firmware_params_to_json(p).dump(2) << '\n';
+  out.commit();
 }
 
 // Why `p` fails PayloadParams::validate(), in the params-file reader's words (which name the
@@ -303,8 +305,8 @@ void run_tune(const TuneArgs& args) {
   std::string setup_error;
   try {
     scenario = load_scenario(args.scenario, args.params_file);
-    if (root) files.out = open_output(args.out, "--out");
     if (root && !args.trace.empty()) files.trace = open_output(args.trace, "--trace");
+    if (root) files.out = std::make_unique<StagedOutput>(args.out, "--out");
   } catch (const std::exception& e) {
     setup_error = e.what();
   }
@@ -351,14 +353,10 @@ void run_tune(const TuneArgs& args) {
   const tu::TuneResult result = tu::tune(scenario.firmware, plan.params, evaluate, options);
   if (files.trace) finish_output(*files.trace, args.trace);
   if (!hal::ok(result.best_params.validate())) {
-    if (files.out) {  // opened (so created) before the first evaluation: take it back
-      files.out.reset();
-      std::filesystem::remove(args.out);
-    }
-    throw CommandError(no_valid_candidate(result, plan));
+    throw CommandError(no_valid_candidate(result, plan));  // --out is left as it was
   }
   if (root) {
-    write_params(*files.out, args.out, result.best_params);
+    write_params(*files.out, result.best_params);
     print_result(result, plan, args.out);
   }
   if (result.interrupted) {
@@ -399,7 +397,8 @@ void add_tune_command(CLI::App& app) {
       "runs). A candidate that fails the firmware's validate() (e.g. siz.n_min > siz.n_ini,\n"
       "behaviour.lambda_s <= behaviour.track_in_s) is not flown and scores\n"
       "J = 2 + w_time + 10 R. When no candidate passes, no params file is written and the\n"
-      "exit status is 2.\n"
+      "exit status is 2. The params file replaces a file at --out only once it is written,\n"
+      "so a run that fails leaves that file as it was.\n"
       "Every evaluation flies the same K runs (run i seeded from (S, i), as in a campaign):\n"
       "common random numbers. Integer parameters are searched as continuous variables and\n"
       "rounded to the nearest integer before flying; a candidate whose applied values were\n"

@@ -5,6 +5,8 @@ target_compile_definitions(cli_test PRIVATE
   CPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 add_dependencies(cli_test cpt-sim)
 
+cpt_add_test(staged_output_test SOURCES staged_output_test.cpp LIBS cpt::campaign_cli)
+
 # `cpt-sim tune` on tiny real problems (a handful of missions each).
 cpt_add_test(tuning_cli_test SOURCES tune_cli_test.cpp run_command.cpp)
 target_compile_definitions(tuning_cli_test PRIVATE CPT_SIM_PATH="$<TARGET_FILE:cpt-sim>")

@@ -266,6 +266,57 @@ TEST(TuningCli, WhenNoCandidateIsValidNoParamsFileIsWrittenAndTheStatusIs2) {
   }
 }
 
+// The temporary files cpt-sim left in `dir` (none: the params file is staged beside --out).
+std::vector<std::string> leftovers_in(const std::string& dir) {
+  std::vector<std::string> found;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.find(".tmp.") != std::string::npos) found.push_back(name);
+  }
+  return found;
+}
+
+// A run that fails leaves a file already at --out as it was: an earlier result is not lost.
+TEST(TuningCli, AnUnopenableTraceLeavesAnExistingOutAsItWas) {
+  const std::string dir = cpt::test::temp_dir_path() + "/kept_trace";
+  std::filesystem::create_directories(dir);
+  const std::string out = dir + "/kept.json";
+  std::ofstream(out) << "{\"x\": 1}\n";
+  const auto r = run_cpt_sim(tune({"--param", "siz.eps_f_m", "--runs", "1", "--max-evals", "1",
+                                   "--out", out, "--trace", "/nonexistent/dir/trace.csv"}));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--trace: cannot open '/nonexistent/dir/trace.csv'"), std::string::npos) << r.err;
+  EXPECT_EQ(read_text_file(out), "{\"x\": 1}\n");
+  EXPECT_EQ(leftovers_in(dir), std::vector<std::string>{});
+}
+
+TEST(TuningCli, WhenNoCandidateIsValidAnExistingOutIsLeftAsItWas) {
+  const std::string dir = cpt::test::temp_dir_path() + "/kept_invalid";
+  std::filesystem::create_directories(dir);
+  const std::string out = dir + "/kept.json";
+  std::ofstream(out) << "{\"x\": 1}\n";
+  const auto r = run_cpt_sim(tune({"--param", "behaviour.lambda_s=2:3", "--runs", "1",
+                                   "--max-evals", "2", "--validate-runs", "0", "--out", out}));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("No params file written"), std::string::npos) << r.err;
+  EXPECT_EQ(read_text_file(out), "{\"x\": 1}\n");
+  EXPECT_EQ(leftovers_in(dir), std::vector<std::string>{});
+}
+
+// A finished run replaces the file at --out, and leaves nothing else beside it.
+TEST(TuningCli, AFinishedRunReplacesAnExistingOut) {
+  if (kSanitizedBuild) GTEST_SKIP() << "flies real missions: run by the host preset";
+  const std::string dir = cpt::test::temp_dir_path() + "/replaced";
+  std::filesystem::create_directories(dir);
+  const std::string out = dir + "/replaced.json";
+  std::ofstream(out) << "{\"x\": 1}\n";
+  const auto r = run_cpt_sim(tune({"--param", "siz.eps_f_m", "--runs", "1", "--max-evals", "1",
+                                   "--validate-runs", "0", "--jobs", "1", "--out", out}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(read_text_file(out))["siz"]["eps_f_m"], 25.0);
+  EXPECT_EQ(leftovers_in(dir), std::vector<std::string>{});
+}
+
 TEST(TuningCli, OutAndTraceSpellingOneFileAreRefused) {
   const std::string dir = cpt::test::temp_dir_path();
   std::filesystem::create_directories(dir + "/d");

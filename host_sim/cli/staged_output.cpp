@@ -1,0 +1,69 @@
+#include "host_sim/cli/staged_output.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <system_error>
+
+#include "host_sim/cli/command_error.hpp"
+
+namespace cpt::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// What commit() replaces: the file a symbolic link names (so the link stays), else `path`.
+std::string target_of(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_symlink(path, ec)) return path;
+  const fs::path target = fs::weakly_canonical(path, ec);
+  return ec ? path : target.string();
+}
+
+bool is_special_file(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status s = fs::status(path, ec);
+  return fs::exists(s) && !fs::is_regular_file(s);
+}
+
+// The temporary file beside `target`: the process id keeps two commands writing one path
+// from sharing it.
+std::string staged_name(const std::string& target) {
+  return target + ".tmp." + std::to_string(::getpid());
+}
+
+}  // namespace
+
+StagedOutput::StagedOutput(const std::string& path, const char* option)
+    : path_(path), target_(target_of(path)) {
+  if (!is_special_file(target_)) staged_ = staged_name(target_);
+  file_.open(staged_.empty() ? target_ : staged_);
+  if (!file_) {
+    throw CommandError(std::string(option) + ": cannot open '" + path + "' for writing" +
+                       (staged_.empty() ? "" : " (cannot create '" + staged_ + "' beside it)"));
+  }
+}
+
+StagedOutput::~StagedOutput() {
+  if (committed_ || staged_.empty()) return;
+  file_.close();
+  std::error_code ec;
+  fs::remove(staged_, ec);  // nothing more to do if it fails: the file at the path is intact
+}
+
+void StagedOutput::commit() {
+  file_.close();  // flushes; a failed write or close leaves the stream failed
+  if (!file_) throw CommandError("writing '" + path_ + "' failed");
+  if (!staged_.empty()) {
+    std::error_code ec;
+    // A file replaced keeps its permissions (a private file stays private), not its owner,
+    // which only root could give back.
+    const fs::file_status old = fs::status(target_, ec);
+    if (!ec && fs::is_regular_file(old)) fs::permissions(staged_, old.permissions(), ec);
+    fs::rename(staged_, target_, ec);
+    if (ec) throw CommandError("writing '" + path_ + "' failed: " + ec.message());
+  }
+  committed_ = true;
+}
+
+}  // namespace cpt::sim

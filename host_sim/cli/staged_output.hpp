@@ -1,0 +1,36 @@
+#pragma once
+// An output file that takes its place only when it is complete. It is written to a temporary
+// file beside its path (the same directory, so that the final rename cannot cross file
+// systems) and renamed over the path by commit(). Until then, and when commit() never comes
+// (bad input found late, an error, nothing worth writing), a file already at the path is left
+// as it was; the destructor removes the temporary file. A path that exists and is not a
+// regular file (/dev/null, /dev/stdout, a pipe) is written directly: it holds no result to
+// keep, and renaming over it would replace the device itself.
+#include <fstream>
+#include <string>
+
+namespace cpt::sim {
+
+class StagedOutput {
+ public:
+  // Creates the temporary file now, so that a path that cannot be written fails before the
+  // command spends its time: CommandError "OPTION: cannot open 'PATH' for writing ...".
+  StagedOutput(const std::string& path, const char* option);
+  ~StagedOutput();
+  StagedOutput(const StagedOutput&) = delete;
+  StagedOutput& operator=(const StagedOutput&) = delete;
+
+  std::ostream& stream() { return file_; }
+  // Flushes and closes what was written and renames it over the path (a symbolic link's
+  // target, so the link stays a link); CommandError "writing 'PATH' failed" otherwise.
+  void commit();
+
+ private:
+  std::string path_;    // as given, for messages
+  std::string target_;  // the file commit() replaces
+  std::string staged_;  // the temporary file; empty when written directly
+  std::ofstream file_;
+  bool committed_ = false;
+};
+
+}  // namespace cpt::sim
