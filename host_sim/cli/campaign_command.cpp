@@ -86,10 +86,11 @@ void run_campaign_command(const CampaignOptions& o, const MissionFactory& factor
   const bool json_to_stdout = o.json == "-";
   // --json - is stdout, no file; as both, "-" is refused all the same (the CSV would go to a
   // file named "-").
-  const bool json_to_file = !o.json.empty() && !json_to_stdout;
-  if (!o.csv.empty() && (o.csv == o.json || (json_to_file && same_output_file(o.csv, o.json)))) {
-    throw CommandError("--csv and --json name the same file");
-  }
+  const std::string json_path = json_to_stdout ? "" : o.json;
+  if (!o.csv.empty() && o.csv == o.json) throw CommandError("--csv and --json name the same file");
+  refuse_same_file({"--csv", o.csv},
+                   {{"--json", json_path}, {"--scenario", o.scenario}, {"--params", o.params}});
+  refuse_same_file({"--json", json_path}, {{"--scenario", o.scenario}, {"--params", o.params}});
 
   // Installed before MPI starts (which takes a moment), so that an interruption while the
   // ranks set up stops them all before their first run instead of killing some of them.

@@ -52,7 +52,7 @@ std::optional<std::filesystem::path> resolved(const std::string& path) {
 
 }  // namespace
 
-bool same_output_file(const std::string& a, const std::string& b) {
+bool same_file(const std::string& a, const std::string& b) {
   if (a == b) return true;
   std::error_code ec;
   if (std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec)) {
@@ -61,6 +61,16 @@ bool same_output_file(const std::string& a, const std::string& b) {
   }
   const auto ra = resolved(a), rb = resolved(b);
   return ra && rb && *ra == *rb;  // unresolvable: open_output() reports the path
+}
+
+void refuse_same_file(const FileOption& output, std::initializer_list<FileOption> others) {
+  if (output.path.empty()) return;
+  for (const FileOption& other : others) {
+    if (!other.path.empty() && same_file(output.path, other.path)) {
+      throw CommandError(std::string(output.option) + " and " + other.option +
+                         " name the same file");
+    }
+  }
 }
 
 void finish_output(std::ofstream& f, const std::string& path) {

@@ -27,10 +27,22 @@ std::uint64_t parse_u64(const std::string& text, const char* option);
 // An output file, opened (and so checked) before the command spends its time.
 std::unique_ptr<std::ofstream> open_output(const std::string& path, const char* option);
 
-// Whether two output paths name the same file, however spelt ("x.csv", "./x.csv",
-// "d/../x.csv", a symbolic link to it): equivalent() when both exist, otherwise their weakly
-// canonical absolute forms compared. Writing both would leave only the second in it.
-bool same_output_file(const std::string& a, const std::string& b);
+// Whether two paths name the same file, however spelt ("x.csv", "./x.csv", "d/../x.csv", a
+// symbolic link to it): equivalent() when both exist, otherwise their weakly canonical
+// absolute forms compared.
+bool same_file(const std::string& a, const std::string& b);
+
+// A file option as given: its name, for messages, and its path ("" when not given).
+struct FileOption {
+  const char* option;
+  std::string path;
+};
+
+// A CommandError "OUTPUT and OTHER name the same file" when `output` names the same file
+// (same_file) as one of `others`, another output or an input: writing both outputs would leave
+// only the second, and writing an input destroys it, perhaps before it is read. Options not
+// given are skipped.
+void refuse_same_file(const FileOption& output, std::initializer_list<FileOption> others);
 
 // Flushes `f` and checks that everything written to `path` got there.
 void finish_output(std::ofstream& f, const std::string& path);

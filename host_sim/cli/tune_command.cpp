@@ -122,9 +122,9 @@ TunePlan make_plan(const TuneArgs& a) {
   }
   p.min_success = a.min_success;
   if (a.out.empty()) throw CommandError("--out is required");
-  if (!a.trace.empty() && same_output_file(a.trace, a.out)) {
-    throw CommandError("--out and --trace name the same file");
-  }
+  refuse_same_file({"--out", a.out},
+                   {{"--trace", a.trace}, {"--scenario", a.scenario}, {"--params", a.params_file}});
+  refuse_same_file({"--trace", a.trace}, {{"--scenario", a.scenario}, {"--params", a.params_file}});
   return p;
 }
 

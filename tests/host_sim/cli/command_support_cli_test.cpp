@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,32 @@ TEST(FileArguments, AnEmptyFileNameIsRefusedNamingTheOption) {
                      command[0] + " " + option);
     }
   }
+}
+
+// An output naming an input, however spelt, would overwrite it (a campaign's summary in place
+// of its scenario): refused like two outputs naming one file, and the input is kept.
+TEST(FileArguments, AnOutputNamingAnInputIsRefusedAndTheInputKept) {
+  const std::string dir = temp_dir_path() + "/clash";
+  std::filesystem::create_directories(dir);
+  const std::string input = dir + "/input.json";
+  std::ofstream(input) << "{}\n";
+  std::filesystem::remove(dir + "/link.json");
+  std::filesystem::create_symlink("input.json", dir + "/link.json");
+  const std::vector<std::vector<std::string>> outputs = {
+      {"--svg", "--csv"}, {"--csv", "--json"}, {"--out", "--trace"}};
+  for (std::size_t c = 0; c < kCommands.size(); ++c) {
+    for (const std::string& output : outputs[c]) {
+      for (const char* in : {"--scenario", "--params"}) {
+        for (const std::string& spelt : {input, dir + "/./input.json", dir + "/link.json"}) {
+          const auto& command = output == "--out" ? kTuneWithoutOut : kCommands[c];
+          expect_refused(run_cpt_sim(with(command, {in, input, output, spelt})),
+                         output + " and " + in + " name the same file",
+                         command[0] + " " + in + " " + output + " " + spelt);
+        }
+      }
+    }
+  }
+  EXPECT_EQ(cpt::test::read_text_file(input), "{}\n");
 }
 
 }  // namespace
