@@ -27,7 +27,10 @@ namespace {
 
 namespace cg = campaign;
 
-constexpr long long kMaxRuns = 100'000'000;
+// Every run's result is held until the summary, and each run has its slot from the start: a
+// million runs take about 250 MB before the first run and 460 MB at the summary (and a day
+// of missions on two cores). Ten times that would not fit many machines.
+constexpr long long kMaxRuns = 1'000'000;
 constexpr long long kMaxJobs = 1024;
 
 struct CampaignOptions {
@@ -76,7 +79,9 @@ void report(const cg::CampaignRuns& result, std::uint64_t seed, const CampaignOp
 
 void run_campaign_command(const CampaignOptions& o, const MissionFactory& factory) {
   if (o.runs < 1 || o.runs > kMaxRuns) {
-    throw CommandError("--runs must be in [1, " + std::to_string(kMaxRuns) + "]");
+    throw CommandError("--runs must be in [1, " + std::to_string(kMaxRuns) +
+                       "]: every run's result is kept in memory for the summary (about 500 MB "
+                       "for a million runs)");
   }
   if (o.jobs < 0 || o.jobs > kMaxJobs) {
     throw CommandError("--jobs must be in [0, " + std::to_string(kMaxJobs) + "] (0: every core)");
@@ -162,7 +167,7 @@ void add_campaign_command(CLI::App& app, MissionFactory factory) {
       "at once. SIGUSR1 does the same. Under mpirun, Ctrl-C makes mpirun end the ranks\n"
       "before they summarise: send SIGUSR1 to mpirun (kill -USR1 <its pid>), which\n"
       "forwards it to every rank; rank 0 then summarises the runs all ranks completed.");
-  cmd->add_option("--runs", options->runs, "number of runs N (required, >= 1)")
+  cmd->add_option("--runs", options->runs, "number of runs N (required, 1 .. 1000000)")
       ->required()
       ->type_name("N");
   cmd->add_option("--jobs", options->jobs,

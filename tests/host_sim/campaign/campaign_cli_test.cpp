@@ -117,6 +117,9 @@ TEST(CampaignCli, BadArgumentsAreRejected) {
   expect_rejected(run_cpt_sim(campaign({"--runs", "0"})), "--runs");
   expect_rejected(run_cpt_sim(campaign({"--runs", "-3"})), "--runs");
   expect_rejected(run_cpt_sim(campaign({"--runs", "many"})), "--runs");
+  // Every run's result is held for the summary: the limit is what a machine can hold.
+  expect_rejected(run_cpt_sim(campaign({"--runs", "1000001"})),
+                  "--runs must be in [1, 1000000]: every run's result is kept in memory");
   expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--jobs", "-1"})), "--jobs");
   expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--jobs", "100000"})), "--jobs");
   expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--seed", "abc"})), "--seed");
