@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstring>
 
 #include <stdexcept>
 
@@ -10,12 +11,15 @@ namespace cpt::sim::campaign {
 namespace {
 
 static_assert(std::atomic<bool>::is_always_lock_free, "the flag is set from a signal handler");
+static_assert(std::atomic<const char*>::is_always_lock_free &&
+                  std::atomic<std::size_t>::is_always_lock_free,
+              "the note is read by the signal handler");
 std::atomic<bool> g_cancel{false};
 std::atomic<bool> g_installed{false};
 
-constexpr char kNote[] =
-    "\ncpt-sim: interrupted: finishing the runs in flight, then summarising the completed "
-    "runs (interrupt again to quit at once)\n";
+// The note the handler writes, set before the handler is installed.
+std::atomic<const char*> g_note{""};
+std::atomic<std::size_t> g_note_size{0};
 
 extern "C" void on_interrupt(int) {
   const int saved_errno = errno;  // the interrupted code may be about to read it
@@ -28,7 +32,7 @@ extern "C" void on_interrupt(int) {
   sigemptyset(&default_action.sa_mask);
   ::sigaction(SIGINT, &default_action, nullptr);
   ::sigaction(SIGUSR1, &default_action, nullptr);
-  [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, kNote, sizeof kNote - 1);
+  [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, g_note.load(), g_note_size.load());
   errno = saved_errno;
 }
 
@@ -42,11 +46,13 @@ bool install(int signal, struct sigaction& previous) {
 
 }  // namespace
 
-InterruptCancellation::InterruptCancellation() {
+InterruptCancellation::InterruptCancellation(const char* note) {
   if (g_installed.exchange(true)) {
     throw std::logic_error("InterruptCancellation: only one may exist at a time");
   }
   g_cancel.store(false);
+  g_note.store(note);
+  g_note_size.store(std::strlen(note));
   if (!install(SIGINT, previous_sigint_)) {
     g_installed.store(false);
     throw std::runtime_error("InterruptCancellation: sigaction(SIGINT) failed");

@@ -48,6 +48,11 @@ constexpr long long kMaxRuns = 1'000'000;
 constexpr long long kMaxJobs = 1024;
 constexpr std::uint64_t kValidateSeedOffset = 1000;
 
+// What Ctrl-C does here (not a campaign's summary: the evaluation cut short is dropped).
+constexpr char kInterruptNote[] =
+    "\ncpt-sim: interrupted: finishing the missions in flight, then ending with the best "
+    "parameters so far written to --out (interrupt again to quit at once)\n";
+
 // The options as typed.
 struct TuneArgs {
   std::string algorithm = "bobyqa";
@@ -294,7 +299,7 @@ bool validate(const MissionFlier& flier, const app::PayloadParams& start,
 void run_tune(const TuneArgs& args) {
   const TunePlan plan = make_plan(args);
   // Before MPI starts: see the campaign command.
-  cg::InterruptCancellation interrupt;
+  cg::InterruptCancellation interrupt(kInterruptNote);
   cg::Cluster& cluster = process_cluster_or_error();
   const bool root = cluster.rank() == 0;
 

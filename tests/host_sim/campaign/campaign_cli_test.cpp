@@ -86,7 +86,10 @@ TEST(CampaignCli, SigintSummarisesTheCompletedRunsAndExitsWith130) {
   EXPECT_EQ(j["interrupted"], true);
   EXPECT_EQ(j["runs"], 4);
   EXPECT_EQ(j["requested"], 30);
-  EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cpt-sim: interrupted: finishing the runs in flight, then summarising "
+                       "the completed runs"),
+            std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find("INTERRUPTED: 4 of 30 runs completed"), std::string::npos) << r.err;
   const std::string rows = read_text_file(csv);
   EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 5) << rows;  // the header and 4 runs

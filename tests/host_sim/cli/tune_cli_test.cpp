@@ -189,6 +189,12 @@ TEST(TuningCli, CtrlCWritesTheBestSoFarAndExitsWith130) {
   EXPECT_NE(r.out.find("interrupted: the best parameters so far are written; no validation"),
             std::string::npos)
       << r.out;
+  // The note at the signal says what tune does, not what a campaign would (a summary).
+  EXPECT_NE(r.err.find("cpt-sim: interrupted: finishing the missions in flight, then ending "
+                       "with the best parameters so far written to --out"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("summarising"), std::string::npos) << r.err;
   const auto run = run_cpt_sim({"run", "--params", out, "--seed", "3", "--json"});
   EXPECT_EQ(run.status, 0) << run.err;
 }
