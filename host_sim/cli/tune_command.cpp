@@ -386,12 +386,17 @@ std::string param_help() {
   return h;
 }
 
-}  // namespace
+// The parameters searched in log10 (the thresholds, which span decades), from the catalogue.
+std::string log10_parameter_names() {
+  std::string names;
+  for (const tu::TunableParameter& p : tu::catalogue()) {
+    if (p.scale == tu::Scale::kLog10) names += (names.empty() ? "" : ", ") + std::string(p.name);
+  }
+  return names;
+}
 
-void add_tune_command(CLI::App& app) {
-  auto a = std::make_shared<TuneArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "tune",
+std::string tune_description() {
+  return std::string(
       "Tune firmware parameters with an NLopt derivative-free optimiser.\n"
       "Objective, minimised:  J = (1 - success_rate) + w_time * T / T_max\n"
       "                           + 10 * max(0, R - success_rate), where T is the mean\n"
@@ -408,21 +413,30 @@ void add_tune_command(CLI::App& app) {
       "common random numbers. Integer parameters are searched as continuous variables and\n"
       "rounded to the nearest integer before flying; a candidate whose applied values were\n"
       "flown before is not flown again (a cache hit in the trace; it still counts as an\n"
-      "evaluation). The detector, trace and near-source thresholds are searched in log10.\n"
-      "The start point is the scenario's firmware parameters (after --scenario/--params)\n"
-      "clamped into the bounds (so a rule that is off, 0, starts on at its lower bound);\n"
-      "the first steps are a quarter of each range, or the start's distance to the nearer\n"
-      "bound if that is less (at least 1 % of the range; at least 1 for an integer a whole\n"
-      "step inside its bounds, so that both first steps reach another integer), so that the\n"
-      "first evaluation is the start itself. The run stops after --max-evals evaluations or\n"
-      "when the steps become tiny (1e-4 of a range, 0.05 for an integer).\n"
-      "Then the start and the best parameters are flown on --validate-runs fresh runs of\n"
-      "--validate-seed. Results do not depend on --jobs or on the MPI ranks (mpirun -n P\n"
-      "cpt-sim tune ... splits each evaluation's runs; rank 0 prints and writes). Progress: one\n"
-      "line per evaluation on stderr; the result on stdout. Ctrl-C (or SIGUSR1; under mpirun\n"
-      "send SIGUSR1 to mpirun, as Ctrl-C makes it end the ranks) ends the tuning with the\n"
-      "best parameters so far (written; no validation), or ends the validation, and exits\n"
-      "with status 130.");
+      "evaluation). Searched in log10, as they span decades: ") +
+         log10_parameter_names() +
+         ".\n"
+         "The start point is the scenario's firmware parameters (after --scenario/--params)\n"
+         "clamped into the bounds (so a rule that is off, 0, starts on at its lower bound);\n"
+         "the first steps are a quarter of each range, or the start's distance to the nearer\n"
+         "bound if that is less (at least 1 % of the range; at least 1 for an integer a whole\n"
+         "step inside its bounds, so that both first steps reach another integer), so that the\n"
+         "first evaluation is the start itself. The run stops after --max-evals evaluations or\n"
+         "when the steps become tiny (1e-4 of a range, 0.05 for an integer).\n"
+         "Then the start and the best parameters are flown on --validate-runs fresh runs of\n"
+         "--validate-seed. Results do not depend on --jobs or on the MPI ranks (mpirun -n P\n"
+         "cpt-sim tune ... splits each evaluation's runs; rank 0 prints and writes). Progress: one\n"
+         "line per evaluation on stderr; the result on stdout. Ctrl-C (or SIGUSR1; under mpirun\n"
+         "send SIGUSR1 to mpirun, as Ctrl-C makes it end the ranks) ends the tuning with the\n"
+         "best parameters so far (written; no validation), or ends the validation, and exits\n"
+         "with status 130.";
+}
+
+}  // namespace
+
+void add_tune_command(CLI::App& app) {
+  auto a = std::make_shared<TuneArgs>();
+  CLI::App* cmd = app.add_subcommand("tune", tune_description());
   cmd->add_option("--algorithm", a->algorithm, "optimiser: " + tu::algorithm_names())
       ->type_name("NAME")
       ->capture_default_str();

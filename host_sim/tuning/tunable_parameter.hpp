@@ -8,8 +8,8 @@
 //
 // The optimiser always searches a continuous variable x per parameter:
 //   - linear parameters: x = value;
-//   - log10 parameters (the detector, trace and near-source thresholds, which span decades):
-//     x = log10(value);
+//   - log10 parameters (the detection, trace, near-source and deadline thresholds, which
+//     span decades): x = log10(value);
 //   - integer parameters: x is continuous and from_search() rounds it to the nearest integer
 //     (halves away from zero) before the value is applied. Nearby x then give the same
 //     value, which is why the tuner caches evaluations by the applied values.

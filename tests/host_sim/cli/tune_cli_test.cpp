@@ -359,6 +359,11 @@ TEST(TuningCli, HelpDocumentsTheObjectiveAndEveryOption) {
                            "detector.threshold [1e+08, 1e+10]"}) {
     EXPECT_NE(r.out.find(text), std::string::npos) << text;
   }
+  EXPECT_NE(r.out.find("Searched in log10, as they span decades: near_source.concentration, "
+                       "deadline.min_concentration, detector.threshold, "
+                       "find_plume.trace_threshold.\n"),
+            std::string::npos)
+      << r.out;
 }
 
 }  // namespace
