@@ -3,20 +3,43 @@
 # runs) with 1 worker thread and with every core, and the speed-up between them. Run it on an
 # otherwise idle machine; the figures go to stdout and the summaries to build/bench/.
 #   RUNS=1000 JOBS="1 2" PARAMS=examples/params/tuned.json bash tools/bench_campaign.sh
+# PARAMS is a path from the directory the script is started in. A failing step stops the
+# script with its own error messages on stderr and status 2.
 set -euo pipefail
-cd "$(dirname "$0")/.."
 runs="${RUNS:-1000}"
 jobs_list="${JOBS:-1 $(nproc)}"
 params=()
-if [[ -n "${PARAMS:-}" ]]; then params=(--params "$PARAMS"); fi
-cmake --preset host >/dev/null
-cmake --build --preset host -j "$(nproc)" --target cpt-sim >/dev/null
+# Resolved before the cd below, so that a relative path means what it meant to the caller.
+if [[ -n "${PARAMS:-}" ]]; then params=(--params "$(realpath -m -- "$PARAMS")"); fi
+cd "$(dirname "$0")/.."
+
+fail() {
+  echo "bench_campaign.sh: $1" >&2
+  exit 2
+}
+
+# step WHAT COMMAND...: runs COMMAND quietly; if it fails, shows its output and stops.
+step() {
+  local what=$1 log
+  shift
+  log=$(mktemp)
+  if ! "$@" >"$log" 2>&1; then
+    cat "$log" >&2
+    rm -f "$log"
+    fail "$what failed"
+  fi
+  rm -f "$log"
+}
+
+step "configuring build/host (cmake --preset host)" cmake --preset host
+step "building cpt-sim" cmake --build --preset host -j "$(nproc)" --target cpt-sim
 mkdir -p build/bench
 declare -A wall
 for j in $jobs_list; do
   start=$(date +%s.%N)
   ./build/host/host_sim/cli/cpt-sim campaign --runs "$runs" --jobs "$j" --seed "${SEED:-1}" \
-    "${params[@]}" --json "build/bench/campaign_j$j.json" > "build/bench/campaign_j$j.txt" 2>/dev/null
+    "${params[@]}" --progress none --json "build/bench/campaign_j$j.json" \
+    > "build/bench/campaign_j$j.txt" || fail "the campaign with --jobs $j failed (cpt-sim's error above)"
   end=$(date +%s.%N)
   wall[$j]=$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')
   awk -v r="$runs" -v j="$j" -v w="${wall[$j]}" \
