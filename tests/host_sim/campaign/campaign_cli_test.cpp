@@ -1,5 +1,6 @@
 // `cpt-sim campaign` as a user meets it, through the test driver (the real subcommand over
-// the synthetic mission; cpt-sim itself gets it once the closed-loop mission is wired).
+// the synthetic mission, which is fast and can fail or interrupt on cue). cpt-sim's own
+// campaign, over real missions, is in tests/host_sim/cli (its file arguments, and under MPI).
 #include <gtest/gtest.h>
 
 #include <algorithm>
