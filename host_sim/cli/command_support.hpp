@@ -1,15 +1,25 @@
 #pragma once
-// The input and output checks that cpt-sim's long-running subcommands (campaign, tune) share:
-// every failure is a CommandError naming the option, raised before any mission is flown
-// where it can be.
+// The input and output checks that cpt-sim's long-running subcommands (campaign, tune) share,
+// and `run` for its file names: every failure is a CommandError naming the option, raised
+// before any mission is flown where it can be.
 #include <cstdint>
 #include <fstream>
+#include <initializer_list>
 #include <memory>
 #include <string>
 
 #include "host_sim/campaign/cluster.hpp"
 
+namespace CLI {
+class App;
+}
+
 namespace cpt::sim {
+
+// A CommandError "OPTION: empty file name" when any of `options` of `cmd` was given as "":
+// an empty name is not "no file" (a script's unset "$VAR" would otherwise quietly fly the
+// defaults, or write nothing).
+void refuse_empty_file_names(const CLI::App& cmd, std::initializer_list<const char*> options);
 
 // `text` as an unsigned 64-bit integer (all of it); otherwise a CommandError naming `option`.
 std::uint64_t parse_u64(const std::string& text, const char* option);
@@ -17,10 +27,22 @@ std::uint64_t parse_u64(const std::string& text, const char* option);
 // An output file, opened (and so checked) before the command spends its time.
 std::unique_ptr<std::ofstream> open_output(const std::string& path, const char* option);
 
-// Whether two output paths name the same file, however spelt ("x.csv", "./x.csv",
-// "d/../x.csv", a symbolic link to it): equivalent() when both exist, otherwise their weakly
-// canonical absolute forms compared. Writing both would leave only the second in it.
-bool same_output_file(const std::string& a, const std::string& b);
+// Whether two paths name the same file, however spelt ("x.csv", "./x.csv", "d/../x.csv", a
+// symbolic link to it): equivalent() when both exist, otherwise their weakly canonical
+// absolute forms compared.
+bool same_file(const std::string& a, const std::string& b);
+
+// A file option as given: its name, for messages, and its path ("" when not given).
+struct FileOption {
+  const char* option;
+  std::string path;
+};
+
+// A CommandError "OUTPUT and OTHER name the same file" when `output` names the same file
+// (same_file) as one of `others`, another output or an input: writing both outputs would leave
+// only the second, and writing an input destroys it, perhaps before it is read. Options not
+// given are skipped.
+void refuse_same_file(const FileOption& output, std::initializer_list<FileOption> others);
 
 // Flushes `f` and checks that everything written to `path` got there.
 void finish_output(std::ofstream& f, const std::string& path);

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "host_sim/cli/command_error.hpp"
+#include "host_sim/cli/command_support.hpp"
 #include "host_sim/cli/commands.hpp"
 #include "host_sim/mission/mission_csv.hpp"
 #include "host_sim/mission/mission_runner.hpp"
@@ -69,6 +70,10 @@ void print_text(const MissionResult& r) {
 }
 
 void run(const RunOptions& o) {
+  refuse_same_file({"--svg", o.svg_file}, {{"--csv", o.csv_file},
+                                           {"--scenario", o.scenario_file},
+                                           {"--params", o.params_file}});
+  refuse_same_file({"--csv", o.csv_file}, {{"--scenario", o.scenario_file}, {"--params", o.params_file}});
   // The run's own scenario: its source drawn, when the scenario draws one per run.
   const Scenario scenario = load_scenario(o.scenario_file, o.params_file).for_run(o.seed);
   MissionTrace trace;
@@ -118,7 +123,10 @@ void add_run_command(CLI::App& app) {
                 "print the outcome as one JSON object: outcome, source, error_m, "
                 "declared_by, identification_time_s, true_source, lcdps, distance_m, "
                 "home_reached, mission_time_s");
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o, cmd] {
+    refuse_empty_file_names(*cmd, {"--scenario", "--params", "--svg", "--csv"});
+    run(*o);
+  });
 }
 
 }  // namespace cpt::sim

@@ -11,7 +11,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -28,6 +27,7 @@
 #include "host_sim/cli/command_error.hpp"
 #include "host_sim/cli/command_support.hpp"
 #include "host_sim/cli/commands.hpp"
+#include "host_sim/cli/staged_output.hpp"
 #include "host_sim/mission/mission_runner.hpp"
 #include "host_sim/mission/scenario_json.hpp"
 #include "host_sim/scenario/firmware_params_json.hpp"
@@ -47,6 +47,11 @@ constexpr long long kMaxEvals = 100'000;
 constexpr long long kMaxRuns = 1'000'000;
 constexpr long long kMaxJobs = 1024;
 constexpr std::uint64_t kValidateSeedOffset = 1000;
+
+// What Ctrl-C does here (not a campaign's summary: the evaluation cut short is dropped).
+constexpr char kInterruptNote[] =
+    "\ncpt-sim: interrupted: finishing the missions in flight, then ending with the best "
+    "parameters so far written to --out (interrupt again to quit at once)\n";
 
 // The options as typed.
 struct TuneArgs {
@@ -122,9 +127,9 @@ TunePlan make_plan(const TuneArgs& a) {
   }
   p.min_success = a.min_success;
   if (a.out.empty()) throw CommandError("--out is required");
-  if (!a.trace.empty() && same_output_file(a.trace, a.out)) {
-    throw CommandError("--out and --trace name the same file");
-  }
+  refuse_same_file({"--out", a.out},
+                   {{"--trace", a.trace}, {"--scenario", a.scenario}, {"--params", a.params_file}});
+  refuse_same_file({"--trace", a.trace}, {{"--scenario", a.scenario}, {"--params", a.params_file}});
   return p;
 }
 
@@ -204,15 +209,17 @@ class MissionFlier {
   cg::Cluster& cluster_;
 };
 
-// Rank 0's output files, opened before the first mission so a bad path costs nothing.
+// Rank 0's output files, opened before the first mission so a bad path costs nothing. The
+// trace is written as the evaluations come; the params file takes the place of a file at
+// --out only once it is written, so that an error leaves that file as it was.
 struct Outputs {
-  std::unique_ptr<std::ofstream> out;
   std::unique_ptr<std::ofstream> trace;
+  std::unique_ptr<StagedOutput> out;
 };
 
-void write_params(std::ofstream& f, const std::string& path, const app::PayloadParams& p) {
-  f << firmware_params_to_json(p).dump(2) << '\n';
-  finish_output(f, path);
+void write_params(StagedOutput& out, const app::PayloadParams& p) {
+  out.stream() << firmware_params_to_json(p).dump(2) << '\n';
+  out.commit();
 }
 
 // Why `p` fails PayloadParams::validate(), in the params-file reader's words (which name the
@@ -268,8 +275,8 @@ void print_result(const tu::TuneResult& r, const TunePlan& plan, const std::stri
   std::cout << "wrote " << out_path << '\n';
 }
 
-// Flies the start and the best parameters on fresh runs; every rank takes part. False when
-// Ctrl-C cut it short.
+// Flies the start (as the tuner flew it, clamped into the bounds) and the best parameters on
+// fresh runs; every rank takes part. False when Ctrl-C cut it short.
 bool validate(const MissionFlier& flier, const app::PayloadParams& start,
               const app::PayloadParams& best, const TunePlan& plan, bool root) {
   const auto seeds = run_seeds(plan.validate_seed, plan.validate_runs);
@@ -292,7 +299,7 @@ bool validate(const MissionFlier& flier, const app::PayloadParams& start,
 void run_tune(const TuneArgs& args) {
   const TunePlan plan = make_plan(args);
   // Before MPI starts: see the campaign command.
-  cg::InterruptCancellation interrupt;
+  cg::InterruptCancellation interrupt(kInterruptNote);
   cg::Cluster& cluster = process_cluster_or_error();
   const bool root = cluster.rank() == 0;
 
@@ -303,8 +310,8 @@ void run_tune(const TuneArgs& args) {
   std::string setup_error;
   try {
     scenario = load_scenario(args.scenario, args.params_file);
-    if (root) files.out = open_output(args.out, "--out");
     if (root && !args.trace.empty()) files.trace = open_output(args.trace, "--trace");
+    if (root) files.out = std::make_unique<StagedOutput>(args.out, "--out");
   } catch (const std::exception& e) {
     setup_error = e.what();
   }
@@ -351,14 +358,10 @@ void run_tune(const TuneArgs& args) {
   const tu::TuneResult result = tu::tune(scenario.firmware, plan.params, evaluate, options);
   if (files.trace) finish_output(*files.trace, args.trace);
   if (!hal::ok(result.best_params.validate())) {
-    if (files.out) {  // opened (so created) before the first evaluation: take it back
-      files.out.reset();
-      std::filesystem::remove(args.out);
-    }
-    throw CommandError(no_valid_candidate(result, plan));
+    throw CommandError(no_valid_candidate(result, plan));  // --out is left as it was
   }
   if (root) {
-    write_params(*files.out, args.out, result.best_params);
+    write_params(*files.out, result.best_params);
     print_result(result, plan, args.out);
   }
   if (result.interrupted) {
@@ -366,7 +369,7 @@ void run_tune(const TuneArgs& args) {
     throw CommandInterrupted();
   }
   if (plan.validate_runs > 0 &&
-      !validate(flier, scenario.firmware, result.best_params, plan, root)) {
+      !validate(flier, result.start_params, result.best_params, plan, root)) {
     throw CommandInterrupted();
   }
 }
@@ -383,12 +386,17 @@ std::string param_help() {
   return h;
 }
 
-}  // namespace
+// The parameters searched in log10 (the thresholds, which span decades), from the catalogue.
+std::string log10_parameter_names() {
+  std::string names;
+  for (const tu::TunableParameter& p : tu::catalogue()) {
+    if (p.scale == tu::Scale::kLog10) names += (names.empty() ? "" : ", ") + std::string(p.name);
+  }
+  return names;
+}
 
-void add_tune_command(CLI::App& app) {
-  auto a = std::make_shared<TuneArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "tune",
+std::string tune_description() {
+  return std::string(
       "Tune firmware parameters with an NLopt derivative-free optimiser.\n"
       "Objective, minimised:  J = (1 - success_rate) + w_time * T / T_max\n"
       "                           + 10 * max(0, R - success_rate), where T is the mean\n"
@@ -399,26 +407,36 @@ void add_tune_command(CLI::App& app) {
       "runs). A candidate that fails the firmware's validate() (e.g. siz.n_min > siz.n_ini,\n"
       "behaviour.lambda_s <= behaviour.track_in_s) is not flown and scores\n"
       "J = 2 + w_time + 10 R. When no candidate passes, no params file is written and the\n"
-      "exit status is 2.\n"
+      "exit status is 2. The params file replaces a file at --out only once it is written,\n"
+      "so a run that fails leaves that file as it was.\n"
       "Every evaluation flies the same K runs (run i seeded from (S, i), as in a campaign):\n"
       "common random numbers. Integer parameters are searched as continuous variables and\n"
       "rounded to the nearest integer before flying; a candidate whose applied values were\n"
       "flown before is not flown again (a cache hit in the trace; it still counts as an\n"
-      "evaluation). The detector, trace and near-source thresholds are searched in log10.\n"
-      "The start point is the scenario's firmware parameters (after --scenario/--params)\n"
-      "clamped into the bounds (so a rule that is off, 0, starts on at its lower bound);\n"
-      "the first steps are a quarter of each range, or the start's distance to the nearer\n"
-      "bound if that is less (at least 1 % of the range; at least 1 for an integer a whole\n"
-      "step inside its bounds, so that both first steps reach another integer), so that the\n"
-      "first evaluation is the start itself. The run stops after --max-evals evaluations or\n"
-      "when the steps become tiny (1e-4 of a range, 0.05 for an integer).\n"
-      "Then the start and the best parameters are flown on --validate-runs fresh runs of\n"
-      "--validate-seed. Results do not depend on --jobs or on the MPI ranks (mpirun -n P\n"
-      "cpt-sim tune ... splits each evaluation's runs; rank 0 prints and writes). Progress: one\n"
-      "line per evaluation on stderr; the result on stdout. Ctrl-C (or SIGUSR1; under mpirun\n"
-      "send SIGUSR1 to mpirun, as Ctrl-C makes it end the ranks) ends the tuning with the\n"
-      "best parameters so far (written; no validation), or ends the validation, and exits\n"
-      "with status 130.");
+      "evaluation). Searched in log10, as they span decades: ") +
+         log10_parameter_names() +
+         ".\n"
+         "The start point is the scenario's firmware parameters (after --scenario/--params)\n"
+         "clamped into the bounds (so a rule that is off, 0, starts on at its lower bound);\n"
+         "the first steps are a quarter of each range, or the start's distance to the nearer\n"
+         "bound if that is less (at least 1 % of the range; at least 1 for an integer a whole\n"
+         "step inside its bounds, so that both first steps reach another integer), so that the\n"
+         "first evaluation is the start itself. The run stops after --max-evals evaluations or\n"
+         "when the steps become tiny (1e-4 of a range, 0.05 for an integer).\n"
+         "Then the start and the best parameters are flown on --validate-runs fresh runs of\n"
+         "--validate-seed. Results do not depend on --jobs or on the MPI ranks (mpirun -n P\n"
+         "cpt-sim tune ... splits each evaluation's runs; rank 0 prints and writes). Progress: one\n"
+         "line per evaluation on stderr; the result on stdout. Ctrl-C (or SIGUSR1; under mpirun\n"
+         "send SIGUSR1 to mpirun, as Ctrl-C makes it end the ranks) ends the tuning with the\n"
+         "best parameters so far (written; no validation), or ends the validation, and exits\n"
+         "with status 130.";
+}
+
+}  // namespace
+
+void add_tune_command(CLI::App& app) {
+  auto a = std::make_shared<TuneArgs>();
+  CLI::App* cmd = app.add_subcommand("tune", tune_description());
   cmd->add_option("--algorithm", a->algorithm, "optimiser: " + tu::algorithm_names())
       ->type_name("NAME")
       ->capture_default_str();
@@ -458,7 +476,10 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--validate-seed", a->validate_seed,
                   "seed V of the validation runs; must differ from S (default S + 1000)")
       ->type_name("V");
-  cmd->callback([a] { run_tune(*a); });
+  cmd->callback([a, cmd] {
+    refuse_empty_file_names(*cmd, {"--scenario", "--params", "--out", "--trace"});
+    run_tune(*a);
+  });
 }
 
 }  // namespace cpt::sim

@@ -1,5 +1,6 @@
 // `cpt-sim campaign` as a user meets it, through the test driver (the real subcommand over
-// the synthetic mission; cpt-sim itself gets it once the closed-loop mission is wired).
+// the synthetic mission, which is fast and can fail or interrupt on cue). cpt-sim's own
+// campaign, over real missions, is in tests/host_sim/cli (its file arguments, and under MPI).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -86,7 +87,10 @@ TEST(CampaignCli, SigintSummarisesTheCompletedRunsAndExitsWith130) {
   EXPECT_EQ(j["interrupted"], true);
   EXPECT_EQ(j["runs"], 4);
   EXPECT_EQ(j["requested"], 30);
-  EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cpt-sim: interrupted: finishing the runs in flight, then summarising "
+                       "the completed runs"),
+            std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find("INTERRUPTED: 4 of 30 runs completed"), std::string::npos) << r.err;
   const std::string rows = read_text_file(csv);
   EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 5) << rows;  // the header and 4 runs
@@ -117,6 +121,9 @@ TEST(CampaignCli, BadArgumentsAreRejected) {
   expect_rejected(run_cpt_sim(campaign({"--runs", "0"})), "--runs");
   expect_rejected(run_cpt_sim(campaign({"--runs", "-3"})), "--runs");
   expect_rejected(run_cpt_sim(campaign({"--runs", "many"})), "--runs");
+  // Every run's result is held for the summary: the limit is what a machine can hold.
+  expect_rejected(run_cpt_sim(campaign({"--runs", "1000001"})),
+                  "--runs must be in [1, 1000000]: every run's result is kept in memory");
   expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--jobs", "-1"})), "--jobs");
   expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--jobs", "100000"})), "--jobs");
   expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--seed", "abc"})), "--seed");

@@ -151,6 +151,31 @@ TEST(TuningCli, OneRunAndOneEvaluationAreSingular) {
   }
 }
 
+// The text after `label` on its line of `text` ("" when no line has it).
+std::string rest_of_line(const std::string& text, const std::string& label) {
+  const auto at = text.find(label);
+  if (at == std::string::npos) return "";
+  const auto from = at + label.size();
+  return text.substr(from, text.find('\n', from) - from);
+}
+
+// The validation compares the best with the start the tuner flew, which is the scenario's
+// value clamped into the bounds. With one evaluation the best is that start, so the two
+// validation lines are the same. (The paper scenario's lane spacing lies below [40, 50].)
+TEST(TuningCli, TheValidationFliesTheStartTheTunerFlew) {
+  if (kSanitizedBuild) GTEST_SKIP() << "flies real missions: run by the host preset";
+  const std::string out = write_temp_file("clamped_start.json", "");
+  const auto r = run_cpt_sim(tune({"--param", "find_plume.lane_spacing_m=40:50", "--runs", "1",
+                                   "--max-evals", "1", "--validate-runs", "2", "--jobs", "1",
+                                   "--out", out}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("eval 1/1: find_plume.lane_spacing_m=40:"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("start: find_plume.lane_spacing_m=40\n"), std::string::npos) << r.out;
+  const std::string start = rest_of_line(r.out, "\n  start: ");
+  ASSERT_NE(start, "") << r.out;
+  EXPECT_EQ(start, rest_of_line(r.out, "\n  best:  ")) << r.out;
+}
+
 TEST(TuningCli, CtrlCWritesTheBestSoFarAndExitsWith130) {
   if (kSanitizedBuild) GTEST_SKIP() << "flies real missions: run by the host preset";
   const std::string out = write_temp_file("best_interrupted.json", "");
@@ -164,6 +189,12 @@ TEST(TuningCli, CtrlCWritesTheBestSoFarAndExitsWith130) {
   EXPECT_NE(r.out.find("interrupted: the best parameters so far are written; no validation"),
             std::string::npos)
       << r.out;
+  // The note at the signal says what tune does, not what a campaign would (a summary).
+  EXPECT_NE(r.err.find("cpt-sim: interrupted: finishing the missions in flight, then ending "
+                       "with the best parameters so far written to --out"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("summarising"), std::string::npos) << r.err;
   const auto run = run_cpt_sim({"run", "--params", out, "--seed", "3", "--json"});
   EXPECT_EQ(run.status, 0) << run.err;
 }
@@ -241,6 +272,57 @@ TEST(TuningCli, WhenNoCandidateIsValidNoParamsFileIsWrittenAndTheStatusIs2) {
   }
 }
 
+// The temporary files cpt-sim left in `dir` (none: the params file is staged beside --out).
+std::vector<std::string> leftovers_in(const std::string& dir) {
+  std::vector<std::string> found;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.find(".tmp.") != std::string::npos) found.push_back(name);
+  }
+  return found;
+}
+
+// A run that fails leaves a file already at --out as it was: an earlier result is not lost.
+TEST(TuningCli, AnUnopenableTraceLeavesAnExistingOutAsItWas) {
+  const std::string dir = cpt::test::temp_dir_path() + "/kept_trace";
+  std::filesystem::create_directories(dir);
+  const std::string out = dir + "/kept.json";
+  std::ofstream(out) << "{\"x\": 1}\n";
+  const auto r = run_cpt_sim(tune({"--param", "siz.eps_f_m", "--runs", "1", "--max-evals", "1",
+                                   "--out", out, "--trace", "/nonexistent/dir/trace.csv"}));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--trace: cannot open '/nonexistent/dir/trace.csv'"), std::string::npos) << r.err;
+  EXPECT_EQ(read_text_file(out), "{\"x\": 1}\n");
+  EXPECT_EQ(leftovers_in(dir), std::vector<std::string>{});
+}
+
+TEST(TuningCli, WhenNoCandidateIsValidAnExistingOutIsLeftAsItWas) {
+  const std::string dir = cpt::test::temp_dir_path() + "/kept_invalid";
+  std::filesystem::create_directories(dir);
+  const std::string out = dir + "/kept.json";
+  std::ofstream(out) << "{\"x\": 1}\n";
+  const auto r = run_cpt_sim(tune({"--param", "behaviour.lambda_s=2:3", "--runs", "1",
+                                   "--max-evals", "2", "--validate-runs", "0", "--out", out}));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("No params file written"), std::string::npos) << r.err;
+  EXPECT_EQ(read_text_file(out), "{\"x\": 1}\n");
+  EXPECT_EQ(leftovers_in(dir), std::vector<std::string>{});
+}
+
+// A finished run replaces the file at --out, and leaves nothing else beside it.
+TEST(TuningCli, AFinishedRunReplacesAnExistingOut) {
+  if (kSanitizedBuild) GTEST_SKIP() << "flies real missions: run by the host preset";
+  const std::string dir = cpt::test::temp_dir_path() + "/replaced";
+  std::filesystem::create_directories(dir);
+  const std::string out = dir + "/replaced.json";
+  std::ofstream(out) << "{\"x\": 1}\n";
+  const auto r = run_cpt_sim(tune({"--param", "siz.eps_f_m", "--runs", "1", "--max-evals", "1",
+                                   "--validate-runs", "0", "--jobs", "1", "--out", out}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(read_text_file(out))["siz"]["eps_f_m"], 25.0);
+  EXPECT_EQ(leftovers_in(dir), std::vector<std::string>{});
+}
+
 TEST(TuningCli, OutAndTraceSpellingOneFileAreRefused) {
   const std::string dir = cpt::test::temp_dir_path();
   std::filesystem::create_directories(dir + "/d");
@@ -277,6 +359,11 @@ TEST(TuningCli, HelpDocumentsTheObjectiveAndEveryOption) {
                            "detector.threshold [1e+08, 1e+10]"}) {
     EXPECT_NE(r.out.find(text), std::string::npos) << text;
   }
+  EXPECT_NE(r.out.find("Searched in log10, as they span decades: near_source.concentration, "
+                       "deadline.min_concentration, detector.threshold, "
+                       "find_plume.trace_threshold.\n"),
+            std::string::npos)
+      << r.out;
 }
 
 }  // namespace
