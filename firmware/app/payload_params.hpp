@@ -2,6 +2,7 @@
 // Every parameter of the payload application in one struct: the mission's geometry and each
 // module's own parameter struct. validate() checks each part and how they fit together.
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #include "firmware/behaviour/behaviour_params.hpp"
@@ -18,6 +19,12 @@
 #include "hal/vec2.hpp"
 
 namespace cpt::app {
+
+// The capacity of the payload application's LCDP queue, which is also SIZ_F's
+// (PayloadApp::kLcdpCapacity; params_keys.hpp checks at compile time that the two agree).
+// It is here, not only in the application, so that PayloadParams::validate() knows what
+// SizF::configure() will refuse: SIZ_F cannot wait for more LCDPs than the queue holds.
+inline constexpr std::size_t kLcdpQueueCapacity = 128;
 
 struct MissionParams {
   // The paper scenario: operation area [0,100] x [-50,50] m, home (110, 40) outside it.
@@ -75,11 +82,25 @@ struct PayloadParams {
     for (const hal::Status s : parts) {
       if (!hal::ok(s)) return s;
     }
-    if (!trace_threshold_fits() || !near_source_threshold_fits() || !deadline_fits() ||
-        !suspected_source_fits() || !suspected_source_cast_fits()) {
+    if (!siz_fits_queue() || !search_fits_area() || !trace_threshold_fits() ||
+        !near_source_threshold_fits() || !deadline_fits() || !suspected_source_fits() ||
+        !suspected_source_cast_fits()) {
       return hal::Status::kInvalidArgument;
     }
     return hal::Status::kOk;
+  }
+
+  // What the modules' configure() checks beyond their own parameters, checked here too, so
+  // that a set validate() accepts is one every module accepts.
+  // SIZ_F waits for n_ini LCDPs: a queue that holds fewer would never give it enough
+  // (SizF::configure).
+  bool siz_fits_queue() const { return siz.n_ini <= kLcdpQueueCapacity; }
+  // Find-Plume's lanes lie edge_margin_m inside the operation area: something must be left
+  // between the margins, across and along (FindPlumePlanner::configure).
+  bool search_fits_area() const {
+    const guidance::Rect& a = mission.operation_area;
+    const double margin2 = 2.0 * find_plume.edge_margin_m;
+    return margin2 < a.max_m.x - a.min_m.x && margin2 < a.max_m.y - a.min_m.y;
   }
 
   // The thresholds that must fit around the detector's (validate() and the params-file reader

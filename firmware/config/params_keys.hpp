@@ -13,8 +13,10 @@
 
 namespace cpt::config {
 
-// SIZ_F's queue capacity in the payload application.
-inline constexpr auto kLcdpCapacity = static_cast<long long>(app::PayloadApp::kLcdpCapacity);
+// SIZ_F's queue capacity in the payload application, as PayloadParams::validate() knows it.
+static_assert(app::kLcdpQueueCapacity == app::PayloadApp::kLcdpCapacity,
+              "PayloadParams::validate() must check n_ini against the application's queue");
+inline constexpr auto kLcdpCapacity = static_cast<long long>(app::kLcdpQueueCapacity);
 
 // One visit per struct: the key names, units and ranges of the firmware's parameters.
 template <typename V>
@@ -173,11 +175,7 @@ inline constexpr std::array<CrossFieldRule, 15> kCrossFieldRules{{
      [](const app::PayloadParams& p) { return p.flow.min_samples <= p.flow.window_samples; }},
     {"find_plume.edge_margin_m",
      "must be less than half the operation area's width and height (the lanes lie inside)",
-     [](const app::PayloadParams& p) {
-       const auto& a = p.mission.operation_area;
-       const double margin2 = 2.0 * p.find_plume.edge_margin_m;
-       return margin2 < a.max_m.x - a.min_m.x && margin2 < a.max_m.y - a.min_m.y;
-     }},
+     [](const app::PayloadParams& p) { return p.search_fits_area(); }},
     {"flow.min_mean_flow_mps", "must be <= flow.max_flow_speed_mps",
      [](const app::PayloadParams& p) {
        return p.flow.min_mean_flow_mps <= p.flow.max_flow_speed_mps;

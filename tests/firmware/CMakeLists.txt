@@ -14,7 +14,8 @@ cpt_add_test(behaviour_test
   SOURCES behaviour/transition_table_test.cpp behaviour/behaviour_machine_test.cpp
   LIBS cpt::firmware)
 cpt_add_test(guidance_test SOURCES guidance/guidance_test.cpp LIBS cpt::firmware)
-cpt_add_test(payload_app_test SOURCES app/payload_app_test.cpp app/payload_app_deadline_test.cpp
+cpt_add_test(payload_app_test
+  SOURCES app/payload_app_test.cpp app/payload_app_deadline_test.cpp app/payload_params_test.cpp
   LIBS cpt::firmware)
 cpt_add_test(config_test
   SOURCES config/params_text_reader_test.cpp config/params_blob_test.cpp

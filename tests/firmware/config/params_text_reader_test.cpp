@@ -157,6 +157,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "deadline.lead_s"},
         Refusal{R"({"cloverleaf": {"leaf_length_m": 5}})", ParamsError::kInconsistent,
                 "cloverleaf"},
+        Refusal{R"({"find_plume": {"edge_margin_m": 50}})", ParamsError::kInconsistent,
+                "find_plume.edge_margin_m"},
         Refusal{R"({"find_plume": {"suspected_source_passes": 0}})", ParamsError::kOutOfRange,
                 "find_plume.suspected_source_passes"},
         Refusal{R"({"find_plume": {"suspected_source_cast_m": 0}})", ParamsError::kOutOfRange,

@@ -1,0 +1,117 @@
+// The payload application's parameter set: validate() checks every part and how the parts
+// fit together, including what the modules' configure() checks beyond their own parameters,
+// so that a set validate() accepts is a set every module, and the application, accepts.
+#include "firmware/app/payload_params.hpp"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "fake_hal.hpp"
+#include "firmware/app/payload_app.hpp"
+#include "firmware/guidance/find_plume_planner.hpp"
+#include "firmware/siz/siz_f.hpp"
+
+namespace {
+
+using cpt::app::PayloadApp;
+using cpt::app::PayloadParams;
+using cpt::hal::Status;
+
+// Whether the payload application takes `p` (a fresh application each time).
+Status app_configure(const PayloadParams& p) {
+  cpt::test::FakeHal hal;
+  const auto app = std::make_unique<PayloadApp>(hal.payload_hal());
+  return app->configure(p);
+}
+
+// The module checks validate() must make: whether SIZ_F, with the application's queue, and
+// Find-Plume, over the mission's area, take `p`.
+Status siz_configure(const PayloadParams& p) {
+  const auto siz = std::make_unique<cpt::siz::SizF<PayloadApp::kLcdpCapacity>>();
+  return siz->configure(p.siz);
+}
+Status find_plume_configure(const PayloadParams& p) {
+  cpt::guidance::FindPlumePlanner planner;
+  return planner.configure(p.find_plume, p.mission.operation_area);
+}
+
+TEST(AppPayloadParams, TheDefaultsAreValidAndTheApplicationTakesThem) {
+  const PayloadParams p;
+  EXPECT_EQ(p.validate(), Status::kOk);
+  EXPECT_EQ(app_configure(p), Status::kOk);
+}
+
+TEST(AppPayloadParams, ValidateKnowsTheApplicationsLcdpQueueCapacity) {
+  EXPECT_EQ(cpt::app::kLcdpQueueCapacity, PayloadApp::kLcdpCapacity);
+}
+
+// SIZ_F never holds more LCDPs than its queue: an n_ini above that would never be reached.
+TEST(AppPayloadParams, NIniUpToTheQueueCapacityIsValidAndOneMoreIsNot) {
+  PayloadParams full;
+  full.siz.n_ini = static_cast<std::uint16_t>(PayloadApp::kLcdpCapacity);
+  ASSERT_EQ(full.siz.validate(), Status::kOk);
+  EXPECT_EQ(full.validate(), Status::kOk);
+  EXPECT_TRUE(full.siz_fits_queue());
+  EXPECT_EQ(siz_configure(full), Status::kOk);
+  EXPECT_EQ(app_configure(full), Status::kOk);
+
+  PayloadParams over = full;
+  over.siz.n_ini = static_cast<std::uint16_t>(PayloadApp::kLcdpCapacity + 1);
+  ASSERT_EQ(over.siz.validate(), Status::kOk);  // SIZ_F's own parameters do not know the queue
+  EXPECT_FALSE(over.siz_fits_queue());
+  EXPECT_EQ(over.validate(), Status::kInvalidArgument);
+  EXPECT_EQ(siz_configure(over), Status::kInvalidArgument);
+  EXPECT_EQ(app_configure(over), Status::kInvalidArgument);
+}
+
+// The lanes lie edge_margin_m inside the area: twice the margin must be less than the area's
+// width and its height.
+TEST(AppPayloadParams, AnEdgeMarginThatLeavesNoRoomForTheLanesIsInvalid) {
+  PayloadParams p;
+  p.mission.operation_area = {{0.0, -50.0}, {100.0, 30.0}};  // 100 m wide, 80 m high
+  for (const double margin : {0.0, 12.5, 39.99}) {
+    p.find_plume.edge_margin_m = margin;
+    ASSERT_EQ(p.find_plume.validate(), Status::kOk);
+    EXPECT_TRUE(p.search_fits_area()) << margin;
+    EXPECT_EQ(p.validate(), Status::kOk) << margin;
+    EXPECT_EQ(find_plume_configure(p), Status::kOk) << margin;
+    EXPECT_EQ(app_configure(p), Status::kOk) << margin;
+  }
+  for (const double margin : {40.0, 45.0, 50.0, 60.0}) {  // the height runs out first
+    p.find_plume.edge_margin_m = margin;
+    ASSERT_EQ(p.find_plume.validate(), Status::kOk);  // its own check does not know the area
+    EXPECT_FALSE(p.search_fits_area()) << margin;
+    EXPECT_EQ(p.validate(), Status::kInvalidArgument) << margin;
+    EXPECT_EQ(find_plume_configure(p), Status::kInvalidArgument) << margin;
+    EXPECT_EQ(app_configure(p), Status::kInvalidArgument) << margin;
+  }
+  p.mission.operation_area = {{0.0, -50.0}, {70.0, 50.0}};  // 70 m wide, 100 m high
+  p.find_plume.edge_margin_m = 35.0;
+  EXPECT_EQ(p.validate(), Status::kInvalidArgument);
+  EXPECT_EQ(find_plume_configure(p), Status::kInvalidArgument);
+  p.find_plume.edge_margin_m = 34.9;
+  EXPECT_EQ(p.validate(), Status::kOk);
+  EXPECT_EQ(find_plume_configure(p), Status::kOk);
+}
+
+// The two together, and each with a change elsewhere in the set that is fine on its own
+// (the audit's case: a new detector threshold with an n_ini the queue cannot reach): whatever
+// validate() accepts, the application accepts; whatever it refuses, the application refuses.
+TEST(AppPayloadParams, WhatValidateAcceptsTheApplicationAccepts) {
+  for (const std::uint16_t n_ini : {std::uint16_t{6}, std::uint16_t{128}, std::uint16_t{129},
+                                    std::uint16_t{200}}) {
+    for (const double margin : {5.0, 49.9, 50.0, 60.0}) {
+      PayloadParams p;
+      p.detector.threshold = 555.0;
+      p.siz.n_ini = n_ini;
+      p.find_plume.edge_margin_m = margin;
+      const bool valid = p.validate() == Status::kOk;
+      EXPECT_EQ(valid, n_ini <= 128 && margin < 50.0) << n_ini << ", " << margin;
+      EXPECT_EQ(app_configure(p), valid ? Status::kOk : Status::kInvalidArgument)
+          << n_ini << ", " << margin;
+    }
+  }
+}
+
+}  // namespace
