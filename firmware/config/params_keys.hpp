@@ -159,7 +159,7 @@ struct CrossFieldRule {
 
 // Checked in this order once every key is read; the last catches whatever validate() refuses
 // that no rule above names.
-inline constexpr std::array<CrossFieldRule, 15> kCrossFieldRules{{
+inline constexpr std::array<CrossFieldRule, 16> kCrossFieldRules{{
     {"mission.area_max_m", "must be above and right of mission.area_min_m",
      [](const app::PayloadParams& p) {
        const auto& a = p.mission.operation_area;
@@ -196,6 +196,8 @@ inline constexpr std::array<CrossFieldRule, 15> kCrossFieldRules{{
      [](const app::PayloadParams& p) {
        return p.waypoint.passing_radius_m >= p.waypoint.acceptance_radius_m;
      }},
+    {"cloverleaf.first_leaf", "must be < cloverleaf.leaves (the leaves are counted from 0)",
+     [](const app::PayloadParams& p) { return p.cloverleaf.first_leaf < p.cloverleaf.leaves; }},
     {"cloverleaf",
      "leaf_length_m must exceed turning_radius_m (the vehicle turns at the far end)",
      [](const app::PayloadParams& p) { return hal::ok(p.cloverleaf.validate()); }},

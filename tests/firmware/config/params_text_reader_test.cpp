@@ -207,6 +207,30 @@ TEST(ParamsTextReader, ARuleBetweenKeysSaysWhichRule) {
 }
 
 // As the simulator's reader (nlohmann) decodes them, so does this one.
+// Each rule names the key it is about: a first leaf beyond the last is not a leaf too short.
+TEST(ParamsTextReader, AFirstLeafBeyondTheLeavesIsReportedAsSuch) {
+  for (const char* text : {R"({"cloverleaf": {"first_leaf": 5, "leaves": 4}})",
+                           R"({"cloverleaf": {"first_leaf": 4, "leaves": 4}})",
+                           R"({"cloverleaf": {"leaves": 2, "first_leaf": 7}})"}) {
+    const ParamsReadResult r = verdict(text);
+    EXPECT_EQ(r.error, ParamsError::kInconsistent) << text;
+    EXPECT_EQ(r.key.view(), "cloverleaf.first_leaf") << text;
+    EXPECT_EQ(std::string_view(r.detail),
+              "must be < cloverleaf.leaves (the leaves are counted from 0)")
+        << text;
+  }
+  EXPECT_TRUE(verdict(R"({"cloverleaf": {"first_leaf": 3, "leaves": 4}})").ok());
+  // Both wrong: the first leaf is named first.
+  const ParamsReadResult both =
+      verdict(R"({"cloverleaf": {"first_leaf": 4, "leaves": 4, "leaf_length_m": 5}})");
+  EXPECT_EQ(both.key.view(), "cloverleaf.first_leaf");
+  // A leaf too short is still reported as that.
+  const ParamsReadResult short_leaf = verdict(R"({"cloverleaf": {"leaf_length_m": 5}})");
+  EXPECT_EQ(short_leaf.key.view(), "cloverleaf");
+  EXPECT_EQ(std::string_view(short_leaf.detail),
+            "leaf_length_m must exceed turning_radius_m (the vehicle turns at the far end)");
+}
+
 TEST(ParamsTextReader, AnEscapedKeyIsTheKeyItDecodesTo) {
   PayloadParams p;
   ASSERT_TRUE(read(R"({"siz": {"eps\u005ff_m": 24}})", p).ok());

@@ -185,6 +185,9 @@ TEST(ScenarioJson, OutOfRangeValuesAreErrorsNamingTheKey) {
   EXPECT_EQ(error_of(json::parse(R"({"firmware": {"cloverleaf": {"leaf_length_m": 5}}})"))
                 .substr(0, 20),
             "firmware.cloverleaf:");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"cloverleaf": {"first_leaf": 3}}})")),
+            "firmware.cloverleaf.first_leaf: must be < cloverleaf.leaves (the leaves are "
+            "counted from 0)");  // the paper scenario's cloverleaf has 3
   // A range only the struct's own validate() knows still names the section and field.
   EXPECT_NE(error_of(json::parse(R"({"vehicle": {"max_speed_mps": -3}})")).find("vehicle"),
             std::string::npos);
