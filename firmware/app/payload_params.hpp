@@ -27,7 +27,8 @@ namespace cpt::app {
 inline constexpr std::size_t kLcdpQueueCapacity = 128;
 
 struct MissionParams {
-  // The paper scenario: operation area [0,100] x [-50,50] m, home (110, 40) outside it.
+  // The paper scenario: operation area [0,100] x [-50,50] m, home (110, 40) outside it. Every
+  // coordinate within guidance::kMaxCoordinate_m of the origin.
   guidance::Rect operation_area{{0.0, -50.0}, {100.0, 50.0}};
   hal::Vec2 home_m{110.0, 40.0};
   double geofence_margin_m = 5.0;   // the fence is the area enlarged to contain home, + this
@@ -48,6 +49,10 @@ struct MissionParams {
                         std::isfinite(depth_m) && std::isfinite(lookahead_m) &&
                         std::isfinite(navigation_max_age_s) && std::isfinite(home_arrival_radius_m);
     if (!finite) return hal::Status::kInvalidArgument;
+    if (!guidance::within_reach(operation_area.min_m) ||
+        !guidance::within_reach(operation_area.max_m) || !guidance::within_reach(home_m)) {
+      return hal::Status::kInvalidArgument;
+    }
     if (operation_area.min_m.x >= operation_area.max_m.x ||
         operation_area.min_m.y >= operation_area.max_m.y) {
       return hal::Status::kInvalidArgument;

@@ -4,7 +4,8 @@
 // together name the key they report. The board's reader (params_text_reader.hpp) and the
 // simulator's (host_sim/scenario/firmware_params_json.cpp) both walk these, so the two
 // cannot disagree about a key. A visitor V provides number, degrees, seconds_as_us, integer,
-// boolean, point, child (a section's visitor) and finish (the section is done).
+// boolean, point (an [x, y] with |x|, |y| <= a bound), child (a section's visitor) and finish
+// (the section is done).
 #include <array>
 
 #include "firmware/app/payload_app.hpp"
@@ -17,13 +18,15 @@ namespace cpt::config {
 static_assert(app::kLcdpQueueCapacity == app::PayloadApp::kLcdpCapacity,
               "PayloadParams::validate() must check n_ini against the application's queue");
 inline constexpr auto kLcdpCapacity = static_cast<long long>(app::kLcdpQueueCapacity);
+// The bound on both coordinates of every point of a mission.
+inline constexpr double kMaxCoordinate_m = guidance::kMaxCoordinate_m;
 
 // One visit per struct: the key names, units and ranges of the firmware's parameters.
 template <typename V>
 void visit(V& v, app::MissionParams& m) {
-  v.point("area_min_m", m.operation_area.min_m.x, m.operation_area.min_m.y);
-  v.point("area_max_m", m.operation_area.max_m.x, m.operation_area.max_m.y);
-  v.point("home_m", m.home_m.x, m.home_m.y);
+  v.point("area_min_m", m.operation_area.min_m.x, m.operation_area.min_m.y, kMaxCoordinate_m);
+  v.point("area_max_m", m.operation_area.max_m.x, m.operation_area.max_m.y, kMaxCoordinate_m);
+  v.point("home_m", m.home_m.x, m.home_m.y, kMaxCoordinate_m);
   v.number("geofence_margin_m", m.geofence_margin_m, 0, 1000);
   v.number("cruise_speed_mps", m.cruise_speed_mps, 0, 5, Bound::kExclusive);
   v.number("depth_m", m.depth_m, 0, 1000);
@@ -114,7 +117,8 @@ void visit(V& v, guidance::FindPlumeParams& p) {
   v.number("focus_widen_m", p.focus_widen_m, 0, 1000);
   v.boolean("trace_on_sensor_reading", p.trace_on_sensor_reading);
   v.boolean("go_to_suspected_source", p.go_to_suspected_source);
-  v.point("suspected_source_m", p.suspected_source_m.x, p.suspected_source_m.y);
+  v.point("suspected_source_m", p.suspected_source_m.x, p.suspected_source_m.y,
+          kMaxCoordinate_m);
   v.integer("suspected_source_passes", p.suspected_source_passes, 1,
             guidance::FindPlumeParams::kMaxSuspectedSourcePasses);
   v.number("suspected_source_cast_m", p.suspected_source_cast_m, 0, 1000, Bound::kExclusive);

@@ -65,11 +65,14 @@ class SectionReader {
     }
     out = static_cast<Int>(e->integer);
   }
-  void point(const char* key, double& x, double& y) {
+  void point(const char* key, double& x, double& y, double max_abs) {
     const JsonEntry* e = find(key);
     if (e == nullptr) return;
     if (e->kind != ValueKind::kPoint || !std::isfinite(e->x) || !std::isfinite(e->y)) {
       return fail(ParamsError::kNotAPoint, *e);
+    }
+    if (!(std::abs(e->x) <= max_abs) || !(std::abs(e->y) <= max_abs)) {
+      return fail(ParamsError::kOutOfRange, *e);
     }
     x = e->x;
     y = e->y;

@@ -27,7 +27,7 @@ hal::Status FindPlumeParams::validate() const {
       focus_widen_m > 1000.0) {
     return hal::Status::kInvalidArgument;
   }
-  if (!hal::is_finite(suspected_source_m) || suspected_source_passes < 1 ||
+  if (!within_reach(suspected_source_m) || suspected_source_passes < 1 ||
       suspected_source_passes > kMaxSuspectedSourcePasses ||
       !std::isfinite(suspected_source_cast_m) || suspected_source_cast_m <= 0.0 ||
       suspected_source_cast_m > 1000.0 || !std::isfinite(suspected_source_downflow_m) ||
@@ -39,6 +39,10 @@ hal::Status FindPlumeParams::validate() const {
 
 hal::Status FindPlumePlanner::configure(const FindPlumeParams& params, Rect operation_area) {
   if (!hal::ok(params.validate())) return hal::Status::kInvalidArgument;
+  // Beyond reach, the lanes' projections overflow (and NaN fails this too).
+  if (!within_reach(operation_area.min_m) || !within_reach(operation_area.max_m)) {
+    return hal::Status::kInvalidArgument;
+  }
   const double w = operation_area.max_m.x - operation_area.min_m.x;
   const double h = operation_area.max_m.y - operation_area.min_m.y;
   if (!(w > 2.0 * params.edge_margin_m) || !(h > 2.0 * params.edge_margin_m)) {

@@ -67,7 +67,7 @@ struct FindPlumeParams {
   // a detection ends the search as always. It is also how the simulator measures what a
   // search that knew the source would cost (README, "What limits it").
   bool go_to_suspected_source = false;
-  hal::Vec2 suspected_source_m{0.0, 0.0};
+  hal::Vec2 suspected_source_m{0.0, 0.0};  // within kMaxCoordinate_m (geofence.hpp)
   std::uint8_t suspected_source_passes = 3;
   double suspected_source_cast_m = 20.0;
   double suspected_source_downflow_m = 0.0;  // 0: through the point itself
@@ -81,7 +81,8 @@ struct FindPlumeParams {
 
 class FindPlumePlanner {
  public:
-  // kInvalidArgument for bad parameters or an area too small for the margins.
+  // kInvalidArgument for bad parameters, an area too small for the margins or one with a
+  // corner beyond kMaxCoordinate_m.
   hal::Status configure(const FindPlumeParams& params, Rect operation_area);
 
   // A new search from `from_m`, lanes across `upflow_rad`; with go_to_suspected_source, the

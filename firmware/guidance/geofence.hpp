@@ -17,6 +17,20 @@ struct Rect {
   hal::Vec2 max_m;
 };
 
+// The largest |x| and |y| of a point a mission names (the operation area's corners, home, a
+// suspected source), in metres from the world frame's origin: 1000 km, far beyond any
+// survey, and small enough that every sum, difference and projection the planners form of
+// such points and the (at most 1000 m) lengths is finite and exact to well under a
+// millimetre. Finiteness alone is not enough: an area of +-1.5e308 m passes it, and its
+// width, or a lane's projection, overflows to infinity.
+inline constexpr double kMaxCoordinate_m = 1e6;
+
+// Whether both coordinates of `p` are within kMaxCoordinate_m of the origin (false for a
+// non-finite point).
+inline bool within_reach(hal::Vec2 p) {
+  return std::abs(p.x) <= kMaxCoordinate_m && std::abs(p.y) <= kMaxCoordinate_m;
+}
+
 // Whether `p` lies in `r`, edges included (false for a non-finite point).
 inline bool contains(const Rect& r, hal::Vec2 p) {
   return p.x >= r.min_m.x && p.x <= r.max_m.x && p.y >= r.min_m.y && p.y <= r.max_m.y;

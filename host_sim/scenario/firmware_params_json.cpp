@@ -68,7 +68,7 @@ class NumericKeyVisitor {
     }
   }
   void boolean(const char*, bool&) {}
-  void point(const char*, double&, double&) {}
+  void point(const char*, double&, double&, double) {}
   NumericKeyVisitor child(const char* key) { return {search_, prefix_ + key + "."}; }
   void finish() const {}
 

@@ -145,7 +145,7 @@ void JsonReader::integer_impl(const char* key, long long& out, long long lo, lon
   out = x;
 }
 
-void JsonReader::point(const char* key, double& x, double& y) {
+void JsonReader::point(const char* key, double& x, double& y, double max_abs) {
   if (!has(key)) return;
   const auto& v = at(key);
   if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
@@ -154,6 +154,10 @@ void JsonReader::point(const char* key, double& x, double& y) {
   const double a = v[0].get<double>();
   const double b = v[1].get<double>();
   if (!std::isfinite(a) || !std::isfinite(b)) fail(key, "must be finite");
+  if (!(std::abs(a) <= max_abs) || !(std::abs(b) <= max_abs)) {
+    fail(key, "must be in [" + shortest_number(-max_abs) + ", " + shortest_number(max_abs) +
+                  "] on both axes, got [" + shortest_number(a) + ", " + shortest_number(b) + "]");
+  }
   x = a;
   y = b;
 }

@@ -52,8 +52,9 @@ class JsonReader {
     integer_impl(key, v, lo, hi);
     out = static_cast<Int>(v);
   }
-  // A [x, y] pair of finite numbers.
-  void point(const char* key, double& x, double& y);
+  // A [x, y] pair of finite numbers, each of magnitude <= max_abs.
+  void point(const char* key, double& x, double& y,
+             double max_abs = std::numeric_limits<double>::infinity());
   // One of `choices` (a string).
   std::string choice(const char* key, const std::string& current,
                      std::initializer_list<const char*> choices);

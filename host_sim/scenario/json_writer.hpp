@@ -32,7 +32,7 @@ class JsonWriter {
   void integer(const char* key, Int& v, long long, long long) {
     object_[key] = static_cast<long long>(v);
   }
-  void point(const char* key, double& x, double& y) { object_[key] = {x, y}; }
+  void point(const char* key, double& x, double& y, double = 0.0) { object_[key] = {x, y}; }
   std::string choice(const char* key, const std::string& current,
                      std::initializer_list<const char*>) {
     object_[key] = current;

@@ -231,7 +231,7 @@ class Flattened {
   template <typename Int>
   void integer(const char*, Int& v, long long, long long) { out_.push_back(static_cast<double>(v)); }
   void boolean(const char*, bool& v) { out_.push_back(v ? 1 : 0); }
-  void point(const char*, double& x, double& y) {
+  void point(const char*, double& x, double& y, double) {
     out_.push_back(x);
     out_.push_back(y);
   }

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 #include "fake_hal.hpp"
@@ -93,6 +94,35 @@ TEST(AppPayloadParams, AnEdgeMarginThatLeavesNoRoomForTheLanesIsInvalid) {
   p.find_plume.edge_margin_m = 34.9;
   EXPECT_EQ(p.validate(), Status::kOk);
   EXPECT_EQ(find_plume_configure(p), Status::kOk);
+}
+
+// The operation area's corners, home and a suspected source lie within 1000 km of the origin
+// on both axes (guidance::kMaxCoordinate_m): only finite used to be checked, and an area of
+// +-1.5e308 m overflowed the search's lanes.
+TEST(AppPayloadParams, MissionPointsBeyondReachAreInvalid) {
+  constexpr double kReach = cpt::guidance::kMaxCoordinate_m;
+  PayloadParams edge;
+  edge.mission.operation_area = {{-kReach, -kReach}, {kReach, kReach}};
+  edge.mission.home_m = {kReach, -kReach};
+  edge.find_plume.suspected_source_m = {-kReach, kReach};
+  EXPECT_EQ(edge.validate(), Status::kOk);
+  EXPECT_EQ(app_configure(edge), Status::kOk);
+  for (const double far : {std::nextafter(kReach, 2e6), -1.5e6, 1.5e308, -1.5e308}) {
+    PayloadParams p;
+    p.mission.operation_area.min_m.x = far < 0 ? far : 0.0;
+    p.mission.operation_area.max_m.y = far > 0 ? far : 50.0;
+    EXPECT_EQ(p.mission.validate(), Status::kInvalidArgument) << far;
+    EXPECT_EQ(p.validate(), Status::kInvalidArgument) << far;
+    EXPECT_EQ(app_configure(p), Status::kInvalidArgument) << far;
+    p = {};
+    p.mission.home_m = {0.0, far};
+    EXPECT_EQ(p.validate(), Status::kInvalidArgument) << far;
+    EXPECT_EQ(app_configure(p), Status::kInvalidArgument) << far;
+    p = {};
+    p.find_plume.suspected_source_m = {far, 0.0};  // not flown to, and still refused
+    EXPECT_EQ(p.validate(), Status::kInvalidArgument) << far;
+    EXPECT_EQ(app_configure(p), Status::kInvalidArgument) << far;
+  }
 }
 
 // The two together, and each with a change elsewhere in the set that is fine on its own

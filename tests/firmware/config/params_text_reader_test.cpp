@@ -135,6 +135,15 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{R"({"mission": {"home_m": [1, "2"]}})", ParamsError::kNotAPoint,
                 "mission.home_m"},
         Refusal{R"({"mission": {"home_m": 5}})", ParamsError::kNotAPoint, "mission.home_m"},
+        Refusal{R"({"mission": {"home_m": [1000000.0001, 0]}})", ParamsError::kOutOfRange,
+                "mission.home_m"},
+        Refusal{R"({"mission": {"area_min_m": [-1.5e308, -1.5e308],
+                                "area_max_m": [1.5e308, 1.5e308]}})",
+                ParamsError::kOutOfRange, "mission.area_min_m"},
+        Refusal{R"({"mission": {"area_max_m": [100, 2e6]}})", ParamsError::kOutOfRange,
+                "mission.area_max_m"},
+        Refusal{R"({"find_plume": {"suspected_source_m": [0, -1e7]}})", ParamsError::kOutOfRange,
+                "find_plume.suspected_source_m"},
         Refusal{R"({"behaviour": {"cast_deg": 91}})", ParamsError::kOutOfRange,
                 "behaviour.cast_deg"},
         Refusal{R"({"detector": {"max_age_s": 0}})", ParamsError::kOutOfRange,
@@ -188,6 +197,19 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{"{\"si\tz\": {}}", ParamsError::kSyntax, ""},  // a raw control character
         Refusal{R"({"s\q": {}})", ParamsError::kSyntax, ""},
         Refusal{R"({"siz": {"eps_f_m": tru}})", ParamsError::kSyntax, ""}));
+
+TEST(ParamsTextReader, MissionPointsReachAsFarAs1000KmOnEachAxis) {
+  PayloadParams p;
+  ASSERT_TRUE(read(R"({"mission": {"area_min_m": [-1e6, -1e6], "area_max_m": [1e6, 1e6],
+                                   "home_m": [1e6, -1e6]},
+                      "find_plume": {"suspected_source_m": [-1e6, 1e6]}})",
+                   p)
+                  .ok());
+  EXPECT_EQ(p.mission.operation_area.min_m.x, -1e6);
+  EXPECT_EQ(p.mission.home_m.y, -1e6);
+  EXPECT_EQ(p.find_plume.suspected_source_m.y, 1e6);
+  EXPECT_EQ(p.validate(), cpt::hal::Status::kOk);
+}
 
 TEST(ParamsTextReader, ASyntaxErrorSaysWhere) {
   const std::string_view text = R"({"siz": {"eps_f_m": 25 "n_min": 4}})";

@@ -475,6 +475,39 @@ TEST(FindPlume, RejectsBadParametersAndTooSmallAreas) {
   EXPECT_EQ(params.validate(), Status::kInvalidArgument);
 }
 
+// A mission's points lie within kMaxCoordinate_m (1000 km) of the origin: beyond that an
+// area's width or a lane's projection can overflow (an area of +-1.5e308 m sent the lanes to
+// -1.5e308), and finiteness alone does not catch it.
+TEST(FindPlume, AnAreaOrASuspectedSourceBeyondReachIsRefused) {
+  EXPECT_EQ(kMaxCoordinate_m, 1e6);
+  EXPECT_TRUE(within_reach({kMaxCoordinate_m, -kMaxCoordinate_m}));
+  EXPECT_FALSE(within_reach({std::nextafter(kMaxCoordinate_m, 2e6), 0.0}));
+  EXPECT_FALSE(within_reach({0.0, -1.5e308}));
+  EXPECT_FALSE(within_reach({std::nan(""), 0.0}));
+  FindPlumePlanner p;
+  const FindPlumeParams params;
+  for (const double far : {1.0000001e6, 1.5e308}) {
+    EXPECT_EQ(p.configure(params, {{-far, -far}, {far, far}}), Status::kInvalidArgument) << far;
+    EXPECT_EQ(p.configure(params, {{0, -50}, {far, 50}}), Status::kInvalidArgument) << far;
+    EXPECT_EQ(p.configure(params, {{-far, -50}, {100, 50}}), Status::kInvalidArgument) << far;
+    FindPlumeParams suspect;
+    suspect.suspected_source_m = {0, -far};
+    EXPECT_EQ(suspect.validate(), Status::kInvalidArgument) << far;
+  }
+  FindPlumeParams at_edge;
+  at_edge.suspected_source_m = {kMaxCoordinate_m, -kMaxCoordinate_m};
+  EXPECT_EQ(at_edge.validate(), Status::kOk);
+  // The largest area there is: every waypoint of a search across it is finite and inside it.
+  const Rect largest{{-kMaxCoordinate_m, -kMaxCoordinate_m}, {kMaxCoordinate_m, kMaxCoordinate_m}};
+  ASSERT_EQ(p.configure(params, largest), Status::kOk);
+  p.start({kMaxCoordinate_m, 0.0}, 0.7);
+  for (int i = 0; i < 20; ++i) {
+    const Vec2 w = p.current();
+    EXPECT_TRUE(within_reach(w)) << i << ": " << w.x << ", " << w.y;
+    p.advance();
+  }
+}
+
 TEST(Geofence, ContainsTheAreaAndHomeAndClampsEverythingElse) {
   Geofence g;
   ASSERT_EQ(g.configure({{0, -50}, {100, 50}}, {110, 40}, 5), Status::kOk);

@@ -188,6 +188,11 @@ TEST(ScenarioJson, OutOfRangeValuesAreErrorsNamingTheKey) {
   EXPECT_EQ(error_of(json::parse(R"({"firmware": {"cloverleaf": {"first_leaf": 3}}})")),
             "firmware.cloverleaf.first_leaf: must be < cloverleaf.leaves (the leaves are "
             "counted from 0)");  // the paper scenario's cloverleaf has 3
+  // The mission's points within 1000 km of the origin on both axes.
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"mission": {"home_m": [5, -2e6]}}})")),
+            "firmware.mission.home_m: must be in [-1e+06, 1e+06] on both axes, got [5, -2e+06]");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"mission": {"area_min_m": [-1e6, -1e6]}}})")),
+            "");
   // A range only the struct's own validate() knows still names the section and field.
   EXPECT_NE(error_of(json::parse(R"({"vehicle": {"max_speed_mps": -3}})")).find("vehicle"),
             std::string::npos);

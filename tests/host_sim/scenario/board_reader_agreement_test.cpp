@@ -189,6 +189,8 @@ TEST(BoardReaderAgreement, OnHandWrittenEdgeCases) {
            R"({"siz": {"eps_f_m": 1E1}})", R"({"siz": {"eps_f_m": 2.5e+1}})",
            R"({"siz": {"n_min": 18446744073709551616}})", R"({"siz": {"n_min": -3}})",
            R"({"mission": {"home_m": [1e2, -4E1]}})", R"({"mission": {"home_m": []}})",
+           R"({"mission": {"home_m": [1e6, -1e6]}})", R"({"mission": {"home_m": [0, 1000000.5]}})",
+           R"({"mission": {"area_min_m": [-1.5e308, -1.5e308], "area_max_m": [1.5e308, 1]}})",
            R"({"behaviour": {"beta_deg": 89.9}})", R"({"behaviour": {"beta_deg": 89.90001}})",
            R"({"detector": {"max_age_s": 0.0000004}})", "{\"siz\": {\"eps_f_m\": 25}}\n\n",
            R"({"mission": {"depth_m": -0}})", R"({"mission": {"depth_m": -0.0}})",
