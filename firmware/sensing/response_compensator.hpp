@@ -20,11 +20,21 @@
 // lag model not matching the instrument exactly as the signal falls) is clamped to 0: the
 // detector refuses negative concentrations as faults, and this is not one.
 //
+// The estimate is always finite. Readings within the detector's full scale (<= 1e30) give at
+// most 1e30 / (1 - a), about 1e37 at the slowest response (10 s) and a 1 us interval, but the
+// division overflows for larger finite readings (0 then 1e307 at 10 s and 10 Hz), and +inf
+// would pass every threshold as a detection and reach the telemetry. So an estimate that
+// overflows is clamped to kMaxEstimate, the largest finite double: still above every
+// threshold, as the true value is, but a number that every comparison and every consumer can
+// use. (A reading outside the contract, NaN or an infinity, gives kMaxEstimate for +inf and 0
+// otherwise.)
+//
 // The estimate needs the previous reading; the first one, and one more than `max_gap_us`
 // after the previous (a dropout or a stale stretch: the lag state in between is unknown), is
 // passed through as it is. tau = 0 turns compensation off (every reading passes through).
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace cpt::sensing {
 
@@ -33,10 +43,13 @@ namespace cpt::sensing {
 // from the next reading on and there is no second copy of it to keep in step.
 class ResponseCompensator {
  public:
-  // The compensated concentration of a reading y (finite, >= 0) taken at time_us, which must
-  // be later than the previous reading's (SensorHealth guarantees it for accepted samples),
-  // for a response time tau_s (finite, >= 0; 0: off) and a longest gap max_gap_us.
-  // ChemicalDetectorParams::validate() checks both.
+  // The largest estimate update() returns: the largest finite double.
+  static constexpr double kMaxEstimate = std::numeric_limits<double>::max();
+
+  // The compensated concentration, finite and >= 0, of a reading y (finite, >= 0) taken at
+  // time_us, which must be later than the previous reading's (SensorHealth guarantees it for
+  // accepted samples), for a response time tau_s (finite, >= 0; 0: off) and a longest gap
+  // max_gap_us. ChemicalDetectorParams::validate() checks both.
   double update(double y, std::uint64_t time_us, double tau_s, std::uint64_t max_gap_us) {
     const bool continuous = has_previous_ && time_us > previous_time_us_ &&
                             time_us - previous_time_us_ <= max_gap_us;
@@ -47,6 +60,7 @@ class ResponseCompensator {
       c = (y - a * previous_) / (1.0 - a);  // a < 1: dt_s > 0 and tau_s finite
       if (!(c > 0.0)) c = 0.0;
     }
+    if (!std::isfinite(c)) c = c > 0.0 ? kMaxEstimate : 0.0;  // overflowed (see above)
     previous_ = y;
     previous_time_us_ = time_us;
     has_previous_ = true;

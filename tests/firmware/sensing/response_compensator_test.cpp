@@ -1,12 +1,13 @@
 // The response compensator: undoes a first-order sensor lag, exactly for a concentration held
 // over each sample interval; passes a reading through when it cannot (off, first reading, a
-// gap); never returns a negative concentration.
+// gap); never returns a negative concentration, nor a non-finite one.
 #include "firmware/sensing/response_compensator.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace {
 
@@ -85,6 +86,38 @@ TEST(SensingResponseCompensator, AFallFasterThanTheLagIsClampedToZero) {
   ResponseCompensator c;
   EXPECT_EQ(c.update(1e10, 0, kTau_s, kMaxGap_us), 1e10);
   EXPECT_EQ(c.update(1e9, kInterval_us, kTau_s, kMaxGap_us), 0.0);
+}
+
+// 1/(1 - a) is about 100 at 10 s and 10 Hz: a finite reading can overflow the division. The
+// estimate stays a finite number above every threshold instead of becoming +inf.
+TEST(SensingResponseCompensator, AnEstimateThatOverflowsIsTheLargestFiniteNumber) {
+  ResponseCompensator c;
+  EXPECT_EQ(c.update(0.0, 0, 10.0, kMaxGap_us), 0.0);
+  const double estimate = c.update(1e307, kInterval_us, 10.0, kMaxGap_us);
+  EXPECT_TRUE(std::isfinite(estimate));
+  EXPECT_EQ(estimate, ResponseCompensator::kMaxEstimate);
+  EXPECT_EQ(ResponseCompensator::kMaxEstimate, std::numeric_limits<double>::max());
+  // And a fall after it is clamped at 0 as ever, not -inf or NaN.
+  EXPECT_EQ(c.update(0.0, 2 * kInterval_us, 10.0, kMaxGap_us), 0.0);
+}
+
+TEST(SensingResponseCompensator, ReadingsWithinTheFullScaleNeverComeNearTheClamp) {
+  // The largest gain: the slowest response the detector allows and a 1 us interval.
+  ResponseCompensator c;
+  EXPECT_EQ(c.update(0.0, 0, 10.0, kMaxGap_us), 0.0);
+  const double estimate = c.update(1e30, 1, 10.0, kMaxGap_us);  // the largest full scale
+  EXPECT_NEAR(estimate, 1e37, 1e31);  // 1e30 / (1 - exp(-1e-7))
+}
+
+TEST(SensingResponseCompensator, NoReadingGivesANonFiniteEstimate) {
+  // Outside the contract (the detector passes only finite readings), still a number.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  ResponseCompensator c;
+  EXPECT_EQ(c.update(kInf, 0, kTau_s, kMaxGap_us), ResponseCompensator::kMaxEstimate);
+  EXPECT_EQ(c.update(1e9, kInterval_us, kTau_s, kMaxGap_us), 0.0);  // inf before: -inf
+  EXPECT_EQ(c.update(std::nan(""), 2 * kInterval_us, kTau_s, kMaxGap_us), 0.0);
+  EXPECT_EQ(c.update(-kInf, 3 * kInterval_us, 0.0, kMaxGap_us), 0.0);
+  EXPECT_EQ(c.update(kInf, 4 * kInterval_us, 0.0, kMaxGap_us), ResponseCompensator::kMaxEstimate);
 }
 
 TEST(SensingResponseCompensator, ResetForgetsThePreviousReading) {
