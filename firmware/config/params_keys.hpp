@@ -42,6 +42,8 @@ void visit(V& v, sensing::ChemicalDetectorParams& p) {
   v.seconds_as_us("max_age_s", p.max_age_us, 0.001, 60);
   v.number("response_time_s", p.response_time_s, 0,
            sensing::ChemicalDetectorParams::kMaxResponseTime_s);
+  v.number("full_scale", p.full_scale, 0, sensing::ChemicalDetectorParams::kMaxFullScale,
+           Bound::kExclusive);
 }
 
 template <typename V>
@@ -163,7 +165,7 @@ struct CrossFieldRule {
 
 // Checked in this order once every key is read; the last catches whatever validate() refuses
 // that no rule above names.
-inline constexpr std::array<CrossFieldRule, 16> kCrossFieldRules{{
+inline constexpr std::array<CrossFieldRule, 17> kCrossFieldRules{{
     {"mission.area_max_m", "must be above and right of mission.area_min_m",
      [](const app::PayloadParams& p) {
        const auto& a = p.mission.operation_area;
@@ -184,6 +186,8 @@ inline constexpr std::array<CrossFieldRule, 16> kCrossFieldRules{{
      [](const app::PayloadParams& p) {
        return p.flow.min_mean_flow_mps <= p.flow.max_flow_speed_mps;
      }},
+    {"detector.full_scale", "must be above detector.threshold",
+     [](const app::PayloadParams& p) { return p.detector.full_scale > p.detector.threshold; }},
     {"find_plume.trace_threshold", "must be below detector.threshold (or 0: no focus)",
      [](const app::PayloadParams& p) { return p.trace_threshold_fits(); }},
     {"near_source.concentration", "must be above detector.threshold (or 0: off)",

@@ -7,10 +7,13 @@
 namespace cpt::sensing {
 namespace {
 
-ContentCheck check_content(const hal::ChemicalSample& sample) {
+// Below 0 or above the instrument's full scale, a reading is not a concentration.
+ContentCheck check_content(const hal::ChemicalSample& sample, double full_scale) {
   if (!sample.valid) return ContentCheck::kInvalid;
   if (!std::isfinite(sample.concentration)) return ContentCheck::kNonFinite;
-  if (sample.concentration < 0.0) return ContentCheck::kOutOfRange;
+  if (sample.concentration < 0.0 || sample.concentration > full_scale) {
+    return ContentCheck::kOutOfRange;
+  }
   return ContentCheck::kOk;
 }
 
@@ -34,7 +37,8 @@ SampleVerdict ChemicalDetector::update(const hal::ChemicalSample& sample, std::u
 SampleVerdict ChemicalDetector::ingest(const hal::ChemicalSample& sample, std::uint64_t now_us,
                                        const hal::Vec2* position_m) {
   const SampleVerdict verdict =
-      health_.vet(sample.time_us, now_us, params_.max_age_us, check_content(sample));
+      health_.vet(sample.time_us, now_us, params_.max_age_us,
+                  check_content(sample, params_.full_scale));
   if (!accepted(verdict)) return verdict;
 
   newest_reading_ = sample.concentration;

@@ -9,7 +9,8 @@
 //
 // Each sample passes SensorHealth first (used once, in order, fresh), then its own checks:
 // the device's valid flag, a finite concentration, and a concentration >= 0 (a fluorometer
-// cannot measure less than nothing; a negative value is a fault, not clean water). An accepted
+// cannot measure less than nothing; a negative value is a fault, not clean water) and at most
+// the instrument's full scale (above it, a glitch, not a plume). An accepted
 // concentration then has the sensor's response undone (ResponseCompensator, with
 // `response_time_s`; off at 0) before it is thresholded: newest_concentration() is that
 // estimate, newest_reading() the sensor's own value.

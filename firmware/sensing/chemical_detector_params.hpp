@@ -24,9 +24,25 @@ struct ChemicalDetectorParams {
   // every rise and amplifies noise. Range: [0, kMaxResponseTime_s].
   double response_time_s = 0.0;
 
+  // The instrument's upper range, in the sensor's units: a reading above it is not a
+  // measurement (a glitch on the line, a failed channel) and is rejected as out of range, as a
+  // negative one is, instead of becoming a detection, or with the near-source rule a
+  // declaration. Take it from the datasheet (a saturated instrument reads its full scale,
+  // which is accepted). The default, kMaxFullScale, refuses only what no concentration key
+  // could tell apart from it anyway. Range: finite, > threshold (or nothing could be
+  // detected), <= kMaxFullScale.
+  double full_scale = kMaxFullScale;
+
   static constexpr std::uint64_t kMinMaxAge_us = 1'000;       // below a tick of any task
   static constexpr std::uint64_t kMaxMaxAge_us = 60'000'000;  // a minute-old odour hit is history
   static constexpr double kMaxResponseTime_s = 10.0;          // slower is not a plume sensor
+  static constexpr double kMaxFullScale = 1e30;  // the top of every concentration key's range
+
+  // The full scale is finite, at most kMaxFullScale and above the threshold (the params
+  // reader's rule between the two keys).
+  bool full_scale_fits() const {
+    return std::isfinite(full_scale) && full_scale > threshold && full_scale <= kMaxFullScale;
+  }
 
   // kInvalidArgument unless every field is inside its documented range.
   hal::Status validate() const {
@@ -38,6 +54,7 @@ struct ChemicalDetectorParams {
         response_time_s > kMaxResponseTime_s) {
       return hal::Status::kInvalidArgument;
     }
+    if (!full_scale_fits()) return hal::Status::kInvalidArgument;
     return hal::Status::kOk;
   }
 };

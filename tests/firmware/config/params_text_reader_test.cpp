@@ -148,6 +148,14 @@ INSTANTIATE_TEST_SUITE_P(
                 "behaviour.cast_deg"},
         Refusal{R"({"detector": {"max_age_s": 0}})", ParamsError::kOutOfRange,
                 "detector.max_age_s"},
+        Refusal{R"({"detector": {"full_scale": 0}})", ParamsError::kOutOfRange,
+                "detector.full_scale"},
+        Refusal{R"({"detector": {"full_scale": 1.1e30}})", ParamsError::kOutOfRange,
+                "detector.full_scale"},
+        Refusal{R"({"detector": {"threshold": 1e12, "full_scale": 1e12}})",
+                ParamsError::kInconsistent, "detector.full_scale"},
+        Refusal{R"({"detector": {"threshold": 1e30}})", ParamsError::kInconsistent,
+                "detector.full_scale"},
         Refusal{R"({"siz": {"eps_f": 25}})", ParamsError::kUnknownKey, "siz.eps_f"},
         Refusal{R"({"siz": {"eps_f_m": 25, "extra": {"deep": [1, {"x": 2}]}}})",
                 ParamsError::kUnknownKey, "siz.extra"},
@@ -197,6 +205,17 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{"{\"si\tz\": {}}", ParamsError::kSyntax, ""},  // a raw control character
         Refusal{R"({"s\q": {}})", ParamsError::kSyntax, ""},
         Refusal{R"({"siz": {"eps_f_m": tru}})", ParamsError::kSyntax, ""}));
+
+TEST(ParamsTextReader, TheDetectorsFullScaleIsAKeyAboveTheThreshold) {
+  PayloadParams p;
+  EXPECT_EQ(p.detector.full_scale, 1e30);  // absent: nothing a key can name is refused
+  ASSERT_TRUE(read(R"({"detector": {"threshold": 6e9, "full_scale": 1e12}})", p).ok());
+  EXPECT_EQ(p.detector.full_scale, 1e12);
+  const ParamsReadResult r = verdict(R"({"detector": {"threshold": 2e12, "full_scale": 1e12}})");
+  EXPECT_EQ(r.error, ParamsError::kInconsistent);
+  EXPECT_EQ(r.key.view(), "detector.full_scale");
+  EXPECT_EQ(std::string_view(r.detail), "must be above detector.threshold");
+}
 
 TEST(ParamsTextReader, MissionPointsReachAsFarAs1000KmOnEachAxis) {
   PayloadParams p;

@@ -1,5 +1,6 @@
 // The binary chemical detector: detection = concentration strictly above the threshold, on
-// samples that are new, in order, fresh, flagged valid, finite and not negative.
+// samples that are new, in order, fresh, flagged valid, finite, not negative and not above the
+// instrument's full scale.
 #include "firmware/sensing/chemical_detector.hpp"
 
 #include <gtest/gtest.h>
@@ -32,6 +33,8 @@ TEST(SensingChemicalDetector, DefaultsAreValidAndAsDocumented) {
   EXPECT_EQ(p.threshold, 100.0);
   EXPECT_EQ(p.max_age_us, 1'000'000u);
   EXPECT_EQ(p.response_time_s, 0.0);  // readings used as they are
+  EXPECT_EQ(p.full_scale, 1e30);      // nothing a params key could name is above it
+  EXPECT_EQ(p.full_scale, ChemicalDetectorParams::kMaxFullScale);
   EXPECT_EQ(ChemicalDetector{}.params().threshold, 100.0);
   static_assert(std::is_aggregate_v<ChemicalDetectorParams>);
 }
@@ -71,6 +74,26 @@ TEST(SensingChemicalDetector, ParamsRejectAResponseTimeOutsideItsRange) {
     p.response_time_s = good;
     EXPECT_EQ(p.validate(), Status::kOk) << good;
   }
+}
+
+TEST(SensingChemicalDetector, ParamsRejectAFullScaleNotAboveTheThresholdOrBeyondItsRange) {
+  for (double bad : {kThreshold, kThreshold - 1.0, 0.0, -1.0, 1.0000001e30, kNaN, kInf}) {
+    ChemicalDetectorParams p;
+    p.threshold = kThreshold;
+    p.full_scale = bad;
+    EXPECT_FALSE(p.full_scale_fits()) << bad;
+    EXPECT_EQ(p.validate(), Status::kInvalidArgument) << bad;
+  }
+  for (double good : {std::nextafter(kThreshold, 1e30), 1e12, 1e30}) {
+    ChemicalDetectorParams p;
+    p.threshold = kThreshold;
+    p.full_scale = good;
+    EXPECT_EQ(p.validate(), Status::kOk) << good;
+  }
+  // A threshold at the top of its range leaves no full scale above it.
+  ChemicalDetectorParams top;
+  top.threshold = ChemicalDetectorParams::kMaxFullScale;
+  EXPECT_EQ(top.validate(), Status::kInvalidArgument);
 }
 
 TEST(SensingChemicalDetector, ConfigureKeepsThePreviousParametersOnError) {
@@ -160,6 +183,49 @@ TEST(SensingChemicalDetector, ANegativeConcentrationIsRejectedOutOfRangeAndNotUs
   expect_rejected_and_unused(sample(2'000, -1e-12), 2'000, SampleVerdict::kRejectedOutOfRange);
   ChemicalDetector d;
   EXPECT_EQ(d.update(sample(1'000, -0.0), 1'000), SampleVerdict::kAccepted);  // -0 is zero
+}
+
+// A reading above the instrument's range is a glitch, not the strongest plume yet: a single
+// one used to be a detection, and with the near-source rule a declaration.
+TEST(SensingChemicalDetector, AReadingAboveTheFullScaleIsRejectedOutOfRangeAndNotUsed) {
+  ChemicalDetectorParams p;
+  p.full_scale = 1e12;  // the simulated fluorometer's
+  ChemicalDetector d;
+  ASSERT_EQ(d.configure(p), Status::kOk);
+  EXPECT_EQ(d.update(sample(1'000, 1e30), 1'000), SampleVerdict::kRejectedOutOfRange);
+  EXPECT_EQ(d.update(sample(2'000, std::nextafter(1e12, 1e30)), 2'000),
+            SampleVerdict::kRejectedOutOfRange);
+  EXPECT_FALSE(d.has_detection());
+  EXPECT_FALSE(d.newest_is_detection());
+  EXPECT_EQ(d.newest_concentration(), 0.0);
+  EXPECT_EQ(d.health().counters().rejected_out_of_range, 2u);
+  // A saturated instrument reads its full scale: that is a measurement.
+  EXPECT_EQ(d.update(sample(3'000, 1e12), 3'000), SampleVerdict::kAccepted);
+  EXPECT_TRUE(d.newest_is_detection());
+  // By default only what is above every concentration key's range is refused.
+  expect_rejected_and_unused(sample(2'000, 1.0000001e30), 2'000,
+                             SampleVerdict::kRejectedOutOfRange);
+  ChemicalDetector defaults;
+  EXPECT_EQ(defaults.update(sample(1'000, 1e30), 1'000), SampleVerdict::kAccepted);
+}
+
+// The audit's case: 0, then 1e307 with a 10 s response undone. It was accepted, its estimate
+// +inf, and a detection; now the reading is beyond the full scale, and no estimate is
+// infinite.
+TEST(SensingChemicalDetector, NoReadingGivesAnInfiniteConcentration) {
+  ChemicalDetectorParams p;
+  p.response_time_s = ChemicalDetectorParams::kMaxResponseTime_s;
+  ChemicalDetector d;
+  ASSERT_EQ(d.configure(p), Status::kOk);
+  ASSERT_EQ(d.update(sample(1'000'000, 0.0), 1'000'000), SampleVerdict::kAccepted);
+  EXPECT_EQ(d.update(sample(1'100'000, 1e307), 1'100'000), SampleVerdict::kRejectedOutOfRange);
+  EXPECT_FALSE(d.has_detection());
+  // The largest reading accepted, a microsecond after a zero: the largest gain there is.
+  ASSERT_EQ(d.update(sample(1'200'000, 0.0), 1'200'000), SampleVerdict::kAccepted);
+  ASSERT_EQ(d.update(sample(1'200'001, p.full_scale), 1'200'001), SampleVerdict::kAccepted);
+  EXPECT_TRUE(std::isfinite(d.newest_concentration()));
+  EXPECT_GT(d.newest_concentration(), p.full_scale);  // the lag undone: more than was read
+  EXPECT_TRUE(d.newest_is_detection());
 }
 
 TEST(SensingChemicalDetector, AStaleSampleIsRejectedAndNotUsed) {

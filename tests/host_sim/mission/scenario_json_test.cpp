@@ -188,6 +188,12 @@ TEST(ScenarioJson, OutOfRangeValuesAreErrorsNamingTheKey) {
   EXPECT_EQ(error_of(json::parse(R"({"firmware": {"cloverleaf": {"first_leaf": 3}}})")),
             "firmware.cloverleaf.first_leaf: must be < cloverleaf.leaves (the leaves are "
             "counted from 0)");  // the paper scenario's cloverleaf has 3
+  // The detector's full scale: the top of the instrument's range, above its threshold.
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"detector": {"full_scale": 2e30}}})")),
+            "firmware.detector.full_scale: must be in (0, 1e+30], got 2e+30");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"detector": {"full_scale": 6e9}}})")),
+            "firmware.detector.full_scale: must be above detector.threshold");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"detector": {"full_scale": 1e12}}})")), "");
   // The mission's points within 1000 km of the origin on both axes.
   EXPECT_EQ(error_of(json::parse(R"({"firmware": {"mission": {"home_m": [5, -2e6]}}})")),
             "firmware.mission.home_m: must be in [-1e+06, 1e+06] on both axes, got [5, -2e+06]");
@@ -232,6 +238,7 @@ TEST(ScenarioJson, WhatIsWrittenReadsBackTheSame) {
   Scenario s;
   s.firmware.siz.eps_f_m = 2.25;
   s.firmware.behaviour.lambda_s = 6.5;
+  s.firmware.detector.full_scale = 1e12;
   s.world.navigation.dropout_probability = 0.01;
   s.plume.tide_rotation_rad_s = 0.001;
   s.source_placement.mode = cpt::sim::SourcePlacement::Mode::kUniform;
@@ -243,6 +250,8 @@ TEST(ScenarioJson, WhatIsWrittenReadsBackTheSame) {
   const Scenario back = cpt::sim::scenario_from_json(written);
   EXPECT_EQ(cpt::sim::scenario_to_json(back).dump(), cpt::sim::scenario_to_json(s).dump());
   EXPECT_DOUBLE_EQ(back.firmware.siz.eps_f_m, 2.25);
+  EXPECT_EQ(back.firmware.detector.full_scale, 1e12);
+  EXPECT_EQ(written["firmware"]["detector"]["full_scale"], 1e12);  // every key is written
 }
 
 TEST(ScenarioJson, TheSourcePlacementIsASectionOfItsOwn) {
