@@ -10,6 +10,58 @@ bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool is_hex(char c) {
   return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
 }
+// The value of a hex digit (checked with is_hex).
+std::uint32_t hex_value(char h) {
+  if (is_digit(h)) return static_cast<std::uint32_t>(h - '0');
+  if (h >= 'a' && h <= 'f') return static_cast<std::uint32_t>(h - 'a' + 10);
+  return static_cast<std::uint32_t>(h - 'A' + 10);
+}
+
+// The code unit of the four hex digits at text[at..at+3]; false when there are not four.
+bool hex4(std::string_view text, std::size_t at, std::uint32_t& unit) {
+  if (text.size() < at || text.size() - at < 4) return false;
+  unit = 0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (!is_hex(text[at + i])) return false;
+    unit = unit * 16 + hex_value(text[at + i]);
+  }
+  return true;
+}
+
+bool is_high_surrogate(std::uint32_t unit) { return unit >= 0xD800 && unit <= 0xDBFF; }
+bool is_low_surrogate(std::uint32_t unit) { return unit >= 0xDC00 && unit <= 0xDFFF; }
+
+// The length of the well-formed UTF-8 sequence that starts at text[at] (a byte >= 0x80), or 0
+// when it is not one (Unicode, Table 3-7): a continuation byte without a lead, an overlong
+// form (C0, C1, E0 80..9F, F0 80..8F), a surrogate (ED A0..BF), a code point above U+10FFFF
+// (F4 90..BF, F5..FF), or a sequence cut short.
+std::size_t utf8_sequence_length(std::string_view text, std::size_t at) {
+  const auto byte = [text](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  const unsigned char lead = byte(at);
+  std::size_t length = 0;
+  unsigned char second_lo = 0x80;  // the range of the second byte; later ones are 80..BF
+  unsigned char second_hi = 0xBF;
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    if (lead == 0xE0) second_lo = 0xA0;  // below: overlong
+    if (lead == 0xED) second_hi = 0x9F;  // above: U+D800..U+DFFF
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    if (lead == 0xF0) second_lo = 0x90;  // below: overlong
+    if (lead == 0xF4) second_hi = 0x8F;  // above: beyond U+10FFFF
+  } else {
+    return 0;
+  }
+  if (text.size() - at < length) return 0;
+  if (byte(at + 1) < second_lo || byte(at + 1) > second_hi) return 0;
+  for (std::size_t i = 2; i < length; ++i) {
+    if (byte(at + i) < 0x80 || byte(at + i) > 0xBF) return 0;
+  }
+  return length;
+}
+
 bool starts_number(char c) { return c == '-' || is_digit(c); }
 
 constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
@@ -60,6 +112,9 @@ ParamsReadResult JsonDocument::parse(std::string_view text) {
   pos_ = has_prefix(text_, kByteOrderMark) ? kByteOrderMark.size() : 0;
   count_ = 0;
   result_ = {};
+  section_ = {};
+  key_ = {};
+  nested_depth_ = 0;
   skip_space();
   if (peek() != '{') {
     // Valid JSON that is not an object is told apart from text that is not JSON at all.
@@ -89,6 +144,8 @@ ParamsReadResult JsonDocument::parse(std::string_view text) {
       skip_space();
       JsonEntry entry;
       entry.section = name;
+      section_ = name;
+      key_ = {};
       entry.top_level = true;
       entry.offset = pos_;
       if (!is_new(entry)) break;
@@ -120,7 +177,9 @@ bool JsonDocument::parse_section(std::string_view section) {
   for (std::size_t pass = 0; pass <= text_.size(); ++pass) {
     JsonEntry entry;
     entry.section = section;
+    key_ = {};
     if (!parse_string(entry.key)) return false;
+    key_ = entry.key;
     skip_space();
     if (!consume(':')) return fail(ParamsError::kSyntax);
     skip_space();
@@ -199,9 +258,12 @@ bool JsonDocument::skip_composite() {
   std::array<char, kMaxDepth> closers{};
   std::size_t depth = 0;
   bool need_value = true;
-  const auto key_and_colon = [this]() {
-    std::string_view ignored;
-    if (!parse_string(ignored)) return false;
+  // The key of the innermost open object, kept in nested_keys_ for an out-of-range number.
+  const auto key_and_colon = [this, &depth]() {
+    nested_keys_[depth - 1] = {};
+    std::string_view key;
+    if (!parse_string(key)) return false;
+    nested_keys_[depth - 1] = key;
     skip_space();
     return consume(':') || fail(ParamsError::kSyntax);
   };
@@ -211,11 +273,14 @@ bool JsonDocument::skip_composite() {
       const char c = peek();
       if (c == '{' || c == '[') {
         if (depth == kMaxDepth) return fail(ParamsError::kTooDeep);
+        nested_keys_[depth] = {};
         closers[depth++] = c == '{' ? '}' : ']';
+        nested_depth_ = depth;
         ++pos_;
         skip_space();
         if (consume(closers[depth - 1])) {
-          if (--depth == 0) return true;
+          nested_depth_ = --depth;
+          if (depth == 0) return true;
           need_value = false;
         } else if (c == '{' && !key_and_colon()) {
           return false;
@@ -234,34 +299,56 @@ bool JsonDocument::skip_composite() {
       continue;
     }
     if (!consume(closers[depth - 1])) return fail(ParamsError::kSyntax);
-    if (--depth == 0) return true;
+    nested_depth_ = --depth;
+    if (depth == 0) return true;
   }
   return fail(ParamsError::kSyntax);
 }
 
-// A string; `out` is its raw text between the quotes (escapes are checked, not decoded: a key
-// written with escapes matches no key name).
+// A string; `out` is its raw text between the quotes (escapes are checked, not decoded here:
+// same_key decodes them). The text must be well-formed UTF-8 and every \u surrogate paired;
+// the error points at the first byte of the bad sequence or at the bad escape's backslash.
 bool JsonDocument::parse_string(std::string_view& out) {
   if (!consume('"')) return fail(ParamsError::kSyntax);
   const std::size_t start = pos_;
-  while (!at_end()) {
+  while (!at_end()) {  // each pass consumes at least one byte
     const char c = text_[pos_];
     if (c == '"') {
       out = std::string_view(text_.data() + start, pos_ - start);
       ++pos_;
       return true;
     }
-    if (static_cast<unsigned char>(c) < 0x20) return fail(ParamsError::kSyntax);
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20) return fail(ParamsError::kSyntax);
+    if (byte >= 0x80) {
+      const std::size_t length = utf8_sequence_length(text_, pos_);
+      if (length == 0) return fail(ParamsError::kSyntax);
+      pos_ += length;
+      continue;
+    }
+    const std::size_t escape = pos_;
     ++pos_;
     if (c != '\\') continue;
     const char e = peek();
     if (e == 'u') {
-      for (std::size_t i = 1; i <= 4; ++i) {
-        if (pos_ + i >= text_.size() || !is_hex(text_[pos_ + i])) {
+      std::uint32_t unit = 0;
+      if (!hex4(text_, pos_ + 1, unit)) return fail(ParamsError::kSyntax);
+      pos_ += 5;
+      if (is_low_surrogate(unit)) {  // a low surrogate with no high one before it
+        pos_ = escape;
+        return fail(ParamsError::kSyntax);
+      }
+      if (is_high_surrogate(unit)) {  // must be followed by the escape of a low one
+        std::uint32_t low = 0;
+        const bool paired = text_.size() - pos_ >= 2 && text_[pos_] == '\\' &&
+                            text_[pos_ + 1] == 'u' && hex4(text_, pos_ + 2, low) &&
+                            is_low_surrogate(low);
+        if (!paired) {
+          pos_ = escape;
           return fail(ParamsError::kSyntax);
         }
+        pos_ += 6;
       }
-      pos_ += 5;
     } else if (std::string_view("\"\\/bfnrt").find(e) != std::string_view::npos && e != '\0') {
       ++pos_;
     } else {
@@ -373,11 +460,7 @@ std::uint32_t next_key_char(std::string_view raw, std::size_t& at) {
   }
   std::uint32_t unit = 0;
   for (std::size_t i = 0; i < 4 && at < raw.size(); ++i, ++at) {
-    const char h = raw[at];
-    const std::uint32_t digit = is_digit(h)               ? static_cast<std::uint32_t>(h - '0')
-                                : (h >= 'a' && h <= 'f') ? static_cast<std::uint32_t>(h - 'a' + 10)
-                                                         : static_cast<std::uint32_t>(h - 'A' + 10);
-    unit = unit * 16 + digit;
+    unit = unit * 16 + hex_value(raw[at]);
   }
   return unit;
 }
@@ -404,9 +487,17 @@ bool JsonDocument::consume(char c) {
 }
 
 bool JsonDocument::fail(ParamsError e) {
-  if (result_.ok()) {
-    result_.error = e;
-    result_.offset = pos_;
+  if (!result_.ok()) return false;
+  result_.error = e;
+  result_.offset = pos_;
+  // A number too large for a double is refused here, before any reader sees the key it is
+  // the value of: name it, down to the innermost object's key ("siz.eps_f_m",
+  // "siz.extra.deep"); a number at the root has no key.
+  if (e == ParamsError::kOutOfRange) {
+    result_.key.set(section_, key_);
+    for (std::size_t i = 0; i < nested_depth_; ++i) {
+      if (!nested_keys_[i].empty()) result_.key.append_key(nested_keys_[i]);
+    }
   }
   return false;
 }

@@ -5,6 +5,10 @@
 // deeper values are checked for syntax and kept as a bare "object" or "array" entry, which no
 // key accepts. Strict JSON (RFC 8259) without recursion or heap: nesting is followed on a
 // fixed stack, every loop advances through the text, and a key given twice is an error.
+// Strings must be well-formed UTF-8 (no overlong form, no surrogate, nothing above U+10FFFF,
+// no sequence cut short) and a \u escape of a surrogate must be a high one followed by a low
+// one, as nlohmann (the simulator's reader) requires: anything else is a syntax error. A
+// number beyond a double's range is out of range, reported with the key it is the value of.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -62,10 +66,18 @@ class JsonDocument {
   bool at_end() const { return pos_ >= text_.size(); }
   char peek() const { return at_end() ? '\0' : text_[pos_]; }
   bool consume(char c);
+  // Records the first error at pos_; an out-of-range number also gets its key (below).
   bool fail(ParamsError e);
 
   std::string_view text_;
   std::size_t pos_ = 0;
+  // Where the parse is, for the key of an out-of-range number: the top-level key and the key
+  // in its section whose value is being read, and below that the key of each object open in
+  // skip_composite (empty for an array or an object before its first key).
+  std::string_view section_;
+  std::string_view key_;
+  std::array<std::string_view, kMaxDepth> nested_keys_{};
+  std::size_t nested_depth_ = 0;
   std::array<JsonEntry, kMaxEntries> entries_{};
   std::size_t count_ = 0;
   ParamsReadResult result_{};

@@ -31,6 +31,12 @@ void KeyPath::set(std::string_view section, std::string_view key) {
   text_[length_] = '\0';
 }
 
+void KeyPath::append_key(std::string_view key) {
+  if (length_ > 0) append(".");
+  append(key);
+  text_[length_] = '\0';
+}
+
 void KeyPath::append(std::string_view part) {
   for (const char c : part) {
     if (length_ + 1 >= kCapacity) return;  // the last byte stays for the NUL

@@ -35,6 +35,9 @@ class KeyPath {
   static constexpr std::size_t kCapacity = 64;
 
   void set(std::string_view section, std::string_view key);
+  // Adds ".key" (a key below the section's key: an out-of-range number deep in a value), or
+  // "key" to an empty path.
+  void append_key(std::string_view key);
   std::string_view view() const { return {text_.data(), length_}; }
   const char* c_str() const { return text_.data(); }
 

@@ -15,15 +15,45 @@ namespace cpt::sim {
 
 namespace {
 
+// Where the parse is: the containers open and, for each object, its current key; so that a
+// number nlohmann refuses as too large for a double is reported with its key, as the board's
+// reader reports it. Shared by the copies nlohmann makes of the callback below.
+struct ParsePosition {
+  std::vector<bool> is_object;     // the open containers, outermost first
+  std::vector<std::string> key;    // the current key of each (empty: an array, or none yet)
+
+  // "siz.eps_f_m": the keys of the open objects that have one ("" at the root).
+  std::string path() const {
+    std::string out;
+    for (std::size_t i = 0; i < is_object.size(); ++i) {
+      if (is_object[i] && !key[i].empty()) out += (out.empty() ? "" : ".") + key[i];
+    }
+    return out;
+  }
+};
+
 // nlohmann keeps the last of two equal keys; a file that gives a key twice is refused instead
 // (as the board's reader refuses it), since one of the two values would be lost silently.
 class DuplicateKeyCheck {
  public:
-  explicit DuplicateKeyCheck(std::string name) : name_(std::move(name)) {}
+  DuplicateKeyCheck(std::string name, ParsePosition& position)
+      : name_(std::move(name)), position_(&position) {}
 
   bool operator()(int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
     using Event = nlohmann::json::parse_event_t;
     const auto level = static_cast<std::size_t>(depth);
+    if (event == Event::object_start || event == Event::array_start) {
+      position_->is_object.resize(level);
+      position_->key.resize(level);
+      position_->is_object.push_back(event == Event::object_start);
+      position_->key.emplace_back();
+    } else if (event == Event::object_end || event == Event::array_end) {
+      position_->is_object.resize(level);
+      position_->key.resize(level);
+    }
+    if (event == Event::key && level >= 1 && level <= position_->key.size()) {
+      position_->key[level - 1] = parsed.get_ref<const std::string&>();
+    }
     if (event == Event::object_start) {
       keys_.resize(level + 1);
       path_.resize(level + 1);
@@ -42,6 +72,7 @@ class DuplicateKeyCheck {
 
  private:
   std::string name_;
+  ParsePosition* position_;
   std::vector<std::set<std::string>> keys_;  // the keys seen so far in each open object
   std::vector<std::string> path_;            // the current key at each level
 };
@@ -61,9 +92,16 @@ nlohmann::json parse_json_file(const std::string& path) {
 }
 
 nlohmann::json parse_json_text(std::string_view text, const std::string& name) {
+  ParsePosition position;
   try {
-    return nlohmann::json::parse(text, DuplicateKeyCheck(name));
-  } catch (const nlohmann::json::exception& e) {  // a parse error, or a number beyond a double
+    return nlohmann::json::parse(text, DuplicateKeyCheck(name, position));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond a double (406) is the value of a key: name it.
+    const std::string path = position.path();
+    if (e.id != 406 || path.empty()) throw ScenarioError(name + ": not valid JSON: " + e.what());
+    throw ScenarioError(name + ": " + path + ": out of range, beyond a double (" + e.what() +
+                        ")");
+  } catch (const nlohmann::json::exception& e) {  // a parse error
     throw ScenarioError(name + ": not valid JSON: " + e.what());
   }
 }

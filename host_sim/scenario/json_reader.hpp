@@ -26,7 +26,9 @@ using config::Bound;
 // "PATH: cannot read file".
 std::string read_whole_file(const std::string& path);
 // The JSON in file `path`; ScenarioError "PATH: cannot open file" / "PATH: not valid JSON: ...".
-// A key given twice in one object is refused ("PATH: siz.n_min: given twice").
+// A key given twice in one object is refused ("PATH: siz.n_min: given twice"), and so is a
+// number beyond a double's range, naming its key ("PATH: siz.eps_f_m: out of range, beyond a
+// double (...)"; "not valid JSON" for one that is no key's value).
 nlohmann::json parse_json_file(const std::string& path);
 // The same for `text`, named `name` in messages.
 nlohmann::json parse_json_text(std::string_view text, const std::string& name);

@@ -200,7 +200,7 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{R"({"siz": {"eps_f_m": .5}})", ParamsError::kSyntax, ""},
         Refusal{R"({"siz": {"eps_f_m": 1.}})", ParamsError::kSyntax, ""},
         Refusal{R"({"siz": {"eps_f_m": NaN}})", ParamsError::kSyntax, ""},
-        Refusal{R"({"siz": {"eps_f_m": 1e400}})", ParamsError::kOutOfRange, ""},
+        Refusal{R"({"siz": {"eps_f_m": 1e400}})", ParamsError::kOutOfRange, "siz.eps_f_m"},
         Refusal{R"({'siz': {}})", ParamsError::kSyntax, ""},
         Refusal{"{\"si\tz\": {}}", ParamsError::kSyntax, ""},  // a raw control character
         Refusal{R"({"s\q": {}})", ParamsError::kSyntax, ""},
@@ -315,6 +315,100 @@ TEST(ParamsTextReader, NumbersAtTheEdgesOfADouble) {
   std::string tiny = R"({"mission": {"depth_m": 0.)";
   tiny += std::string(400, '0') + "1}}";
   EXPECT_TRUE(verdict(tiny).ok());
+}
+
+// A number beyond a double is refused while the text is parsed, before any key is looked up;
+// it still names the key it is the value of, as the simulator's reader does.
+TEST(ParamsTextReader, ANumberBeyondADoubleNamesItsKey) {
+  struct Case {
+    const char* text;
+    const char* key;
+  };
+  for (const Case& c : {
+           Case{R"({"mission": {"depth_m": 1e400}})", "mission.depth_m"},
+           Case{R"({"mission": {"depth_m": 2, "lookahead_m": -1e400}})", "mission.lookahead_m"},
+           Case{R"({"mission": {"home_m": [0, -1e400]}})", "mission.home_m"},
+           Case{R"({"mission": {"home_m": [1e400, 0, 0]}})", "mission.home_m"},
+           Case{R"({"siz": 1e400})", "siz"},
+           Case{R"({"siz": {"n_min": 4}, "deadline": [1, 1e309]})", "deadline"},
+           Case{R"({"siz": {"extra": {"deep": [1, {"x": 1e400}]}}})", "siz.extra.deep.x"},
+           Case{R"({"siz": {"extra": {"a": {"b": 1}, "c": [1e400]}}})", "siz.extra.c"},
+           Case{R"({"siz": {"extra": [[], {}, 1e400]}})", "siz.extra"},
+           Case{"1e400", ""},  // no key: the file itself
+           Case{R"([{"a": 1e400}])", "a"},
+       }) {
+    const std::string_view text = c.text;
+    const ParamsReadResult r = verdict(text);
+    EXPECT_EQ(r.error, ParamsError::kOutOfRange) << text << ": " << to_string(r.error);
+    EXPECT_EQ(r.key.view(), c.key) << text;
+    EXPECT_EQ(text.substr(r.offset, 2), text.find("-1e") == text.npos ? "1e" : "-1") << text;
+  }
+}
+
+// RFC 8259 8.1: a JSON text is UTF-8. Every well-formed sequence is read (no key has one, so
+// the file is then refused for its unknown key) ...
+TEST(ParamsTextReader, WellFormedUtf8InAStringIsRead) {
+  for (const char* utf8 : {"\xC2\x80", "\xC3\xA9", "\xDF\xBF", "\xE0\xA0\x80",
+                           "\xE2\x82\xAC", "\xED\x9F\xBF", "\xEE\x80\x80",
+                           "\xEF\xBF\xBF", "\xF0\x90\x80\x80", "\xF0\x9D\x84\x9E",
+                           "\xF3\xBF\xBF\xBF", "\xF4\x8F\xBF\xBF"}) {
+    const std::string key = std::string("k") + utf8;
+    const ParamsReadResult r = verdict(R"({"siz": {")" + key + R"(": 1}})");
+    EXPECT_EQ(r.error, ParamsError::kUnknownKey) << key;
+    EXPECT_EQ(r.key.view(), "siz." + key);
+    PayloadParams p;  // and in a value nobody reads but the parser
+    EXPECT_EQ(read(R"({"siz": {"x": [")" + key + R"("]}})", p).error, ParamsError::kUnknownKey);
+  }
+}
+
+// ... and an ill-formed one is a syntax error, found at its first byte, wherever the string
+// is (a key, a value, deep in a value): a byte no sequence starts with, an overlong form, a
+// surrogate, a code point above U+10FFFF, a sequence cut short.
+TEST(ParamsTextReader, IllFormedUtf8InAStringIsASyntaxError) {
+  for (const char* bad : {
+           "\x80", "\xBF",                              // a continuation byte alone
+           "\xC0\x80", "\xC1\xBF",                    // overlong 2-byte forms
+           "\xE0\x80\x80", "\xE0\x9F\xBF",          // overlong 3-byte forms
+           "\xF0\x80\x80\x80", "\xF0\x8F\xBF\xBF",  // overlong 4-byte forms
+           "\xED\xA0\x80", "\xED\xBF\xBF",          // U+D800, U+DFFF
+           "\xF4\x90\x80\x80", "\xF5\x80\x80\x80",  // above U+10FFFF
+           "\xF8\x88\x80\x80\x80", "\xFE", "\xFF",
+           "\xC3", "\xE2\x82", "\xF0\x9D\x84",        // cut short by the closing quote
+           "\xC3\x28", "\xE2\x28\xA1", "\xF0\x9D\x28\x9E",  // a non-continuation byte
+       }) {
+    for (const char* before : {R"({"siz": {"k)", R"({"siz": {"x": "v)", R"({"s)",
+                               R"({"siz": {"x": [{"y": 1}, "v)"}) {
+      const std::string open = before;
+      const std::string text = open + bad + R"(": 1}})";
+      const ParamsReadResult r = verdict(text);
+      EXPECT_EQ(r.error, ParamsError::kSyntax) << text;
+      EXPECT_EQ(r.offset, open.size()) << text;
+    }
+  }
+  // Cut short by the end of the text.
+  EXPECT_EQ(verdict("{\"k\xF0\x9D").error, ParamsError::kSyntax);
+  EXPECT_EQ(verdict("{\"k\xC3").error, ParamsError::kSyntax);
+}
+
+// A \u escape of a surrogate is half a character: a high one must be followed at once by the
+// escape of a low one, and a low one must not stand alone.
+TEST(ParamsTextReader, AnEscapedSurrogateMustBeAPair) {
+  for (const char* good : {R"(\ud83d\ude00)", R"(\uD800\uDC00)", R"(\udbff\udfff)",
+                           R"(\ud7ff)", R"(\ue000)", R"(a\ud834\udd1eb)"}) {
+    const std::string text = std::string(R"({"siz": {")") + good + R"(": 1}})";
+    EXPECT_EQ(verdict(text).error, ParamsError::kUnknownKey) << text;
+  }
+  for (const char* bad : {R"(\ud800)", R"(\udbff)", R"(\udc00)", R"(\uDFFF)",
+                          R"(\ud800\u0041)", R"(\ud800\ud800)", R"(\ud800x\udc00)",
+                          R"(\ud800\n)", R"(\ude00\ud83d)", R"(\ud800\udc)"}) {
+    const std::string open = R"({"siz": {"k)";
+    const std::string text = open + bad + R"(": 1}})";
+    const ParamsReadResult r = verdict(text);
+    EXPECT_EQ(r.error, ParamsError::kSyntax) << text;
+    EXPECT_EQ(r.offset, open.size()) << text;  // at the backslash of the bad escape
+  }
+  EXPECT_EQ(verdict(R"({"siz": {"x": "\ud800"}})").error, ParamsError::kSyntax);  // a value
+  EXPECT_EQ(verdict(R"({"k\ud800)").error, ParamsError::kSyntax);  // at the end of the text
 }
 
 TEST(ParamsTextReader, MalformedJsonAnywhereIsASyntaxError) {

@@ -297,6 +297,27 @@ TEST(ParamsFile, AMissingOrBrokenFileIsAnErrorNamingIt) {
   }
 }
 
+// A number beyond a double is not valid JSON to nlohmann, but it is the value of a key: the
+// message names it, as the board's reader does.
+TEST(ParamsFile, ANumberBeyondADoubleNamesItsKey) {
+  const auto error_of_text = [](const std::string& text) {
+    try {
+      (void)cpt::sim::load_params_text(text, "p.json", {});
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of_text(R"({"siz": {"eps_f_m": 1e400}})"),
+            "p.json: siz.eps_f_m: out of range, beyond a double ([json.exception.out_of_range.406] "
+            "number overflow parsing '1e400')");
+  EXPECT_EQ(error_of_text(R"({"mission": {"depth_m": 1, "home_m": [0, -1e400]}})").substr(0, 24),
+            "p.json: mission.home_m: ");
+  EXPECT_EQ(error_of_text(R"({"siz": {"x": {"a": [1], "b": {"c": [1e309]}}}})").substr(0, 20),
+            "p.json: siz.x.b.c: o");
+  EXPECT_EQ(error_of_text("1e400").substr(0, 22), "p.json: not valid JSON");  // no key
+}
+
 }  // namespace
 
 TEST(ScenarioJson, AParamsFileThatMovesHomeMovesTheVehiclesStartToo) {

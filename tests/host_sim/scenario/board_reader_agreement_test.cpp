@@ -204,6 +204,28 @@ TEST(BoardReaderAgreement, OnHandWrittenEdgeCases) {
   }
 }
 
+// Both refuse ill-formed UTF-8 and unpaired surrogates as not JSON, and both name the key of a
+// number beyond a double.
+TEST(BoardReaderAgreement, OnStringsAndNumbersBeyondADouble) {
+  for (const char* text : {
+           "{\"siz\": {\"k\xC3\xA9\": 1}}", "{\"siz\": {\"k\xF0\x9D\x84\x9E\": 1}}",
+           "{\"siz\": {\"k\xFF\": 1}}", "{\"siz\": {\"k\xC0\x80\": 1}}",
+           "{\"siz\": {\"k\xED\xA0\x80\": 1}}", "{\"siz\": {\"k\xF4\x90\x80\x80\": 1}}",
+           "{\"siz\": {\"k\xE2\x82\": 1}}", "{\"siz\": {\"x\": [\"\xC3\"]}}", "{\"k\xC3",
+           R"({"siz": {"k\ud800": 1}})", R"({"siz": {"k\udc00": 1}})",
+           R"({"siz": {"k\ud800\u0041": 1}})", R"({"siz": {"x": ["\ud800"]}})",
+           R"({"siz": 1e400})", R"({"a": {"x": 1}, "b": -1e400})", R"([{"a": 1e400}])", "1e400",
+           R"({"siz": {"extra": {"deep": [1, {"x": 1e400}]}}})",
+           R"({"siz": {"extra": {"a": {"b": 1}, "c": [1e400]}}})",
+           R"({"mission": {"home_m": [0, 1e309]}})",
+       }) {
+    expect_agreement(text, true);
+  }
+  // An escaped pair is one character to both; the key names differ only in how they are
+  // written (the board names the key as written, escapes and all).
+  EXPECT_FALSE(expect_agreement(R"({"siz": {"k\ud83d\ude00": 1}})", false));
+}
+
 // The params files the README points users at are what the board would fly: both readers
 // accept each one and read the same parameters from it. compensated.json, robust.json and
 // small_meander_50hz.json undo the simulated fluorometer's 0.5 s lag, and robust.json reads its
