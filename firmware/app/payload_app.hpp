@@ -103,7 +103,7 @@ struct Telemetry {
 
 class PayloadApp {
  public:
-  static constexpr std::size_t kLcdpCapacity = 128;
+  static constexpr std::size_t kLcdpCapacity = kLcdpQueueCapacity;  // payload_params.hpp
   static constexpr std::size_t kDetectionPeakCapacity = 64;
   // The most chemical samples one acquire tick takes off the sensor's queue: 8 per 20 ms keeps
   // up with a sensor up to 400 Hz and bounds the tick's work.

@@ -4,7 +4,8 @@
 // together name the key they report. The board's reader (params_text_reader.hpp) and the
 // simulator's (host_sim/scenario/firmware_params_json.cpp) both walk these, so the two
 // cannot disagree about a key. A visitor V provides number, degrees, seconds_as_us, integer,
-// boolean, point, child (a section's visitor) and finish (the section is done).
+// boolean, point (an [x, y] with |x|, |y| <= a bound), child (a section's visitor) and finish
+// (the section is done).
 #include <array>
 
 #include "firmware/app/payload_app.hpp"
@@ -13,15 +14,17 @@
 
 namespace cpt::config {
 
-// SIZ_F's queue capacity in the payload application.
-inline constexpr auto kLcdpCapacity = static_cast<long long>(app::PayloadApp::kLcdpCapacity);
+// SIZ_F's queue capacity in the payload application (PayloadApp::kLcdpCapacity).
+inline constexpr auto kLcdpCapacity = static_cast<long long>(app::kLcdpQueueCapacity);
+// The bound on both coordinates of every point of a mission.
+inline constexpr double kMaxCoordinate_m = guidance::kMaxCoordinate_m;
 
 // One visit per struct: the key names, units and ranges of the firmware's parameters.
 template <typename V>
 void visit(V& v, app::MissionParams& m) {
-  v.point("area_min_m", m.operation_area.min_m.x, m.operation_area.min_m.y);
-  v.point("area_max_m", m.operation_area.max_m.x, m.operation_area.max_m.y);
-  v.point("home_m", m.home_m.x, m.home_m.y);
+  v.point("area_min_m", m.operation_area.min_m.x, m.operation_area.min_m.y, kMaxCoordinate_m);
+  v.point("area_max_m", m.operation_area.max_m.x, m.operation_area.max_m.y, kMaxCoordinate_m);
+  v.point("home_m", m.home_m.x, m.home_m.y, kMaxCoordinate_m);
   v.number("geofence_margin_m", m.geofence_margin_m, 0, 1000);
   v.number("cruise_speed_mps", m.cruise_speed_mps, 0, 5, Bound::kExclusive);
   v.number("depth_m", m.depth_m, 0, 1000);
@@ -37,6 +40,8 @@ void visit(V& v, sensing::ChemicalDetectorParams& p) {
   v.seconds_as_us("max_age_s", p.max_age_us, 0.001, 60);
   v.number("response_time_s", p.response_time_s, 0,
            sensing::ChemicalDetectorParams::kMaxResponseTime_s);
+  v.number("full_scale", p.full_scale, 0, sensing::ChemicalDetectorParams::kMaxFullScale,
+           Bound::kExclusive);
 }
 
 template <typename V>
@@ -112,7 +117,8 @@ void visit(V& v, guidance::FindPlumeParams& p) {
   v.number("focus_widen_m", p.focus_widen_m, 0, 1000);
   v.boolean("trace_on_sensor_reading", p.trace_on_sensor_reading);
   v.boolean("go_to_suspected_source", p.go_to_suspected_source);
-  v.point("suspected_source_m", p.suspected_source_m.x, p.suspected_source_m.y);
+  v.point("suspected_source_m", p.suspected_source_m.x, p.suspected_source_m.y,
+          kMaxCoordinate_m);
   v.integer("suspected_source_passes", p.suspected_source_passes, 1,
             guidance::FindPlumeParams::kMaxSuspectedSourcePasses);
   v.number("suspected_source_cast_m", p.suspected_source_cast_m, 0, 1000, Bound::kExclusive);
@@ -157,7 +163,7 @@ struct CrossFieldRule {
 
 // Checked in this order once every key is read; the last catches whatever validate() refuses
 // that no rule above names.
-inline constexpr std::array<CrossFieldRule, 15> kCrossFieldRules{{
+inline constexpr std::array<CrossFieldRule, 17> kCrossFieldRules{{
     {"mission.area_max_m", "must be above and right of mission.area_min_m",
      [](const app::PayloadParams& p) {
        const auto& a = p.mission.operation_area;
@@ -173,15 +179,13 @@ inline constexpr std::array<CrossFieldRule, 15> kCrossFieldRules{{
      [](const app::PayloadParams& p) { return p.flow.min_samples <= p.flow.window_samples; }},
     {"find_plume.edge_margin_m",
      "must be less than half the operation area's width and height (the lanes lie inside)",
-     [](const app::PayloadParams& p) {
-       const auto& a = p.mission.operation_area;
-       const double margin2 = 2.0 * p.find_plume.edge_margin_m;
-       return margin2 < a.max_m.x - a.min_m.x && margin2 < a.max_m.y - a.min_m.y;
-     }},
+     [](const app::PayloadParams& p) { return p.search_fits_area(); }},
     {"flow.min_mean_flow_mps", "must be <= flow.max_flow_speed_mps",
      [](const app::PayloadParams& p) {
        return p.flow.min_mean_flow_mps <= p.flow.max_flow_speed_mps;
      }},
+    {"detector.full_scale", "must be above detector.threshold",
+     [](const app::PayloadParams& p) { return p.detector.full_scale > p.detector.threshold; }},
     {"find_plume.trace_threshold", "must be below detector.threshold (or 0: no focus)",
      [](const app::PayloadParams& p) { return p.trace_threshold_fits(); }},
     {"near_source.concentration", "must be above detector.threshold (or 0: off)",
@@ -198,6 +202,8 @@ inline constexpr std::array<CrossFieldRule, 15> kCrossFieldRules{{
      [](const app::PayloadParams& p) {
        return p.waypoint.passing_radius_m >= p.waypoint.acceptance_radius_m;
      }},
+    {"cloverleaf.first_leaf", "must be < cloverleaf.leaves (the leaves are counted from 0)",
+     [](const app::PayloadParams& p) { return p.cloverleaf.first_leaf < p.cloverleaf.leaves; }},
     {"cloverleaf",
      "leaf_length_m must exceed turning_radius_m (the vehicle turns at the far end)",
      [](const app::PayloadParams& p) { return hal::ok(p.cloverleaf.validate()); }},

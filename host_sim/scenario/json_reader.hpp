@@ -26,7 +26,9 @@ using config::Bound;
 // "PATH: cannot open file" / "PATH: cannot read file".
 std::string read_whole_file(const std::string& path);
 // The JSON in file `path`; read_whole_file()'s errors, or "PATH: not valid JSON: ...".
-// A key given twice in one object is refused ("PATH: siz.n_min: given twice").
+// A key given twice in one object is refused ("PATH: siz.n_min: given twice"), and so is a
+// number beyond a double's range, naming its key ("PATH: siz.eps_f_m: out of range, beyond a
+// double (...)"; "not valid JSON" for one that is no key's value).
 nlohmann::json parse_json_file(const std::string& path);
 // The same for `text`, named `name` in messages.
 nlohmann::json parse_json_text(std::string_view text, const std::string& name);
@@ -52,8 +54,9 @@ class JsonReader {
     integer_impl(key, v, lo, hi);
     out = static_cast<Int>(v);
   }
-  // A [x, y] pair of finite numbers.
-  void point(const char* key, double& x, double& y);
+  // A [x, y] pair of finite numbers, each of magnitude <= max_abs.
+  void point(const char* key, double& x, double& y,
+             double max_abs = std::numeric_limits<double>::infinity());
   // One of `choices` (a string).
   std::string choice(const char* key, const std::string& current,
                      std::initializer_list<const char*> choices);

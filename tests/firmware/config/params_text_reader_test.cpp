@@ -135,10 +135,27 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{R"({"mission": {"home_m": [1, "2"]}})", ParamsError::kNotAPoint,
                 "mission.home_m"},
         Refusal{R"({"mission": {"home_m": 5}})", ParamsError::kNotAPoint, "mission.home_m"},
+        Refusal{R"({"mission": {"home_m": [1000000.0001, 0]}})", ParamsError::kOutOfRange,
+                "mission.home_m"},
+        Refusal{R"({"mission": {"area_min_m": [-1.5e308, -1.5e308],
+                                "area_max_m": [1.5e308, 1.5e308]}})",
+                ParamsError::kOutOfRange, "mission.area_min_m"},
+        Refusal{R"({"mission": {"area_max_m": [100, 2e6]}})", ParamsError::kOutOfRange,
+                "mission.area_max_m"},
+        Refusal{R"({"find_plume": {"suspected_source_m": [0, -1e7]}})", ParamsError::kOutOfRange,
+                "find_plume.suspected_source_m"},
         Refusal{R"({"behaviour": {"cast_deg": 91}})", ParamsError::kOutOfRange,
                 "behaviour.cast_deg"},
         Refusal{R"({"detector": {"max_age_s": 0}})", ParamsError::kOutOfRange,
                 "detector.max_age_s"},
+        Refusal{R"({"detector": {"full_scale": 0}})", ParamsError::kOutOfRange,
+                "detector.full_scale"},
+        Refusal{R"({"detector": {"full_scale": 1.1e30}})", ParamsError::kOutOfRange,
+                "detector.full_scale"},
+        Refusal{R"({"detector": {"threshold": 1e12, "full_scale": 1e12}})",
+                ParamsError::kInconsistent, "detector.full_scale"},
+        Refusal{R"({"detector": {"threshold": 1e30}})", ParamsError::kInconsistent,
+                "detector.full_scale"},
         Refusal{R"({"siz": {"eps_f": 25}})", ParamsError::kUnknownKey, "siz.eps_f"},
         Refusal{R"({"siz": {"eps_f_m": 25, "extra": {"deep": [1, {"x": 2}]}}})",
                 ParamsError::kUnknownKey, "siz.extra"},
@@ -157,6 +174,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "deadline.lead_s"},
         Refusal{R"({"cloverleaf": {"leaf_length_m": 5}})", ParamsError::kInconsistent,
                 "cloverleaf"},
+        Refusal{R"({"find_plume": {"edge_margin_m": 50}})", ParamsError::kInconsistent,
+                "find_plume.edge_margin_m"},
         Refusal{R"({"find_plume": {"suspected_source_passes": 0}})", ParamsError::kOutOfRange,
                 "find_plume.suspected_source_passes"},
         Refusal{R"({"find_plume": {"suspected_source_cast_m": 0}})", ParamsError::kOutOfRange,
@@ -181,11 +200,35 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{R"({"siz": {"eps_f_m": .5}})", ParamsError::kSyntax, ""},
         Refusal{R"({"siz": {"eps_f_m": 1.}})", ParamsError::kSyntax, ""},
         Refusal{R"({"siz": {"eps_f_m": NaN}})", ParamsError::kSyntax, ""},
-        Refusal{R"({"siz": {"eps_f_m": 1e400}})", ParamsError::kOutOfRange, ""},
+        Refusal{R"({"siz": {"eps_f_m": 1e400}})", ParamsError::kOutOfRange, "siz.eps_f_m"},
         Refusal{R"({'siz': {}})", ParamsError::kSyntax, ""},
         Refusal{"{\"si\tz\": {}}", ParamsError::kSyntax, ""},  // a raw control character
         Refusal{R"({"s\q": {}})", ParamsError::kSyntax, ""},
         Refusal{R"({"siz": {"eps_f_m": tru}})", ParamsError::kSyntax, ""}));
+
+TEST(ParamsTextReader, TheDetectorsFullScaleIsAKeyAboveTheThreshold) {
+  PayloadParams p;
+  EXPECT_EQ(p.detector.full_scale, 1e30);  // absent: nothing a key can name is refused
+  ASSERT_TRUE(read(R"({"detector": {"threshold": 6e9, "full_scale": 1e12}})", p).ok());
+  EXPECT_EQ(p.detector.full_scale, 1e12);
+  const ParamsReadResult r = verdict(R"({"detector": {"threshold": 2e12, "full_scale": 1e12}})");
+  EXPECT_EQ(r.error, ParamsError::kInconsistent);
+  EXPECT_EQ(r.key.view(), "detector.full_scale");
+  EXPECT_EQ(std::string_view(r.detail), "must be above detector.threshold");
+}
+
+TEST(ParamsTextReader, MissionPointsReachAsFarAs1000KmOnEachAxis) {
+  PayloadParams p;
+  ASSERT_TRUE(read(R"({"mission": {"area_min_m": [-1e6, -1e6], "area_max_m": [1e6, 1e6],
+                                   "home_m": [1e6, -1e6]},
+                      "find_plume": {"suspected_source_m": [-1e6, 1e6]}})",
+                   p)
+                  .ok());
+  EXPECT_EQ(p.mission.operation_area.min_m.x, -1e6);
+  EXPECT_EQ(p.mission.home_m.y, -1e6);
+  EXPECT_EQ(p.find_plume.suspected_source_m.y, 1e6);
+  EXPECT_EQ(p.validate(), cpt::hal::Status::kOk);
+}
 
 TEST(ParamsTextReader, ASyntaxErrorSaysWhere) {
   const std::string_view text = R"({"siz": {"eps_f_m": 25 "n_min": 4}})";
@@ -205,6 +248,30 @@ TEST(ParamsTextReader, ARuleBetweenKeysSaysWhichRule) {
 }
 
 // As the simulator's reader (nlohmann) decodes them, so does this one.
+// Each rule names the key it is about: a first leaf beyond the last is not a leaf too short.
+TEST(ParamsTextReader, AFirstLeafBeyondTheLeavesIsReportedAsSuch) {
+  for (const char* text : {R"({"cloverleaf": {"first_leaf": 5, "leaves": 4}})",
+                           R"({"cloverleaf": {"first_leaf": 4, "leaves": 4}})",
+                           R"({"cloverleaf": {"leaves": 2, "first_leaf": 7}})"}) {
+    const ParamsReadResult r = verdict(text);
+    EXPECT_EQ(r.error, ParamsError::kInconsistent) << text;
+    EXPECT_EQ(r.key.view(), "cloverleaf.first_leaf") << text;
+    EXPECT_EQ(std::string_view(r.detail),
+              "must be < cloverleaf.leaves (the leaves are counted from 0)")
+        << text;
+  }
+  EXPECT_TRUE(verdict(R"({"cloverleaf": {"first_leaf": 3, "leaves": 4}})").ok());
+  // Both wrong: the first leaf is named first.
+  const ParamsReadResult both =
+      verdict(R"({"cloverleaf": {"first_leaf": 4, "leaves": 4, "leaf_length_m": 5}})");
+  EXPECT_EQ(both.key.view(), "cloverleaf.first_leaf");
+  // A leaf too short is still reported as that.
+  const ParamsReadResult short_leaf = verdict(R"({"cloverleaf": {"leaf_length_m": 5}})");
+  EXPECT_EQ(short_leaf.key.view(), "cloverleaf");
+  EXPECT_EQ(std::string_view(short_leaf.detail),
+            "leaf_length_m must exceed turning_radius_m (the vehicle turns at the far end)");
+}
+
 TEST(ParamsTextReader, AnEscapedKeyIsTheKeyItDecodesTo) {
   PayloadParams p;
   ASSERT_TRUE(read(R"({"siz": {"eps\u005ff_m": 24}})", p).ok());
@@ -248,6 +315,100 @@ TEST(ParamsTextReader, NumbersAtTheEdgesOfADouble) {
   std::string tiny = R"({"mission": {"depth_m": 0.)";
   tiny += std::string(400, '0') + "1}}";
   EXPECT_TRUE(verdict(tiny).ok());
+}
+
+// A number beyond a double is refused while the text is parsed, before any key is looked up;
+// it still names the key it is the value of, as the simulator's reader does.
+TEST(ParamsTextReader, ANumberBeyondADoubleNamesItsKey) {
+  struct Case {
+    const char* text;
+    const char* key;
+  };
+  for (const Case& c : {
+           Case{R"({"mission": {"depth_m": 1e400}})", "mission.depth_m"},
+           Case{R"({"mission": {"depth_m": 2, "lookahead_m": -1e400}})", "mission.lookahead_m"},
+           Case{R"({"mission": {"home_m": [0, -1e400]}})", "mission.home_m"},
+           Case{R"({"mission": {"home_m": [1e400, 0, 0]}})", "mission.home_m"},
+           Case{R"({"siz": 1e400})", "siz"},
+           Case{R"({"siz": {"n_min": 4}, "deadline": [1, 1e309]})", "deadline"},
+           Case{R"({"siz": {"extra": {"deep": [1, {"x": 1e400}]}}})", "siz.extra.deep.x"},
+           Case{R"({"siz": {"extra": {"a": {"b": 1}, "c": [1e400]}}})", "siz.extra.c"},
+           Case{R"({"siz": {"extra": [[], {}, 1e400]}})", "siz.extra"},
+           Case{"1e400", ""},  // no key: the file itself
+           Case{R"([{"a": 1e400}])", "a"},
+       }) {
+    const std::string_view text = c.text;
+    const ParamsReadResult r = verdict(text);
+    EXPECT_EQ(r.error, ParamsError::kOutOfRange) << text << ": " << to_string(r.error);
+    EXPECT_EQ(r.key.view(), c.key) << text;
+    EXPECT_EQ(text.substr(r.offset, 2), text.find("-1e") == text.npos ? "1e" : "-1") << text;
+  }
+}
+
+// RFC 8259 8.1: a JSON text is UTF-8. Every well-formed sequence is read (no key has one, so
+// the file is then refused for its unknown key) ...
+TEST(ParamsTextReader, WellFormedUtf8InAStringIsRead) {
+  for (const char* utf8 : {"\xC2\x80", "\xC3\xA9", "\xDF\xBF", "\xE0\xA0\x80",
+                           "\xE2\x82\xAC", "\xED\x9F\xBF", "\xEE\x80\x80",
+                           "\xEF\xBF\xBF", "\xF0\x90\x80\x80", "\xF0\x9D\x84\x9E",
+                           "\xF3\xBF\xBF\xBF", "\xF4\x8F\xBF\xBF"}) {
+    const std::string key = std::string("k") + utf8;
+    const ParamsReadResult r = verdict(R"({"siz": {")" + key + R"(": 1}})");
+    EXPECT_EQ(r.error, ParamsError::kUnknownKey) << key;
+    EXPECT_EQ(r.key.view(), "siz." + key);
+    PayloadParams p;  // and in a value nobody reads but the parser
+    EXPECT_EQ(read(R"({"siz": {"x": [")" + key + R"("]}})", p).error, ParamsError::kUnknownKey);
+  }
+}
+
+// ... and an ill-formed one is a syntax error, found at its first byte, wherever the string
+// is (a key, a value, deep in a value): a byte no sequence starts with, an overlong form, a
+// surrogate, a code point above U+10FFFF, a sequence cut short.
+TEST(ParamsTextReader, IllFormedUtf8InAStringIsASyntaxError) {
+  for (const char* bad : {
+           "\x80", "\xBF",                              // a continuation byte alone
+           "\xC0\x80", "\xC1\xBF",                    // overlong 2-byte forms
+           "\xE0\x80\x80", "\xE0\x9F\xBF",          // overlong 3-byte forms
+           "\xF0\x80\x80\x80", "\xF0\x8F\xBF\xBF",  // overlong 4-byte forms
+           "\xED\xA0\x80", "\xED\xBF\xBF",          // U+D800, U+DFFF
+           "\xF4\x90\x80\x80", "\xF5\x80\x80\x80",  // above U+10FFFF
+           "\xF8\x88\x80\x80\x80", "\xFE", "\xFF",
+           "\xC3", "\xE2\x82", "\xF0\x9D\x84",        // cut short by the closing quote
+           "\xC3\x28", "\xE2\x28\xA1", "\xF0\x9D\x28\x9E",  // a non-continuation byte
+       }) {
+    for (const char* before : {R"({"siz": {"k)", R"({"siz": {"x": "v)", R"({"s)",
+                               R"({"siz": {"x": [{"y": 1}, "v)"}) {
+      const std::string open = before;
+      const std::string text = open + bad + R"(": 1}})";
+      const ParamsReadResult r = verdict(text);
+      EXPECT_EQ(r.error, ParamsError::kSyntax) << text;
+      EXPECT_EQ(r.offset, open.size()) << text;
+    }
+  }
+  // Cut short by the end of the text.
+  EXPECT_EQ(verdict("{\"k\xF0\x9D").error, ParamsError::kSyntax);
+  EXPECT_EQ(verdict("{\"k\xC3").error, ParamsError::kSyntax);
+}
+
+// A \u escape of a surrogate is half a character: a high one must be followed at once by the
+// escape of a low one, and a low one must not stand alone.
+TEST(ParamsTextReader, AnEscapedSurrogateMustBeAPair) {
+  for (const char* good : {R"(\ud83d\ude00)", R"(\uD800\uDC00)", R"(\udbff\udfff)",
+                           R"(\ud7ff)", R"(\ue000)", R"(a\ud834\udd1eb)"}) {
+    const std::string text = std::string(R"({"siz": {")") + good + R"(": 1}})";
+    EXPECT_EQ(verdict(text).error, ParamsError::kUnknownKey) << text;
+  }
+  for (const char* bad : {R"(\ud800)", R"(\udbff)", R"(\udc00)", R"(\uDFFF)",
+                          R"(\ud800\u0041)", R"(\ud800\ud800)", R"(\ud800x\udc00)",
+                          R"(\ud800\n)", R"(\ude00\ud83d)", R"(\ud800\udc)"}) {
+    const std::string open = R"({"siz": {"k)";
+    const std::string text = open + bad + R"(": 1}})";
+    const ParamsReadResult r = verdict(text);
+    EXPECT_EQ(r.error, ParamsError::kSyntax) << text;
+    EXPECT_EQ(r.offset, open.size()) << text;  // at the backslash of the bad escape
+  }
+  EXPECT_EQ(verdict(R"({"siz": {"x": "\ud800"}})").error, ParamsError::kSyntax);  // a value
+  EXPECT_EQ(verdict(R"({"k\ud800)").error, ParamsError::kSyntax);  // at the end of the text
 }
 
 TEST(ParamsTextReader, MalformedJsonAnywhereIsASyntaxError) {

@@ -185,6 +185,20 @@ TEST(ScenarioJson, OutOfRangeValuesAreErrorsNamingTheKey) {
   EXPECT_EQ(error_of(json::parse(R"({"firmware": {"cloverleaf": {"leaf_length_m": 5}}})"))
                 .substr(0, 20),
             "firmware.cloverleaf:");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"cloverleaf": {"first_leaf": 3}}})")),
+            "firmware.cloverleaf.first_leaf: must be < cloverleaf.leaves (the leaves are "
+            "counted from 0)");  // the paper scenario's cloverleaf has 3
+  // The detector's full scale: the top of the instrument's range, above its threshold.
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"detector": {"full_scale": 2e30}}})")),
+            "firmware.detector.full_scale: must be in (0, 1e+30], got 2e+30");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"detector": {"full_scale": 6e9}}})")),
+            "firmware.detector.full_scale: must be above detector.threshold");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"detector": {"full_scale": 1e12}}})")), "");
+  // The mission's points within 1000 km of the origin on both axes.
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"mission": {"home_m": [5, -2e6]}}})")),
+            "firmware.mission.home_m: must be in [-1e+06, 1e+06] on both axes, got [5, -2e+06]");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"mission": {"area_min_m": [-1e6, -1e6]}}})")),
+            "");
   // A range only the struct's own validate() knows still names the section and field.
   EXPECT_NE(error_of(json::parse(R"({"vehicle": {"max_speed_mps": -3}})")).find("vehicle"),
             std::string::npos);
@@ -224,6 +238,7 @@ TEST(ScenarioJson, WhatIsWrittenReadsBackTheSame) {
   Scenario s;
   s.firmware.siz.eps_f_m = 2.25;
   s.firmware.behaviour.lambda_s = 6.5;
+  s.firmware.detector.full_scale = 1e12;
   s.world.navigation.dropout_probability = 0.01;
   s.plume.tide_rotation_rad_s = 0.001;
   s.source_placement.mode = cpt::sim::SourcePlacement::Mode::kUniform;
@@ -235,6 +250,8 @@ TEST(ScenarioJson, WhatIsWrittenReadsBackTheSame) {
   const Scenario back = cpt::sim::scenario_from_json(written);
   EXPECT_EQ(cpt::sim::scenario_to_json(back).dump(), cpt::sim::scenario_to_json(s).dump());
   EXPECT_DOUBLE_EQ(back.firmware.siz.eps_f_m, 2.25);
+  EXPECT_EQ(back.firmware.detector.full_scale, 1e12);
+  EXPECT_EQ(written["firmware"]["detector"]["full_scale"], 1e12);  // every key is written
 }
 
 TEST(ScenarioJson, TheSourcePlacementIsASectionOfItsOwn) {
@@ -278,6 +295,27 @@ TEST(ParamsFile, AMissingOrBrokenFileIsAnErrorNamingIt) {
   } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/params.json"), std::string::npos);
   }
+}
+
+// A number beyond a double is not valid JSON to nlohmann, but it is the value of a key: the
+// message names it, as the board's reader does.
+TEST(ParamsFile, ANumberBeyondADoubleNamesItsKey) {
+  const auto error_of_text = [](const std::string& text) {
+    try {
+      (void)cpt::sim::load_params_text(text, "p.json", {});
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of_text(R"({"siz": {"eps_f_m": 1e400}})"),
+            "p.json: siz.eps_f_m: out of range, beyond a double ([json.exception.out_of_range.406] "
+            "number overflow parsing '1e400')");
+  EXPECT_EQ(error_of_text(R"({"mission": {"depth_m": 1, "home_m": [0, -1e400]}})").substr(0, 24),
+            "p.json: mission.home_m: ");
+  EXPECT_EQ(error_of_text(R"({"siz": {"x": {"a": [1], "b": {"c": [1e309]}}}})").substr(0, 20),
+            "p.json: siz.x.b.c: o");
+  EXPECT_EQ(error_of_text("1e400").substr(0, 22), "p.json: not valid JSON");  // no key
 }
 
 }  // namespace
