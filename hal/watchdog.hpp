@@ -1,6 +1,7 @@
 #pragma once
 // A hardware (or simulated) watchdog: once armed, the board resets unless kick() arrives
-// within the timeout. The scheduler's main loop kicks it after each pass.
+// within the timeout. The payload application's control task kicks it (app/payload_app.hpp), so
+// a loop that runs no task lets it bite.
 #include <cstdint>
 
 #include "hal/status.hpp"

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "firmware/guidance/angles.hpp"
 #include "firmware/guidance/current_compensation.hpp"
@@ -37,9 +38,17 @@ bool read_succeeded(hal::Status s, std::uint32_t& errors) {
   return false;
 }
 
+bool is_tracking(Behaviour b) { return b == Behaviour::kTrackIn || b == Behaviour::kTrackOut; }
+
 }  // namespace
 
-PayloadApp::PayloadApp(const PayloadHal& hal) : hal_(hal), scheduler_(kTasks, hal.clock, *this) {}
+PayloadApp::PayloadApp(const PayloadHal& hal) : hal_(hal), scheduler_(kTasks, hal.clock, *this) {
+  // The timing only: the table's functions are members, which an AddressSanitizer build of
+  // GCC cannot compare with null at compile time (task.hpp); the table names all three.
+  static_assert(sched::is_valid_task_timing<PayloadApp>(kTasks));
+  static_assert(kTasks[kControlTask].period_us * 5 <= kWatchdogTimeoutMs * 1000ull,
+                "the control task kicks the watchdog well within its timeout");
+}
 
 hal::Status PayloadApp::configure(const PayloadParams& params) {
   if (!hal::ok(params.validate())) return hal::Status::kInvalidArgument;
@@ -209,6 +218,9 @@ void PayloadApp::control_task(PayloadApp& app, std::uint64_t now_us) {
     app.log(hal::LogEvent::kBehaviourChange, static_cast<double>(app.machine_.behaviour),
             static_cast<double>(r.state.behaviour), static_cast<double>(r.event));
   }
+  if (!is_tracking(app.machine_.behaviour) && is_tracking(r.state.behaviour)) {
+    app.tracking_upflow_rad_ = app.last_upflow();  // held while tracking without an estimate
+  }
   app.machine_ = r.state;
   if (r.event == behaviour::Event::kStart) {
     app.telemetry_.mission_started = true;
@@ -339,7 +351,7 @@ hal::Vec2 PayloadApp::goal_for_behaviour(hal::Vec2 p, bool& waypoint_goal) const
       const double offset = machine_.behaviour == Behaviour::kTrackIn
                                 ? params_.behaviour.beta_rad
                                 : params_.behaviour.cast_rad;
-      const double heading = last_upflow() + machine_.side * offset;
+      const double heading = tracking_upflow() + machine_.side * offset;
       return p + params_.mission.lookahead_m * guidance::unit(heading);
     }
     case Behaviour::kIdle:
@@ -418,7 +430,7 @@ void PayloadApp::send_command(const hal::VehicleCommand& command) {
   telemetry_.navigation = navigation_;
   telemetry_.detecting = detector_.detecting(command.time_us);
   telemetry_.concentration = detector_.newest_concentration();
-  telemetry_.upflow_rad = last_upflow();
+  telemetry_.upflow_rad = is_tracking(machine_.behaviour) ? tracking_upflow() : last_upflow();
 }
 
 // ---- health -------------------------------------------------------------------------------
@@ -428,6 +440,23 @@ void PayloadApp::health_task(PayloadApp& app, std::uint64_t) {
           app.detector_.health().counters().rejected(),
           app.flow_.health().counters().rejected(),
           app.navigation_health_.counters().rejected());
+  app.log_grown_fault_counters();
+}
+
+void PayloadApp::log_grown_fault_counters() {
+  const Telemetry& t = telemetry_;
+  const std::array<std::pair<FaultCode, std::uint32_t>, kFaultCounters> now{{
+      {FaultCode::kChemicalOverruns, t.chemical_overruns},
+      {FaultCode::kChemicalDeviceErrors, t.chemical_device_errors},
+      {FaultCode::kDvlDeviceErrors, t.dvl_device_errors},
+      {FaultCode::kNavigationDeviceErrors, t.navigation_device_errors},
+  }};
+  for (std::size_t i = 0; i < kFaultCounters; ++i) {
+    if (now[i].second == logged_fault_counts_[i]) continue;
+    logged_fault_counts_[i] = now[i].second;
+    log(hal::LogEvent::kFault, static_cast<double>(now[i].first),
+        static_cast<double>(now[i].second));
+  }
 }
 
 void PayloadApp::log(hal::LogEvent event, double a, double b, double c, double d) {

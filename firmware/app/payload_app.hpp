@@ -144,6 +144,9 @@ class PayloadApp {
   static void health_task(PayloadApp& app, std::uint64_t now_us);
 
   void arm_watchdog();
+  // A kFault record for each sensor fault counter that grew since the last one logged, so
+  // that the mission log, the board's only record, has them too.
+  void log_grown_fault_counters();
   void acquire_navigation(std::uint64_t now_us);
   void acquire_chemistry(std::uint64_t now_us);
   // One sample off the sensor's queue: vetted, thresholded, the trace focus, the detection
@@ -174,15 +177,17 @@ class PayloadApp {
   // The last valid up-flow direction; never a valid flow yet: the vehicle's heading (assume it
   // points up-flow, as it keeps its heading).
   double last_upflow() const { return has_upflow_ ? upflow_rad_ : navigation_.heading_rad; }
+  // Track-In and Track-Out's up-flow: the last valid estimate, or, before the first one, the
+  // fallback as it was when tracking began. The heading it steers to changes the heading, so
+  // a fallback read afresh every step would chase itself round in circles.
+  double tracking_upflow() const { return has_upflow_ ? upflow_rad_ : tracking_upflow_rad_; }
 
   static constexpr std::array<sched::TaskSpec<PayloadApp>, kTaskCount> kTasks{{
       {"acquire", 20'000, 2'000, 0, &PayloadApp::acquire_task},
       {"control", 100'000, 5'000, 10'000, &PayloadApp::control_task},
       {"health", 1'000'000, 2'000, 50'000, &PayloadApp::health_task},
   }};
-  static_assert(sched::is_valid_task_table<PayloadApp>(kTasks));
-  static_assert(kTasks[kControlTask].period_us * 5 <= kWatchdogTimeoutMs * 1000ull,
-                "the control task kicks the watchdog well within its timeout");
+  // (Checked by static_assert in the constructor, where the class is complete.)
 
   PayloadHal hal_;
   PayloadParams params_{};
@@ -209,8 +214,11 @@ class PayloadApp {
   bool goal_reached_ = false;
   bool has_upflow_ = false;
   double upflow_rad_ = 0.0;
+  double tracking_upflow_rad_ = 0.0;  // last_upflow() on entering Track-In from outside it
 
   Telemetry telemetry_{};
+  static constexpr std::size_t kFaultCounters = 4;
+  std::array<std::uint32_t, kFaultCounters> logged_fault_counts_{};
   sched::Scheduler<PayloadApp, kTaskCount> scheduler_;
 };
 

@@ -25,15 +25,26 @@ struct TaskCounters {
   std::uint32_t worst_us = 0;        // longest execution time seen
 };
 
-// True when every entry of `table` is usable. Use it in a static_assert next to the table.
+// True when every entry's timing is usable: a period and a budget (the scheduler divides by
+// the period), a phase inside the period. A static_assert can always check it.
 template <typename Context>
-constexpr bool is_valid_task_table(std::span<const TaskSpec<Context>> table) {
+constexpr bool is_valid_task_timing(std::span<const TaskSpec<Context>> table) {
   for (const auto& task : table) {
-    if (task.name == nullptr || task.run == nullptr) return false;
     if (task.period_us == 0 || task.budget_us == 0) return false;
     if (task.phase_us >= task.period_us) return false;
   }
   return !table.empty();
+}
+
+// True when every entry of `table` is usable: its timing, a name and a function. Use it in a
+// static_assert next to the table; where the functions are members of a class that GCC's
+// AddressSanitizer build cannot compare with null at compile time, check the timing alone.
+template <typename Context>
+constexpr bool is_valid_task_table(std::span<const TaskSpec<Context>> table) {
+  for (const auto& task : table) {
+    if (task.name == nullptr || task.run == nullptr) return false;
+  }
+  return is_valid_task_timing(table);
 }
 
 }  // namespace cpt::sched

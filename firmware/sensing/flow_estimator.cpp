@@ -79,9 +79,10 @@ FlowEstimate FlowEstimator::estimate(std::uint64_t now_us) const {
   const auto count = static_cast<double>(n);
   out.mean_flow_mps = {sum_x / count, sum_y / count};
   out.mean_speed_mps = sum_speed / count;
-  // sqrt of the sum of squares, not std::hypot: sqrt is correctly rounded everywhere, hypot is
-  // not (aarch64's glibc differs from x86-64's in the last bit of 12 % of results, and this
-  // feeds a threshold).
+  // sqrt of the sum of squares, not std::hypot: each of those operations is rounded as IEEE 754
+  // requires, so the result has the same bits on every target; hypot's are the library's
+  // (aarch64's glibc differs from x86-64's in the last bit of 12 % of results, and this feeds
+  // a threshold).
   const double resultant = hal::norm({sum_x, sum_y});
   // Triangle inequality: resultant <= sum_speed; the min() guards the last bit of rounding.
   out.resultant_ratio = sum_speed > 0.0 ? std::fmin(resultant / sum_speed, 1.0) : 0.0;

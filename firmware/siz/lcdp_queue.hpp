@@ -67,7 +67,7 @@ class LcdpQueue {
       sy += std::sin(a);
     }
     const double n = static_cast<double>(count);
-    // hal::norm, not std::hypot: correctly rounded on every target (sensing/flow_estimator.cpp).
+    // hal::norm, not std::hypot: the same bits on every target (sensing/flow_estimator.cpp).
     if (count == 0 || hal::norm({sx, sy}) < kMinMeanResultant * n) return hal::Status::kNoData;
     out = sensing::direction_rad(sx, sy);  // folds atan2's -pi onto +pi
     return hal::Status::kOk;

@@ -67,8 +67,10 @@ TEST_F(AppTest, RejectsInvalidParametersAndThenRunsNothing) {
   EXPECT_EQ(other.kicks, 0);
 }
 
-// A refused set, whichever module refuses it, changes nothing: the application flies on with
-// the set it had (here a detector threshold raised in the same set as a queue it cannot hold).
+// A refused set changes nothing: the application flies on with the set it had (here a detector
+// threshold raised in the same set as a queue it cannot hold). PayloadParams::validate()
+// refuses it before any module sees it (payload_params_test.cpp shows that it refuses every
+// set a module would); configure()'s module copies are the second line behind it.
 TEST_F(AppTest, ARefusedSetLeavesThePreviousOneFlying) {
   run(0.5, params.mission.home_m);
   PayloadParams refused = params;
@@ -152,6 +154,24 @@ TEST_F(AppTest, SensorDeviceErrorsAreCountedPerSensor) {
   EXPECT_EQ(t.chemical_device_errors, 20u);
 }
 
+// The health task (once a second) writes each sensor fault counter that grew to the mission
+// log, the board's only record: once, with its new value.
+TEST_F(AppTest, GrownSensorFaultCountersReachTheMissionLog) {
+  run(0.5, params.mission.home_m);
+  hal.chemical_fault = cpt::hal::Status::kIoError;
+  run(0.2, params.mission.home_m);  // 10 acquire ticks, before the health task at 1.05 s
+  hal.chemical_fault = cpt::hal::Status::kOk;
+  hal.records.clear();
+  run(2.0, params.mission.home_m);  // two health ticks
+  std::vector<std::pair<double, double>> faults;
+  for (const auto& r : hal.records) {
+    if (r.event == cpt::hal::LogEvent::kFault) faults.emplace_back(r.values[0], r.values[1]);
+  }
+  const std::vector<std::pair<double, double>> want{
+      {static_cast<double>(cpt::app::FaultCode::kChemicalDeviceErrors), 10.0}};
+  EXPECT_EQ(faults, want);
+}
+
 // Telemetry's health is current: navigation_ok and detecting go false once their samples age.
 TEST_F(AppTest, TelemetrySaysWhenNavigationAndTheDetectionAreNoLongerFresh) {
   run(0.5, params.mission.home_m);
@@ -222,27 +242,35 @@ TEST_F(AppTest, NoLcdpAtAnOlderDetectionWhenTheLastOneHadNoPosition) {
 }
 
 // Before any flow estimate, Track-In steers by the fallback up-flow direction every other
-// behaviour uses, the vehicle's heading, not by an estimate that does not exist (0 rad).
-TEST(AppTrackIn, BeforeTheFirstFlowEstimateTrackInSteersFromTheVehiclesHeading) {
+// behaviour uses, the vehicle's heading, as it was when tracking began: not by an estimate
+// that does not exist (0 rad), and not by the heading of the moment, which the command itself
+// turns (a vehicle that follows its set-point would circle).
+TEST(AppTrackIn, BeforeTheFirstFlowEstimateTrackInHoldsTheHeadingItBeganOn) {
   cpt::test::FakeHal hal;
   PayloadApp app(hal.payload_hal());
   PayloadParams p;
   ASSERT_EQ(app.configure(p), cpt::hal::Status::kOk);
-  hal.have_dvl = false;
-  const double heading = 2.0;
-  for (int i = 0; i < 30; ++i) {  // no DVL at all: no flow estimate
+  hal.have_dvl = false;  // no DVL at all: no flow estimate
+  double heading = 2.0;
+  int tracking_steps = 0;
+  for (int i = 0; i < 300; ++i) {  // 3 s, the vehicle turning at once to each set-point
     hal.now += 10'000;
     hal.nav = {hal.now, {50, 0}, heading, 2.0, true};
     hal.have_nav = true;
-    hal.chemical.push_back({hal.now, i < 15 ? 0.0 : 1e11, true});
+    hal.chemical.push_back({hal.now, i < 15 || i > 40 ? 0.0 : 1e11, true});
     app.run_once(hal.now);
+    const Behaviour b = app.telemetry().behaviour;
+    if (b != Behaviour::kTrackIn && b != Behaviour::kTrackOut) continue;
+    ++tracking_steps;
+    ASSERT_FALSE(app.telemetry().flow.valid);
+    EXPECT_DOUBLE_EQ(app.telemetry().upflow_rad, 2.0) << i;
+    const double offset = b == Behaviour::kTrackIn ? p.behaviour.beta_rad : p.behaviour.cast_rad;
+    const double off = std::remainder(app.telemetry().command.heading_rad - 2.0,
+                                      2 * std::numbers::pi);
+    EXPECT_NEAR(std::abs(off), offset, 1e-9) << i;
+    heading = app.telemetry().command.heading_rad;
   }
-  ASSERT_EQ(app.telemetry().behaviour, Behaviour::kTrackIn);
-  ASSERT_FALSE(app.telemetry().flow.valid);
-  EXPECT_DOUBLE_EQ(app.telemetry().upflow_rad, heading);
-  const double off = std::remainder(app.telemetry().command.heading_rad - heading,
-                                    2 * std::numbers::pi);
-  EXPECT_NEAR(std::abs(off), p.behaviour.beta_rad, 1e-9);
+  EXPECT_GT(tracking_steps, 200);  // Track-In, then Track-Out after the last detection
 }
 
 // The same application with Find-Plume restarting below the last detection after a failed
