@@ -105,9 +105,9 @@ class PayloadApp {
  public:
   static constexpr std::size_t kLcdpCapacity = kLcdpQueueCapacity;  // payload_params.hpp
   static constexpr std::size_t kDetectionPeakCapacity = 64;
-  // The most chemical samples one acquire tick takes off the sensor's queue: 8 per 20 ms keeps
-  // up with a sensor up to 400 Hz and bounds the tick's work.
-  static constexpr std::size_t kChemicalReadsPerTick = 8;
+  // The most chemical samples one acquire tick takes off the sensor's queue: 20 per 20 ms keeps
+  // up with a sensor up to 1000 Hz (the simulator's highest rate) and bounds the tick's work.
+  static constexpr std::size_t kChemicalReadsPerTick = 20;
   static constexpr std::size_t kTaskCount = 3;
   // Ten control periods: a control task that stops running (a stuck task, a clock that
   // stepped back) resets the board within a second.
