@@ -139,8 +139,7 @@ void PayloadApp::acquire_chemistry(std::uint64_t now_us) {
 }
 
 void PayloadApp::take_chemical_sample(const hal::ChemicalSample& s, std::uint64_t now_us) {
-  const bool located = navigation_health_.is_fresh(
-      now_us, seconds_to_us(params_.mission.navigation_max_age_s));
+  const bool located = navigation_fresh(now_us);
   const sensing::SampleVerdict v =
       located ? detector_.update(s, now_us, navigation_.position_m) : detector_.update(s, now_us);
   if (!sensing::accepted(v)) return;
@@ -199,8 +198,7 @@ void PayloadApp::acquire_flow(std::uint64_t now_us) {
 // ---- control ------------------------------------------------------------------------------
 
 void PayloadApp::control_task(PayloadApp& app, std::uint64_t now_us) {
-  const bool nav_ok = app.navigation_health_.is_fresh(
-      now_us, seconds_to_us(app.params_.mission.navigation_max_age_s));
+  const bool nav_ok = app.navigation_fresh(now_us);
   app.check_deadline(now_us);  // before the inputs: its declaration is this step's
   behaviour::BehaviourInputs in;
   in.now_us = now_us;
@@ -249,10 +247,10 @@ double PayloadApp::current_upflow(std::uint64_t now_us) {
 void PayloadApp::handle_actions(std::uint8_t actions, std::uint64_t now_us) {
   if (actions & behaviour::kActionRecordLcdp) record_lcdp(now_us);
   if (actions & behaviour::kActionStartCloverleaf) {
-    const sensing::Detection& d = detector_.last_located_detection();
-    const bool newest_located =
-        d.has_position && d.time_us == detector_.last_detection().time_us;
-    const hal::Vec2 centre = newest_located ? d.position_m : navigation_.position_m;
+    // Around the last detection if it has a position; an older one's is not where contact was
+    // lost (the newest came while navigation was stale).
+    const sensing::Detection& d = detector_.last_detection();
+    const hal::Vec2 centre = d.has_position ? d.position_m : navigation_.position_m;
     cloverleaf_.start(centre, current_upflow(now_us) + std::numbers::pi);
   }
   if (actions & behaviour::kActionStartFindPlume) start_find_plume(now_us);
@@ -274,10 +272,10 @@ void PayloadApp::start_find_plume(std::uint64_t now_us) {
 }
 
 void PayloadApp::record_lcdp(std::uint64_t now_us) {
-  const sensing::Detection& d = detector_.last_located_detection();
-  // The last detection must be the located one: an older detection's place is not where the
-  // contact was lost (the newest came while navigation was stale).
-  if (!d.has_position || d.time_us != detector_.last_detection().time_us) {
+  // The last detection, which has a position when navigation was fresh: an older detection's
+  // place is not where the contact was lost (the newest came while navigation was stale).
+  const sensing::Detection& d = detector_.last_detection();
+  if (!d.has_position) {
     sensing::saturating_increment(telemetry_.lcdps_without_position);
     return;
   }
@@ -368,8 +366,7 @@ void PayloadApp::steer(std::uint64_t now_us) {
   cmd.time_us = now_us;
   cmd.heading_rad = navigation_.heading_rad;
   cmd.depth_m = params_.mission.depth_m;
-  const bool nav_ok = navigation_health_.is_fresh(
-      now_us, seconds_to_us(params_.mission.navigation_max_age_s));
+  const bool nav_ok = navigation_fresh(now_us);
   if (b == Behaviour::kIdle || b == Behaviour::kAtHome || b == Behaviour::kAbort || !nav_ok) {
     // Stopped, or no idea where we are: no speed. Abort also surfaces.
     cmd.speed_mps = 0.0;
@@ -425,8 +422,7 @@ void PayloadApp::send_command(const hal::VehicleCommand& command) {
       machine_.behaviour == Behaviour::kFindPlume ? find_plume_.suspected_source_passes_left()
                                                   : std::uint8_t{0};
   telemetry_.over_time = machine_.over_time;
-  telemetry_.navigation_ok = navigation_health_.is_fresh(
-      command.time_us, seconds_to_us(params_.mission.navigation_max_age_s));
+  telemetry_.navigation_ok = navigation_fresh(command.time_us);
   telemetry_.navigation = navigation_;
   telemetry_.detecting = detector_.detecting(command.time_us);
   telemetry_.concentration = detector_.newest_concentration();

@@ -177,6 +177,11 @@ class PayloadApp {
   // The last valid up-flow direction; never a valid flow yet: the vehicle's heading (assume it
   // points up-flow, as it keeps its heading).
   double last_upflow() const { return has_upflow_ ? upflow_rad_ : navigation_.heading_rad; }
+  // Whether the last accepted navigation sample is no older than mission.navigation_max_age_s.
+  bool navigation_fresh(std::uint64_t now_us) const {
+    return navigation_health_.is_fresh(
+        now_us, hal::seconds_to_us(params_.mission.navigation_max_age_s));
+  }
   // Track-In and Track-Out's up-flow: the last valid estimate, or, before the first one, the
   // fallback as it was when tracking began. The heading it steers to changes the heading, so
   // a fallback read afresh every step would chase itself round in circles.

@@ -21,8 +21,9 @@
 namespace cpt::app {
 
 // The capacity of the payload application's LCDP queue, which is also SIZ_F's
-// (PayloadApp::kLcdpCapacity is this constant). It is here, not in the application, so that PayloadParams::validate() knows what
-// SizF::configure() will refuse: SIZ_F cannot wait for more LCDPs than the queue holds.
+// (PayloadApp::kLcdpCapacity is this constant). It is here, not in the application, so that
+// PayloadParams::validate() knows what SizF::configure() will refuse: SIZ_F cannot wait for
+// more LCDPs than the queue holds.
 inline constexpr std::size_t kLcdpQueueCapacity = 128;
 
 struct MissionParams {

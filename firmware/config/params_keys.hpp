@@ -185,7 +185,7 @@ inline constexpr std::array<CrossFieldRule, 17> kCrossFieldRules{{
        return p.flow.min_mean_flow_mps <= p.flow.max_flow_speed_mps;
      }},
     {"detector.full_scale", "must be above detector.threshold",
-     [](const app::PayloadParams& p) { return p.detector.full_scale > p.detector.threshold; }},
+     [](const app::PayloadParams& p) { return p.detector.full_scale_fits(); }},
     {"find_plume.trace_threshold", "must be below detector.threshold (or 0: no focus)",
      [](const app::PayloadParams& p) { return p.trace_threshold_fits(); }},
     {"near_source.concentration", "must be above detector.threshold (or 0: off)",
