@@ -44,29 +44,22 @@ class DuplicateKeyCheck {
   bool operator()(int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
     using Event = nlohmann::json::parse_event_t;
     const auto level = static_cast<std::size_t>(depth);
+    ParsePosition& at = *position_;
     if (event == Event::object_start || event == Event::array_start) {
-      position_->is_object.resize(level);
-      position_->key.resize(level);
-      position_->is_object.push_back(event == Event::object_start);
-      position_->key.emplace_back();
-    } else if (event == Event::object_end || event == Event::array_end) {
-      position_->is_object.resize(level);
-      position_->key.resize(level);
-    }
-    if (event == Event::key && level >= 1 && level <= position_->key.size()) {
-      position_->key[level - 1] = parsed.get_ref<const std::string&>();
-    }
-    if (event == Event::object_start) {
+      at.is_object.resize(level);
+      at.key.resize(level);
+      at.is_object.push_back(event == Event::object_start);
+      at.key.emplace_back();
       keys_.resize(level + 1);
-      path_.resize(level + 1);
       keys_[level].clear();
-    } else if (event == Event::key && level >= 1 && level <= keys_.size()) {
+    } else if (event == Event::object_end || event == Event::array_end) {
+      at.is_object.resize(level);
+      at.key.resize(level);
+    } else if (event == Event::key && level >= 1 && level <= at.key.size()) {
       const std::string& key = parsed.get_ref<const std::string&>();
-      path_[level - 1] = key;
+      at.key[level - 1] = key;
       if (!keys_[level - 1].insert(key).second) {
-        std::string path;
-        for (std::size_t i = 0; i < level; ++i) path += (i == 0 ? "" : ".") + path_[i];
-        throw ScenarioError(name_ + ": " + path + ": given twice");
+        throw ScenarioError(name_ + ": " + at.path() + ": given twice");
       }
     }
     return true;
@@ -74,9 +67,8 @@ class DuplicateKeyCheck {
 
  private:
   std::string name_;
-  ParsePosition* position_;
+  ParsePosition* position_;                  // also the path a duplicate's message names
   std::vector<std::set<std::string>> keys_;  // the keys seen so far in each open object
-  std::vector<std::string> path_;            // the current key at each level
 };
 
 }  // namespace

@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <iosfwd>
 #include <optional>
 #include <span>
 #include <vector>
 
+#include "firmware/sensing/counter.hpp"
 #include "hal/chemical_sensor.hpp"
 #include "hal/clock.hpp"
 #include "hal/flow_sensor.hpp"
@@ -44,39 +46,34 @@ class SimChemicalSensor final : public hal::ChemicalSensor {
   static constexpr std::size_t kDefaultCapacity = 64;  // 0.64 s of a 100 Hz sensor
 
   explicit SimChemicalSensor(const Fluorometer& model, std::size_t capacity = kDefaultCapacity)
-      : model_(model), queue_(capacity == 0 ? 1 : capacity) {}
+      : model_(model), capacity_(capacity == 0 ? 1 : capacity) {}
 
   // Queues the model's newest report unless it is the one queued last.
   void capture() {
     const std::optional<hal::ChemicalSample>& s = model_.latest();
-    if (!s || (captured_any_ && s->time_us == last_captured_us_)) return;
-    captured_any_ = true;
+    if (!s || s->time_us == last_captured_us_) return;
     last_captured_us_ = s->time_us;
-    if (size_ == queue_.size()) {
-      if (overruns_ < UINT32_MAX) ++overruns_;
+    if (queue_.size() == capacity_) {
+      sensing::saturating_increment(overruns_);
       return;
     }
-    queue_[(head_ + size_) % queue_.size()] = *s;
-    ++size_;
+    queue_.push_back(*s);
   }
 
   hal::Status read(hal::ChemicalSample& out) override {
-    if (size_ == 0) return hal::Status::kNoData;
-    out = queue_[head_];
-    head_ = (head_ + 1) % queue_.size();
-    --size_;
+    if (queue_.empty()) return hal::Status::kNoData;
+    out = queue_.front();
+    queue_.pop_front();
     return hal::Status::kOk;
   }
   std::uint32_t overruns() const override { return overruns_; }
-  std::size_t waiting() const { return size_; }
+  std::size_t waiting() const { return queue_.size(); }
 
  private:
   const Fluorometer& model_;
-  std::vector<hal::ChemicalSample> queue_;  // a ring: size_ samples from head_
-  std::size_t head_ = 0;
-  std::size_t size_ = 0;
-  bool captured_any_ = false;
-  std::uint64_t last_captured_us_ = 0;
+  std::size_t capacity_;
+  std::deque<hal::ChemicalSample> queue_;  // oldest first, at most capacity_
+  std::optional<std::uint64_t> last_captured_us_;
   std::uint32_t overruns_ = 0;
 };
 
