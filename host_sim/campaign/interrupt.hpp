@@ -1,11 +1,11 @@
 #pragma once
 // Interruption as cooperative cancellation. While an InterruptCancellation exists, SIGINT
 // (Ctrl-C) and SIGUSR1 set its flag (hand it to RunnerOptions::cancel) and write one note to
-// stderr, which says what the command does next. SIGUSR1 is how a campaign under mpirun is interrupted: mpirun forwards it to every
-// rank, which stop together and gather what they completed, while Ctrl-C makes mpirun end
-// the ranks. The first signal resets both to their default action, so a second one (either)
-// ends the process at once. The destructor restores the previous handlers. One at a time per
-// process.
+// stderr, which says what the command does next. SIGUSR1 is how a campaign under mpirun is
+// interrupted: mpirun forwards it to every rank, which stop together and gather what they
+// completed, while Ctrl-C makes mpirun end the ranks. The first signal resets both to their
+// default action, so a second one (either) ends the process at once. The destructor restores
+// the previous handlers. One at a time per process.
 #include <atomic>
 #include <csignal>
 

@@ -73,7 +73,8 @@ void run(const RunOptions& o) {
   refuse_same_file({"--svg", o.svg_file}, {{"--csv", o.csv_file},
                                            {"--scenario", o.scenario_file},
                                            {"--params", o.params_file}});
-  refuse_same_file({"--csv", o.csv_file}, {{"--scenario", o.scenario_file}, {"--params", o.params_file}});
+  refuse_same_file({"--csv", o.csv_file},
+                   {{"--scenario", o.scenario_file}, {"--params", o.params_file}});
   // The run's own scenario: its source drawn, when the scenario draws one per run.
   const Scenario scenario = load_scenario(o.scenario_file, o.params_file).for_run(o.seed);
   MissionTrace trace;

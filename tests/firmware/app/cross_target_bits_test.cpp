@@ -107,8 +107,9 @@ TEST(CrossTargetBits, AScriptedMissionDecidesTheSameBitsOnEveryTarget) {
   EXPECT_GE(f.lcdps, 2u);
   // Computed on x86-64 (g++ 12, glibc 2.36). A change to the firmware's decisions changes it
   // too: then fly this on every target, check they agree, and write the new value here.
-  EXPECT_EQ(f.digest, 0x3f9bd0ab1c5c026full) << std::hex << "0x" << f.digest << std::dec << ", " << f.lcdps
-                              << " LCDPs, declared " << f.declared;
+  EXPECT_EQ(f.digest, 0x3f9bd0ab1c5c026full)
+      << std::hex << "0x" << f.digest << std::dec << ", " << f.lcdps << " LCDPs, declared "
+      << f.declared;
 }
 
 }  // namespace

@@ -17,7 +17,8 @@ using cpt::test::CommandResult;
 using cpt::test::run_cpt_sim;
 using cpt::test::temp_dir_path;
 
-std::vector<std::string> with(std::vector<std::string> command, const std::vector<std::string>& extra) {
+std::vector<std::string> with(std::vector<std::string> command,
+                              const std::vector<std::string>& extra) {
   command.insert(command.end(), extra.begin(), extra.end());
   return command;
 }
