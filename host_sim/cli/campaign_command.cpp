@@ -4,7 +4,6 @@
 
 #include <unistd.h>
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -21,6 +20,7 @@
 #include "host_sim/campaign/summary.hpp"
 #include "host_sim/cli/command_error.hpp"
 #include "host_sim/cli/command_support.hpp"
+#include "host_sim/cli/staged_output.hpp"
 
 namespace cpt::sim {
 namespace {
@@ -52,20 +52,22 @@ cg::ProgressStyle parse_style(const std::string& s) {
   throw CommandError("--progress must be auto, bar, lines or none, not '" + s + "'");
 }
 
-// Rank 0's output: the files asked for, then the summary (of the completed runs).
+// Rank 0's output: the files asked for, then the summary (of the completed runs). Each file
+// takes its place only here, complete: a campaign ended before (a second Ctrl-C, mpirun's
+// Ctrl-C, a kill) leaves the files of an earlier campaign at those paths as they were.
 void report(const cg::CampaignRuns& result, std::uint64_t seed, const CampaignOptions& o,
-            std::ofstream* csv_file, std::ofstream* json_file) {
+            StagedOutput* csv_file, StagedOutput* json_file) {
   const cg::CampaignSummary summary = cg::summarize(result.results, result.requested);
   nlohmann::ordered_json json;
   json["seed"] = seed;
   json.update(cg::to_json(summary));
   if (csv_file) {
-    cg::write_runs_csv(*csv_file, result);
-    finish_output(*csv_file, o.csv);
+    cg::write_runs_csv(csv_file->stream(), result);
+    csv_file->commit();
   }
   if (json_file) {
-    *json_file << json.dump(2) << '\n';
-    finish_output(*json_file, o.json);
+    json_file->stream() << json.dump(2) << '\n';
+    json_file->commit();
   }
   const std::string text = "campaign seed " + std::to_string(seed) + "\n" + cg::to_text(summary);
   if (o.json == "-") {
@@ -105,14 +107,16 @@ void run_campaign_command(const CampaignOptions& o, const MissionFactory& factor
 
   // Set up on every rank (the mission, then rank 0 opens its outputs, so a bad path fails
   // before any mission is flown and bad input clobbers no file), then agree: a rank that failed must not leave the others waiting.
-  std::unique_ptr<std::ofstream> csv_file, json_file;
+  std::unique_ptr<StagedOutput> csv_file, json_file;
   cg::MissionFn mission;
   std::string setup_error;
   try {
     mission = factory(o.scenario, o.params);
     if (!mission) throw CommandError("the mission factory returned no mission function");
-    if (root && !o.csv.empty()) csv_file = open_output(o.csv, "--csv");
-    if (root && !o.json.empty() && !json_to_stdout) json_file = open_output(o.json, "--json");
+    if (root && !o.csv.empty()) csv_file = std::make_unique<StagedOutput>(o.csv, "--csv");
+    if (root && !o.json.empty() && !json_to_stdout) {
+      json_file = std::make_unique<StagedOutput>(o.json, "--json");
+    }
   } catch (const std::exception& e) {
     setup_error = e.what();
     if (setup_error.empty()) setup_error = "setting up the campaign failed";
@@ -164,7 +168,8 @@ void add_campaign_command(CLI::App& app, MissionFactory factory) {
       "Progress goes to stderr (a bar on a terminal, plain lines otherwise). Ctrl-C stops\n"
       "starting runs, lets the runs in flight finish, summarises the completed runs\n"
       "(\"interrupted\": true in the JSON) and exits with status 130; a second Ctrl-C quits\n"
-      "at once. SIGUSR1 does the same. Under mpirun, Ctrl-C makes mpirun end the ranks\n"
+      "at once. --csv and --json replace their files only with the summary, so a campaign\n"
+      "ended before it leaves them as they were (and may leave FILE.tmp.PID). SIGUSR1 does the same. Under mpirun, Ctrl-C makes mpirun end the ranks\n"
       "before they summarise: send SIGUSR1 to mpirun (kill -USR1 <its pid>), which\n"
       "forwards it to every rank; rank 0 then summarises the runs all ranks completed.");
   cmd->add_option("--runs", options->runs, "number of runs N (required, 1 .. 1000000)")

@@ -310,8 +310,9 @@ void run_tune(const TuneArgs& args) {
   std::string setup_error;
   try {
     scenario = load_scenario(args.scenario, args.params_file);
-    if (root && !args.trace.empty()) files.trace = open_output(args.trace, "--trace");
+    // --out first: a path it cannot write must not cost the file at --trace its content.
     if (root) files.out = std::make_unique<StagedOutput>(args.out, "--out");
+    if (root && !args.trace.empty()) files.trace = open_output(args.trace, "--trace");
   } catch (const std::exception& e) {
     setup_error = e.what();
   }

@@ -108,6 +108,22 @@ TEST(CampaignCli, Sigusr1SummarisesTheCompletedRunsAsCtrlCDoes) {
   EXPECT_NE(r.err.find("INTERRUPTED: 6 of 30 runs completed"), std::string::npos) << r.err;
 }
 
+// The files at --csv and --json take the new campaign's only with its summary: one that ends
+// without one (a mission's error, a second Ctrl-C) leaves an earlier campaign's as they were.
+TEST(CampaignCli, ACampaignEndedBeforeItsSummaryLeavesTheEarlierFilesAsTheyWere) {
+  for (const std::string end : {R"({"throw_at": 5})", R"({"sigint_twice_at": 5})"}) {
+    const std::string csv = write_temp_file("earlier_runs.csv", "index\n0\n");
+    const std::string json = write_temp_file("earlier_summary.json", "{\"runs\": 1}\n");
+    const std::string scenario = write_temp_file("ended.json", end);
+    const auto r = run_cpt_sim(campaign({"--runs", "10", "--jobs", "1", "--scenario", scenario,
+                                         "--csv", csv, "--json", json}));
+    EXPECT_NE(r.status, 0) << end;
+    EXPECT_TRUE(r.out.empty()) << end << ": summarised\n" << r.out;
+    EXPECT_EQ(read_text_file(csv), "index\n0\n") << end;
+    EXPECT_EQ(read_text_file(json), "{\"runs\": 1}\n") << end;
+  }
+}
+
 TEST(CampaignCli, AFailingMissionNamesItsRunAndSeed) {
   const std::string scenario = write_temp_file("throw.json", R"({"throw_at": 5})");
   const auto r = run_cpt_sim(campaign({"--runs", "10", "--scenario", scenario}));

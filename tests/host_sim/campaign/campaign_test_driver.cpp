@@ -4,7 +4,8 @@
 // the same code paths as cpt-sim will.
 //
 // --scenario FILE for the synthetic mission is JSON with the optional keys
-//   max_sleep_us, success_probability, throw_at, sigint_at, usr1_at, usr1_parent_at
+//   max_sleep_us, success_probability, throw_at, sigint_at, usr1_at, usr1_parent_at,
+//   sigint_twice_at
 //   (see synthetic_mission.hpp);
 // --params FILE must exist and is otherwise ignored.
 #include <exception>
@@ -42,6 +43,7 @@ cpt::test::SyntheticOptions read_scenario(const std::string& path) {
   if (j.contains("throw_at")) o.throw_at = j["throw_at"].get<std::size_t>();
   if (j.contains("sigint_at")) o.sigint_at = j["sigint_at"].get<std::size_t>();
   if (j.contains("usr1_at")) o.usr1_at = j["usr1_at"].get<std::size_t>();
+  if (j.contains("sigint_twice_at")) o.sigint_twice_at = j["sigint_twice_at"].get<std::size_t>();
   if (j.contains("usr1_parent_at")) o.usr1_parent_at = j["usr1_parent_at"].get<std::size_t>();
   return o;
 }

@@ -25,6 +25,8 @@ struct SyntheticOptions {
   std::optional<std::size_t> throw_at;    // this run index throws std::runtime_error
   std::optional<std::size_t> sigint_at;   // this run raises SIGINT before it returns
   std::optional<std::size_t> usr1_at;     // this run raises SIGUSR1 before it returns
+  // This run raises SIGINT twice, a user's second Ctrl-C, which ends the process at once.
+  std::optional<std::size_t> sigint_twice_at;
   // This run sends SIGUSR1 to the parent process before it returns: under mpirun, mpirun,
   // which forwards it to every rank, as a user's `kill -USR1` would.
   std::optional<std::size_t> usr1_parent_at;
@@ -81,6 +83,10 @@ inline sim::MissionResult synthetic_mission(std::uint64_t seed, std::size_t inde
   r.mission_time_s = r.identification_time_s + 100.0 + 200.0 * rng.uniform();
   if (o.sigint_at && *o.sigint_at == index) ::raise(SIGINT);
   if (o.usr1_at && *o.usr1_at == index) ::raise(SIGUSR1);
+  if (o.sigint_twice_at && *o.sigint_twice_at == index) {
+    ::raise(SIGINT);
+    ::raise(SIGINT);
+  }
   if (o.usr1_parent_at && *o.usr1_parent_at == index) ::kill(::getppid(), SIGUSR1);
   return r;
 }

@@ -296,6 +296,20 @@ TEST(TuningCli, AnUnopenableTraceLeavesAnExistingOutAsItWas) {
   EXPECT_EQ(leftovers_in(dir), std::vector<std::string>{});
 }
 
+// And the other way round: --out is opened first, so a path it cannot write fails before
+// the trace file is opened (which would empty an earlier trace).
+TEST(TuningCli, AnUnwritableOutLeavesAnExistingTraceAsItWas) {
+  const std::string dir = cpt::test::temp_dir_path() + "/kept_out";
+  std::filesystem::create_directories(dir);
+  const std::string trace = dir + "/trace.csv";
+  std::ofstream(trace) << "eval\n1\n";
+  const auto r = run_cpt_sim(tune({"--param", "siz.eps_f_m", "--runs", "1", "--max-evals", "1",
+                                   "--out", "/nonexistent/dir/out.json", "--trace", trace}));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--out: cannot open '/nonexistent/dir/out.json'"), std::string::npos) << r.err;
+  EXPECT_EQ(read_text_file(trace), "eval\n1\n");
+}
+
 TEST(TuningCli, WhenNoCandidateIsValidAnExistingOutIsLeftAsItWas) {
   const std::string dir = cpt::test::temp_dir_path() + "/kept_invalid";
   std::filesystem::create_directories(dir);
