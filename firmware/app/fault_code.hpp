@@ -12,6 +12,9 @@ enum class FaultCode : std::uint8_t {
   kChemicalDeviceErrors,     // Telemetry::chemical_device_errors
   kDvlDeviceErrors,          // Telemetry::dvl_device_errors
   kNavigationDeviceErrors,   // Telemetry::navigation_device_errors
+  // The clock stepped back: the scheduler runs no task until it passes the newest time it
+  // saw. Logged once when such a stall begins, the detail the scheduler's clock-fault count.
+  kClockBehind,
 };
 
 }  // namespace cpt::app

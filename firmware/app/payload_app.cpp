@@ -104,10 +104,18 @@ void PayloadApp::arm_watchdog() {
 }
 
 // The watchdog is kicked by the control task alone, never here: a pass that runs no task (a
-// clock that stepped back, which the scheduler refuses to run on) must let it bite.
+// clock that stepped back, which the scheduler refuses to run on) must let it bite. Such a
+// stall is logged when it begins (the health task that logs the other faults does not run in
+// it), so that a board without a watchdog does not stall unnoticed.
 void PayloadApp::run_once(std::uint64_t now_us) {
   if (!configured_) return;
   (void)scheduler_.run_once(now_us);  // a clock fault is the scheduler's count
+  const bool behind = scheduler_.clock_behind();
+  if (behind && !clock_was_behind_) {
+    log(hal::LogEvent::kFault, static_cast<double>(FaultCode::kClockBehind),
+        static_cast<double>(scheduler_.clock_faults()));
+  }
+  clock_was_behind_ = behind;
 }
 
 // ---- acquisition --------------------------------------------------------------------------

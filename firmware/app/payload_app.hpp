@@ -224,6 +224,7 @@ class PayloadApp {
   Telemetry telemetry_{};
   static constexpr std::size_t kFaultCounters = 4;
   std::array<std::uint32_t, kFaultCounters> logged_fault_counts_{};
+  bool clock_was_behind_ = false;  // the last pass was refused: its stall is logged
   sched::Scheduler<PayloadApp, kTaskCount> scheduler_;
 };
 

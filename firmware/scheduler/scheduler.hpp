@@ -35,7 +35,8 @@ class Scheduler {
 
   // Runs every due task once, in table order. Returns the number of tasks run.
   std::size_t run_once(std::uint64_t now_us) {
-    if (started_ && now_us < last_now_us_) {
+    clock_behind_ = started_ && now_us < last_now_us_;
+    if (clock_behind_) {
       clock_faults_ = saturating_add(clock_faults_, 1);
       return 0;
     }
@@ -55,6 +56,9 @@ class Scheduler {
   const TaskSpec<Context>& task(std::size_t task_index) const { return table_[task_index]; }
   static constexpr std::size_t size() { return N; }
   std::uint32_t clock_faults() const { return clock_faults_; }
+  // True when the last run_once() ran nothing because its time was behind the newest it had
+  // seen: the scheduler waits, without running a task, until the clock passes that time.
+  bool clock_behind() const { return clock_behind_; }
   std::uint64_t next_release_us(std::size_t task_index) const {
     return next_release_us_[task_index];
   }
@@ -99,6 +103,7 @@ class Scheduler {
   std::array<TaskCounters, N> counters_{};
   std::uint64_t last_now_us_ = 0;
   std::uint32_t clock_faults_ = 0;
+  bool clock_behind_ = false;
   bool started_ = false;
 };
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -96,6 +97,32 @@ TEST_F(AppTest, AClockThatStepsBackStopsKickingTheWatchdog) {
   EXPECT_EQ(hal.kicks, 10);
   EXPECT_EQ(hal.commands.size(), commands);
   EXPECT_EQ(app->scheduler().clock_faults(), 40u);
+}
+
+// The stall is logged when it begins, once, whatever its length, and again for a second one:
+// the health task, which logs the other faults, does not run while the clock is behind.
+TEST_F(AppTest, AClockThatStepsBackLogsEachStallOnce) {
+  run(1.0, params.mission.home_m);
+  const auto stalls = [&] {
+    return std::count_if(hal.records.begin(), hal.records.end(), [](const auto& r) {
+      return r.event == cpt::hal::LogEvent::kFault &&
+             r.values[0] == static_cast<double>(cpt::app::FaultCode::kClockBehind);
+    });
+  };
+  EXPECT_EQ(stalls(), 0);
+  hal.now -= 500'000;
+  run(0.4, params.mission.home_m);
+  ASSERT_EQ(stalls(), 1);
+  run(0.5, params.mission.home_m);  // past the newest time again: tasks run
+  EXPECT_EQ(stalls(), 1);
+  const std::uint32_t faults_before = app->scheduler().clock_faults();
+  hal.now -= 300'000;
+  run(0.2, params.mission.home_m);
+  ASSERT_EQ(stalls(), 2);
+  const auto& last = *std::find_if(hal.records.rbegin(), hal.records.rend(), [](const auto& r) {
+    return r.event == cpt::hal::LogEvent::kFault;
+  });
+  EXPECT_EQ(last.values[1], static_cast<double>(faults_before + 1));  // the stall's first
 }
 
 TEST_F(AppTest, AWatchdogThatRefusesToArmIsCountedAndLogged) {

@@ -127,7 +127,9 @@ TEST_F(SchedulerTest, AClockSteppingBackwardsRunsNothingAndIsCounted) {
   EXPECT_EQ(tick(20'000), 0u);
   EXPECT_TRUE(rec.calls.empty());
   EXPECT_EQ(sched.clock_faults(), 1u);
+  EXPECT_TRUE(sched.clock_behind());
   EXPECT_EQ(tick(40'000), 1u);  // resumes when time moves on again
+  EXPECT_FALSE(sched.clock_behind());
 }
 
 TEST(TaskTable, ValidationRejectsUnusableEntries) {
