@@ -2,11 +2,12 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
+#include <sstream>
 #include <string_view>
 #include <system_error>
 
 #include "host_sim/cli/command_error.hpp"
+#include "host_sim/scenario/json_reader.hpp"
 
 namespace cpt::sim {
 namespace {
@@ -39,8 +40,7 @@ double parse_number(std::string_view field, const std::string& path, std::size_t
 }  // namespace
 
 std::vector<hal::Vec2> read_lcdp_csv(const std::string& path, std::size_t max_points) {
-  std::ifstream in(path);
-  if (!in) throw CommandError(path + ": cannot open file");
+  std::istringstream in(read_whole_file(path));  // its errors name the path ("is a directory")
 
   std::string text;
   std::size_t line_no = 0;

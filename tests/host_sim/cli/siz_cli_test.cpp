@@ -64,6 +64,11 @@ TEST(SizCli, AMissingFileIsAnError) {
   expect_rejected(run_cpt_sim(with_file("/nonexistent/lcdps.csv")), "/nonexistent/lcdps.csv");
 }
 
+TEST(SizCli, ADirectoryIsNamedAsOne) {
+  const std::string dir = cpt::test::temp_dir_path();
+  expect_rejected(run_cpt_sim(with_file(dir)), dir + ": is a directory");
+}
+
 TEST(SizCli, AWrongHeaderNamesLineOne) {
   const auto file = write_temp_file("header.csv", "a,b\n1,2\n");
   expect_rejected(run_cpt_sim(with_file(file)), file + ":1:");
