@@ -62,6 +62,8 @@ class Loop {
   double objective(const double* x);
   EvalResult evaluate_values(const std::vector<double>& values, bool& cached);
   void record(std::vector<double> values, bool cached, const EvalResult& r);
+  // The value parameter k takes at search variable x.
+  double applied_value(std::size_t k, double x) const;
   // The optimiser with its bounds, tolerances and first steps from the start `start_x`.
   nlopt::opt make_optimiser(const std::vector<double>& start_x);
 
@@ -72,6 +74,7 @@ class Loop {
   nlopt::opt* opt_ = nullptr;
   std::map<std::vector<double>, EvalResult> cache_;
   std::exception_ptr error_;  // thrown by the evaluation, rethrown once NLopt has returned
+  std::vector<double> start_x_;  // the start's search variables
   TuneResult result_;
 };
 
@@ -97,11 +100,18 @@ double Loop::objective(const double* x) {
     return options_.invalid_objective;
   }
   std::vector<double> values(params_.size());
-  for (std::size_t k = 0; k < params_.size(); ++k) values[k] = params_[k].from_search(x[k]);
+  for (std::size_t k = 0; k < params_.size(); ++k) values[k] = applied_value(k, x[k]);
   bool cached = false;
   const EvalResult r = evaluate_values(values, cached);
   record(std::move(values), cached, r);
   return r.objective;
+}
+
+// At the start's own search variable the start's value itself: 10^log10(v) is not always v
+// (6e9 comes back as 6000000000.000003), and the start must fly as the params file gave it,
+// so that its figure is the one `cpt-sim campaign --params` gives for that file.
+double Loop::applied_value(std::size_t k, double x) const {
+  return x == start_x_[k] ? result_.start_values[k] : params_[k].from_search(x);
 }
 
 EvalResult Loop::evaluate_values(const std::vector<double>& values, bool& cached) {
@@ -160,6 +170,7 @@ TuneResult Loop::run() {
   result_.start_params = with_values(start_, params_, result_.start_values);
   std::vector<double> x(params_.size());
   for (std::size_t k = 0; k < params_.size(); ++k) x[k] = params_[k].to_search(result_.start_values[k]);
+  start_x_ = x;
 
   nlopt::opt opt = make_optimiser(x);
   opt_ = &opt;

@@ -6,7 +6,9 @@
 // gives it one that flies the K common-random-number missions of a candidate.
 //
 // What it does with each point x NLopt proposes:
-//  1. the applied values: from_search(x) per parameter (integers rounded to the nearest);
+//  1. the applied values: from_search(x) per parameter (integers rounded to the nearest),
+//     except that a variable at the start's own x takes the start's value exactly (10^log10
+//     of a threshold is not always the threshold);
 //  2. if these values were evaluated before, the recorded result is reused (a cache hit: not
 //     evaluated again, but still a row of the trace, marked cached, and it counts against
 //     max_evals as NLopt counts it);

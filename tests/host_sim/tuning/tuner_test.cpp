@@ -117,6 +117,21 @@ INSTANTIATE_TEST_SUITE_P(LocalAlgorithms, TheFirstEvaluationIsTheStart,
                                            Algorithm::kSbplx, Algorithm::kNelderMead),
                          name_of);
 
+// A log10 parameter's start flies as given, not as 10^log10 of it: 6e9 would come back as
+// 6000000000.000003, and the start's figure would not be the one its params file gives.
+TEST(TuningLoop, ALogScaleStartFliesWithItsExactValue) {
+  PayloadParams start;
+  start.detector.threshold = 6e9;
+  ASSERT_NE(std::pow(10.0, std::log10(6e9)), 6e9);  // what the test guards against
+  CountingEval eval;
+  const std::vector<TunedParameter> threshold = {parse_parameter_spec("detector.threshold")};
+  const TuneResult r = tune(start, threshold, eval.fn(bowl), with(Algorithm::kBobyqa, 3));
+  ASSERT_FALSE(eval.seen.empty());
+  EXPECT_EQ(eval.seen.front().detector.threshold, 6e9);
+  EXPECT_EQ(r.trace.front().values, (std::vector<double>{6e9}));
+  EXPECT_FALSE(r.trace.front().cached);
+}
+
 // A start outside the bounds starts clamped into them; start_params is that start, the
 // parameters the first evaluation flies, and keeps every untuned field of the given start.
 TEST(TuningLoop, TheStartIsClampedIntoTheBoundsAndFlownAsStartParams) {
