@@ -23,7 +23,8 @@ hal::Vec2 to_world(double psi, double fwd, double port) {
 }  // namespace
 
 void DvlParams::validate() const {
-  require(ping_rate_hz > 0.0 && ping_rate_hz <= 100.0, "ping_rate_hz", "in (0, 100]");
+  // At least one ping in 1000 s (T_max); above the physics rate WorldConfig refuses it.
+  require(ping_rate_hz >= 0.001 && ping_rate_hz <= 100.0, "ping_rate_hz", "in [0.001, 100]");
   require(bottom_noise_std_mps >= 0.0 && bottom_noise_std_mps <= 10.0, "bottom_noise_std_mps",
           "in [0, 10]");
   require(water_noise_std_mps >= 0.0 && water_noise_std_mps <= 10.0, "water_noise_std_mps",

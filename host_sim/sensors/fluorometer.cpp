@@ -16,7 +16,9 @@ void require(bool ok, const char* field, const char* rule) {
 }  // namespace
 
 void FluorometerParams::validate() const {
-  require(sample_rate_hz > 0.0 && sample_rate_hz <= 1000.0, "sample_rate_hz", "in (0, 1000]");
+  // At least one report in 1000 s (T_max); above the physics rate WorldConfig refuses it.
+  require(sample_rate_hz >= 0.001 && sample_rate_hz <= 1000.0, "sample_rate_hz",
+          "in [0.001, 1000]");
   require(time_constant_s >= 0.0 && time_constant_s <= 100.0, "time_constant_s", "in [0, 100]");
   require(noise_std >= 0.0 && std::isfinite(noise_std), "noise_std", ">= 0 and finite");
   require(full_scale > 0.0 && std::isfinite(full_scale), "full_scale", "> 0 and finite");

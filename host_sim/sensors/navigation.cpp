@@ -22,7 +22,8 @@ bool in(double x, double lo, double hi) { return x >= lo && x <= hi; }
 }  // namespace
 
 void NavigationParams::validate() const {
-  require(rate_hz > 0.0 && rate_hz <= 1000.0, "rate_hz", "in (0, 1000]");
+  // At least one report in 1000 s (T_max); above the physics rate WorldConfig refuses it.
+  require(rate_hz >= 0.001 && rate_hz <= 1000.0, "rate_hz", "in [0.001, 1000]");
   require(in(position_noise_std_m, 0.0, 1000.0), "position_noise_std_m", "in [0, 1000]");
   require(in(drift_random_walk_m_per_sqrt_s, 0.0, 100.0), "drift_random_walk_m_per_sqrt_s",
           "in [0, 100]");

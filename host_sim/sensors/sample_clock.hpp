@@ -11,8 +11,9 @@ namespace cpt::sim {
 class SampleClock {
  public:
   explicit SampleClock(double rate_hz, const std::string& field) {
-    if (!(rate_hz > 0.0) || !(rate_hz <= 1.0e6)) {
-      throw std::invalid_argument(field + " must be in (0, 1e6] Hz");
+    // Bounded below too: the period in whole microseconds must fit its integer.
+    if (!(rate_hz >= 1.0e-6) || !(rate_hz <= 1.0e6)) {
+      throw std::invalid_argument(field + " must be in [1e-6, 1e6] Hz");
     }
     period_us_ = static_cast<std::uint64_t>(1.0e6 / rate_hz + 0.5);
     if (period_us_ == 0) period_us_ = 1;

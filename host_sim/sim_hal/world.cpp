@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "host_sim/random/rng.hpp"
+#include "host_sim/text/shortest_number.hpp"
 
 namespace cpt::sim {
 namespace {
@@ -25,14 +27,29 @@ const Environment& checked(const std::unique_ptr<Environment>& env) {
   return *env;
 }
 
+// A sensor reports at most once a physics step (World::observe() asks each clock once), so
+// a rate above 1/dt would silently be the physics rate instead.
+void require_rate_fits(double rate_hz, const char* field, std::uint64_t dt_us) {
+  const double physics_rate_hz = 1e6 / static_cast<double>(dt_us);
+  if (rate_hz > physics_rate_hz * (1.0 + 1e-9)) {
+    throw std::invalid_argument(std::string(field) + " (" + shortest_number(rate_hz) +
+                                " Hz) must be at most the physics rate 1/dt_s (" +
+                                shortest_number(physics_rate_hz) +
+                                " Hz): a sensor reports at most once a physics step");
+  }
+}
+
 }  // namespace
 
 void WorldConfig::validate() const {
-  (void)dt_in_us(dt_s);
+  const std::uint64_t dt_us = dt_in_us(dt_s);
   vehicle.validate();
   fluorometer.validate();
   dvl.validate();
   navigation.validate();
+  require_rate_fits(fluorometer.sample_rate_hz, "FluorometerParams.sample_rate_hz", dt_us);
+  require_rate_fits(dvl.ping_rate_hz, "DvlParams.ping_rate_hz", dt_us);
+  require_rate_fits(navigation.rate_hz, "NavigationParams.rate_hz", dt_us);
   if (parameter_store_bytes == 0) {
     throw std::invalid_argument("WorldConfig.parameter_store_bytes must be > 0");
   }

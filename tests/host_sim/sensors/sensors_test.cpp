@@ -210,6 +210,12 @@ TEST(Fluorometer, ValidateNamesTheField) {
   p = {};
   p.sample_rate_hz = 0.0;
   EXPECT_THROW(Fluorometer(p, 1, 2), std::invalid_argument);
+  // Below one report in T_max (whose period in microseconds would not even fit its integer
+  // at 1e-20 Hz) a rate is refused too.
+  p.sample_rate_hz = 1e-20;
+  EXPECT_THROW(Fluorometer(p, 1, 2), std::invalid_argument);
+  EXPECT_THROW(SampleClock(1e-20, "rate"), std::invalid_argument);
+  EXPECT_EQ(SampleClock(1e-6, "rate").period_us(), 1'000'000'000'000u);
 }
 
 // ------------------------------------------------------------------------ DVL -------------

@@ -283,4 +283,40 @@ TEST(World, ValidatesItsConfiguration) {
   EXPECT_THROW(World(nullptr, WorldConfig{}), std::invalid_argument);
 }
 
+// A sensor reports at most once a physics step, so a rate above 1/dt would silently be the
+// physics rate: it is refused, naming the sensor, and allowed once the step is short enough.
+TEST(World, RefusesASensorFasterThanThePhysicsStep) {
+  WorldConfig c;
+  c.dt_s = 0.01;
+  c.fluorometer.sample_rate_hz = 100.0;  // once a step: allowed
+  EXPECT_NO_THROW(World(std::make_unique<TestEnvironment>(Vec2{}), c));
+  c.fluorometer.sample_rate_hz = 1000.0;
+  try {
+    World world(std::make_unique<TestEnvironment>(Vec2{}), c);
+    FAIL() << "a 1000 Hz fluorometer at dt 0.01 s was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("FluorometerParams.sample_rate_hz (1000 Hz) must be at "
+                                         "most the physics rate 1/dt_s (100 Hz)"),
+              std::string::npos)
+        << e.what();
+  }
+  c.dt_s = 0.001;
+  World fast(std::make_unique<TestEnvironment>(Vec2{}), c);
+  fast.run_for(0.05);
+  std::uint64_t samples = 0;
+  cpt::hal::ChemicalSample chem;
+  while (fast.hal().chemical.read(chem) == Status::kOk) {
+    EXPECT_EQ(chem.time_us, samples * 1'000u);  // t = 0, 1 ms, ..., 50 ms: every one
+    ++samples;
+  }
+  EXPECT_EQ(samples, 51u);
+  EXPECT_EQ(fast.hal().chemical.overruns(), 0u);
+  c = {};
+  c.navigation.rate_hz = 200.0;
+  EXPECT_THROW(World(std::make_unique<TestEnvironment>(Vec2{}), c), std::invalid_argument);
+  c = {};
+  c.dvl.ping_rate_hz = 101.0;  // its own range ends at 100 Hz
+  EXPECT_THROW(World(std::make_unique<TestEnvironment>(Vec2{}), c), std::invalid_argument);
+}
+
 }  // namespace
