@@ -7,13 +7,11 @@
 namespace cpt::sim {
 
 hal::Status MemoryParameterStore::load(std::span<std::byte> out, std::size_t& length) {
-  if (!has_blob_) {
-    length = 0;
-    return hal::Status::kNoData;
-  }
-  length = blob_.size();
+  // `length` is set on success only, as the HAL asks (and the board's store does).
+  if (!has_blob_) return hal::Status::kNoData;
   if (blob_.size() > out.size()) return hal::Status::kCapacity;
   std::copy(blob_.begin(), blob_.end(), out.begin());
+  length = blob_.size();
   return hal::Status::kOk;
 }
 

@@ -24,16 +24,17 @@ TEST(MemoryParameterStore, FollowsTheHalContract) {
   std::array<std::byte, 16> buffer{};
   std::size_t length = 99;
   EXPECT_EQ(store.load(buffer, length), Status::kNoData);
-  EXPECT_EQ(length, 0u);
+  EXPECT_EQ(length, 99u);  // unchanged on any status but kOk
   const auto blob = bytes({1, 2, 3, 4, 5});
   ASSERT_EQ(store.store(blob), Status::kOk);
   ASSERT_EQ(store.load(buffer, length), Status::kOk);
   EXPECT_EQ(length, 5u);
   EXPECT_TRUE(std::equal(blob.begin(), blob.end(), buffer.begin()));
-  // Too small a buffer: kCapacity, nothing copied, the size reported.
+  // Too small a buffer: kCapacity, nothing copied, `length` unchanged.
   std::array<std::byte, 3> small{};
+  length = 99;
   EXPECT_EQ(store.load(small, length), Status::kCapacity);
-  EXPECT_EQ(length, 5u);
+  EXPECT_EQ(length, 99u);
   EXPECT_EQ(small[0], std::byte{0});
   // A blob beyond the capacity is refused whole; the old one stays.
   EXPECT_EQ(store.store(bytes({9, 9, 9, 9, 9, 9, 9, 9, 9})), Status::kCapacity);
