@@ -28,7 +28,9 @@ struct DvlParams {
   double ping_rate_hz = 2.5;             // the field vehicle's DVL pings at 2-3 Hz
   double bottom_noise_std_mps = 0.01;    // per axis; a 1.2 MHz DVL's single-ping precision (assumed)
   double water_noise_std_mps = 0.02;     // per axis; water track is noisier than bottom track (assumed)
-  double water_layer_range_m = 2.0;      // the reference layer, 2 m from the transducer
+  // The reference layer, 2 m from the transducer. Kept for the field DVL's configuration; no
+  // effect in the simulator, whose current is depth-uniform.
+  double water_layer_range_m = 2.0;
   double dropout_probability = 0.0;      // per track and ping (0: never lost)
 
   // Throws std::invalid_argument naming the field.
