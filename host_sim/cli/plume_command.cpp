@@ -140,6 +140,11 @@ std::string probe_label(const Probe& p) {
 void run_plume(const PlumeOptions& o) {
   check_run_options(o);
   const PlumeParams params = to_params(o);
+  try {
+    params.validate_step(o.dt_s);
+  } catch (const std::invalid_argument& e) {
+    throw CommandError(std::string("--dt: ") + e.what());
+  }
   std::vector<Probe> probes;
   for (const auto& text : o.probes) probes.push_back(parse_probe(text, params.source_depth_m));
 

@@ -170,6 +170,7 @@ void Scenario::validate() const {
   require(world.dt_s > 0 && world.dt_s <= 0.01 + 1e-12 &&
               std::abs(steps_per_10ms - std::round(steps_per_10ms)) < 1e-6,
           "dt_s", "must be 0.01 s or a whole fraction of it (0.005, 0.0025, ...)");
+  plume.validate_step(world.dt_s);
   // A told firmware flies each run's source, not the point it holds until then.
   app::PayloadParams flown = firmware;
   if (source_placement.tell_firmware) {

@@ -15,6 +15,10 @@ void PlumeModel::advance(double dt_s) {
   if (!std::isfinite(dt_s) || !(dt_s > 0.0) || dt_s > 10.0) {
     throw std::invalid_argument("PlumeModel::advance: dt_s must be finite and in (0, 10] s");
   }
+  if (dt_s != resolved_dt_s_) {  // checked once per step length, not every step
+    params_.validate_step(dt_s);
+    resolved_dt_s_ = dt_s;
+  }
   filaments_.step(wind_.view(), dt_s);  // the wind at t (explicit Euler)
   t_ = filaments_.time_s();
   wind_.advance_to(t_);

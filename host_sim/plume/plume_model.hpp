@@ -26,7 +26,8 @@ class PlumeModel final : public Environment {
   // Throws std::invalid_argument (from PlumeParams::validate) for bad parameters.
   PlumeModel(const PlumeParams& params, std::uint64_t seed);
 
-  // dt_s must be finite, > 0 and <= 10 s (std::invalid_argument otherwise). Throws
+  // dt_s must be finite, > 0 and <= 10 s, and long enough for the filaments' precision
+  // (PlumeParams::validate_step; std::invalid_argument otherwise). Throws
   // std::runtime_error if the wind solver diverges (it cannot with validated parameters).
   void advance(double dt_s) override;
   double time_s() const override { return t_; }
@@ -43,6 +44,7 @@ class PlumeModel final : public Environment {
  private:
   PlumeParams params_;
   std::uint64_t seed_;
+  double resolved_dt_s_ = 0.0;  // the last step length validate_step() accepted
   double t_ = 0.0;
   WindField wind_;
   FilamentField filaments_;

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+
+#include "host_sim/text/shortest_number.hpp"
 
 namespace cpt::sim {
 namespace {
@@ -23,6 +26,41 @@ void positive(const std::string& field, double v) {
 void non_negative(const std::string& field, double v) {
   finite(field, v);
   if (v < 0.0) bad(field, "must be >= 0");
+}
+
+// The meander's noise must stay a meander: its stationary std bounded like the mean flow, and
+// its Van Loan discretisation (ColouredNoise) well conditioned: the matrix exponential holds
+// exp(+lambda h) for the fastest pole lambda, and Q cancels it against exp(-lambda h).
+void check_meander(const PlumeParams& p) {
+  const double w = p.meander.bandwidth_rad_s;
+  const double zeta = p.meander.damping;
+  const double b = p.meander.gain * w * w * std::sqrt(p.noise_reference_dt_s);
+  const double stationary_std = b / (2.0 * std::sqrt(zeta * w * w * w));
+  if (!(stationary_std <= 10.0)) {
+    bad("meander", "gives a boundary wind of std " + shortest_number(stationary_std) +
+                       " m/s (G w^2 sqrt(noise_reference_dt_s) / (2 sqrt(zeta w^3))): must "
+                       "be <= 10 m/s");
+  }
+  const double fastest_pole = w * (zeta + std::sqrt(std::max(zeta * zeta - 1.0, 0.0)));
+  if (!(fastest_pole * p.wind_step_s <= 10.0)) {
+    bad("meander", "has a pole of " + shortest_number(fastest_pole) +
+                       " rad/s, too fast for wind_step_s (w (zeta + sqrt(zeta^2 - 1)) * "
+                       "wind_step_s must be <= 10)");
+  }
+}
+
+// The wind solver splits a wind step into sub-steps the FTCS diffusion limit allows
+// (WindField::max_stable_step_s); past 1e5 of them it gives up, so refuse such a diffusivity
+// here rather than as a "diverged" field in the middle of a run.
+void check_diffusion(const PlumeParams& p) {
+  const double dx2 = p.grid_spacing_m * p.grid_spacing_m;
+  const double limit_s =
+      0.5 / ((0.5 * p.diffusivity_x_m2_s + 0.5 * p.diffusivity_y_m2_s) / dx2);
+  if (!(p.wind_step_s / limit_s <= 1e4)) {
+    bad("diffusivity_x_m2_s", "and diffusivity_y_m2_s need more than 1e4 wind solver "
+                              "sub-steps per wind_step_s at this grid_spacing_m (the "
+                              "diffusion limit is " + shortest_number(limit_s) + " s)");
+  }
 }
 
 }  // namespace
@@ -80,6 +118,25 @@ void PlumeParams::validate() const {
   if (cutoff_sigmas < 3.0) bad("cutoff_sigmas", "must be >= 3 (the cut would be visible)");
   if (max_filaments < 1 || max_filaments > (std::size_t{1} << 24)) {
     bad("max_filaments", "must be in [1, 2^24]");
+  }
+  check_meander(*this);
+  check_diffusion(*this);
+}
+
+void PlumeParams::validate_step(double dt_s) const {
+  if (!std::isfinite(dt_s) || !(dt_s > 0.0)) bad("validate_step", "needs a finite dt_s > 0");
+  const double largest = std::max({std::abs(grid_x_min_m()), std::abs(grid_x_max_m()),
+                                   std::abs(grid_y_min_m()), std::abs(grid_y_max_m())});
+  const auto at = static_cast<float>(largest);
+  const double half_ulp =
+      0.5 * (static_cast<double>(std::nextafter(at, INFINITY)) - static_cast<double>(at));
+  const double flow_step_m = std::max(mean_flow_speed_mps, 0.1) * dt_s;
+  if (half_ulp > 0.01 * flow_step_m) {
+    throw std::invalid_argument(
+        "the plume's grid reaches " + shortest_number(largest) + " m from the origin, where its " +
+        "single precision filament positions round a step of " + shortest_number(flow_step_m) +
+        " m (the mean flow times dt_s " + shortest_number(dt_s) + " s) by up to " +
+        shortest_number(half_ulp) + " m: move the area nearer the origin or use a longer step");
   }
 }
 

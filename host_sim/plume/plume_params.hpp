@@ -106,6 +106,11 @@ struct PlumeParams {
 
   // Throws std::invalid_argument naming the first bad field.
   void validate() const;
+  // Throws std::invalid_argument unless a step of dt_s is resolved by the filaments' single
+  // precision positions: half a float ulp at the grid's largest coordinate must be at most 1 %
+  // of a step at the mean flow (at least 0.1 m/s), or the rounding of every step would
+  // change the plume's drift (at x = 1e5 m a 1 cm step rounds to 0.78 cm).
+  void validate_step(double dt_s) const;
 
   // The wind grid's extent (area plus wind margin).
   double grid_x_min_m() const { return area_x_min_m - wind_margin_x_min_m; }

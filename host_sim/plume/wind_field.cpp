@@ -189,11 +189,13 @@ void WindField::ftcs(double h) {
 
 void WindField::solver_step(double t_new_s) {
   const double h_stable = max_stable_step_s();
-  const auto m = static_cast<std::uint64_t>(std::max(1.0, std::ceil(h_ / h_stable)));
-  if (!std::isfinite(h_stable) || m > 100000) {
+  // Checked before the cast, which a NaN or huge ratio would make undefined.
+  const double sub_steps = std::max(1.0, std::ceil(h_ / h_stable));
+  if (!std::isfinite(h_stable) || !(sub_steps <= 100000.0)) {
     throw std::runtime_error("wind solver: the stability limit (" + std::to_string(h_stable) +
                              " s) is unusable; the wind field has diverged");
   }
+  const auto m = static_cast<std::uint64_t>(sub_steps);
   const double h = h_ / static_cast<double>(m);
   // The first sub-step writes the scratch arrays, which become the later state, while the old
   // later state becomes the earlier one (three-way rotation, no copies); the others go through
@@ -269,6 +271,10 @@ double WindField::bilinear(const std::vector<double>& f, int nx, double fx, doub
 }
 
 hal::Vec2 WindField::velocity_at(double x_m, double y_m) const {
+  // A NaN would pass the clamps in bilinear() and index the grid through an undefined cast.
+  if (!std::isfinite(x_m) || !std::isfinite(y_m)) {
+    throw std::invalid_argument("WindField::velocity_at: the position must be finite");
+  }
   const double fx = (x_m - x0_) / dx_;
   const double fy = (y_m - y0_) / dy_;
   const double alpha = std::clamp((t_ - static_cast<double>(k_) * h_) / h_, 0.0, 1.0);

@@ -53,7 +53,8 @@ class WindField final : public FlowField {
   void advance_to(double t_s);
   double time_s() const { return t_; }
 
-  // Bilinear, at the current time; outside the grid, the nearest edge point's value.
+  // Bilinear, at the current time; outside the grid, the nearest edge point's value. Throws
+  // std::invalid_argument for a position that is not finite.
   hal::Vec2 velocity_at(double x_m, double y_m) const override;
 
   // The mean flow at the current time (its direction rotates with the tide).

@@ -1,6 +1,8 @@
 // The parameter set: published defaults and validation that names the bad field.
 #include "host_sim/plume/plume_params.hpp"
 
+#include "host_sim/plume/plume_model.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -83,6 +85,46 @@ TEST(PlumeParams, ValidateNamesTheBadField) {
   expect_rejected([](PlumeParams& p) { p.filament_margin_m = 5.0; }, "filament_margin_m");
   expect_rejected([](PlumeParams& p) { p.source_depth_m = -1.0; }, "source_depth_m");
   expect_rejected([](PlumeParams& p) { p.tide_rotation_rad_s = NAN; }, "tide_rotation_rad_s");
+}
+
+// Parameters the model could not step are refused by validate(), not met as a "diverged"
+// wind in the middle of a run: a meander whose Van Loan discretisation overflows (ζ = ω =
+// 100), one whose boundary wind would blow at tens of km/s, and a diffusivity that needs
+// more solver sub-steps than the solver takes.
+TEST(PlumeParams, ValidateRefusesAModelItCouldNotStep) {
+  expect_rejected([](PlumeParams& p) { p.meander = {3.0, 100.0, 100.0}; }, "meander");
+  expect_rejected([](PlumeParams& p) { p.meander = {1000.0, 1000.0, 0.001}; }, "meander");
+  expect_rejected([](PlumeParams& p) { p.diffusivity_x_m2_s = 1e8; }, "diffusivity_x_m2_s");
+  PlumeParams overflowing;
+  overflowing.meander = {3.0, 100.0, 100.0};
+  EXPECT_THROW(PlumeModel(overflowing, 1), std::invalid_argument);
+  // The small meander and the defaults are well inside.
+  EXPECT_NO_THROW(paper_scenario(Meander::kSmall).validate());
+  EXPECT_NO_THROW(PlumeParams{}.validate());
+}
+
+// Filament positions are single precision: a step that its rounding would change by more
+// than 1 % is refused, naming what to change; the paper scenario's steps are well inside.
+TEST(PlumeParams, ValidateStepRefusesAStepTheFilamentsCannotResolve) {
+  const PlumeParams paper;
+  EXPECT_NO_THROW(paper.validate_step(0.01));
+  EXPECT_NO_THROW(paper.validate_step(0.001));
+  EXPECT_THROW(paper.validate_step(1e-5), std::invalid_argument);
+  PlumeParams far;  // the same area 100 km east, where a float's ulp is 7.8 mm
+  far.area_x_min_m += 1e5;
+  far.area_x_max_m += 1e5;
+  far.source_m.x += 1e5;
+  ASSERT_NO_THROW(far.validate());
+  try {
+    far.validate_step(0.01);
+    ADD_FAILURE() << "a 1 cm step at x = 1e5 m was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("move the area nearer the origin"), std::string::npos)
+        << e.what();
+  }
+  PlumeModel model(paper, 1);
+  EXPECT_THROW(model.advance(1e-5), std::invalid_argument);
+  EXPECT_NO_THROW(model.advance(0.01));
 }
 
 }  // namespace

@@ -56,6 +56,14 @@ TEST(WindField, OutsideTheGridTheNearestEdgePointsValue) {
   EXPECT_TRUE(hal::is_finite(w.velocity_at(1e300, -1e300)));
 }
 
+// A position that is not a number has no nearest edge point: it is refused, not clamped
+// through an undefined cast into an index.
+TEST(WindField, APositionThatIsNotFiniteIsRefused) {
+  const WindField w(PlumeParams{}, 1);
+  EXPECT_THROW((void)w.velocity_at(std::nan(""), 0.0), std::invalid_argument);
+  EXPECT_THROW((void)w.velocity_at(0.0, INFINITY), std::invalid_argument);
+}
+
 TEST(WindField, TheFilamentsSingleFloatInterpolationAgrees) {
   // One filament per probe point, no dispersion: one step moves it by exactly u(x) dt, with
   // u from the single-precision view (float rounding: 1e-5 m/s allowed).
