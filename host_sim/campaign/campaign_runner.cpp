@@ -9,11 +9,13 @@
 
 namespace cpt::sim::campaign {
 
-MissionError::MissionError(std::size_t index, std::uint64_t seed, const std::string& what)
+MissionError::MissionError(std::size_t index, std::uint64_t seed, const std::string& what,
+                           bool bad_input)
     : std::runtime_error("run " + std::to_string(index) + " (seed " + std::to_string(seed) +
                          ") failed: " + what),
       index_(index),
-      seed_(seed) {}
+      seed_(seed),
+      bad_input_(bad_input) {}
 
 std::size_t default_jobs() {
   const unsigned n = std::thread::hardware_concurrency();
@@ -65,6 +67,10 @@ std::vector<std::optional<MissionResult>> CampaignRunner::run(const std::vector<
       MissionResult r;
       try {
         r = mission_(jobs[k].seed, jobs[k].index);
+      } catch (const std::invalid_argument& e) {
+        record_error(k, std::make_exception_ptr(
+                            MissionError(jobs[k].index, jobs[k].seed, e.what(), true)));
+        return;
       } catch (const std::exception& e) {
         record_error(k, std::make_exception_ptr(MissionError(jobs[k].index, jobs[k].seed, e.what())));
         return;

@@ -57,16 +57,21 @@ struct CampaignRuns {
   bool interrupted = false;            // true when cancelled before every run completed
 };
 
-// A mission threw: which run, with its seed so it can be reproduced alone.
+// A mission threw: which run, with its seed so it can be reproduced alone, and whether it
+// threw std::invalid_argument (the scenario cannot be flown as given, e.g. its plume's
+// filament capacity filled) rather than failing for a reason of the simulator's own.
 class MissionError : public std::runtime_error {
  public:
-  MissionError(std::size_t index, std::uint64_t seed, const std::string& what);
+  MissionError(std::size_t index, std::uint64_t seed, const std::string& what,
+               bool bad_input = false);
   std::size_t index() const { return index_; }
   std::uint64_t seed() const { return seed_; }
+  bool bad_input() const { return bad_input_; }
 
  private:
   std::size_t index_;
   std::uint64_t seed_;
+  bool bad_input_;
 };
 
 // The worker count that RunnerOptions::jobs == 0 stands for.

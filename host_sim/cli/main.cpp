@@ -3,6 +3,7 @@
 #include <exception>
 #include <iostream>
 
+#include "host_sim/campaign/campaign_runner.hpp"
 #include "host_sim/cli/command_error.hpp"
 #include "host_sim/cli/commands.hpp"
 #include "host_sim/scenario/json_reader.hpp"
@@ -38,6 +39,10 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {  // a parameter struct's validate()
     std::cerr << "cpt-sim: error: " << e.what() << '\n';
     return cpt::sim::kExitBadInput;
+  } catch (const cpt::sim::campaign::MissionError& e) {  // a campaign's run
+    std::cerr << "cpt-sim: " << (e.bad_input() ? "error: " : "internal error: ") << e.what()
+              << '\n';
+    return e.bad_input() ? cpt::sim::kExitBadInput : 1;
   } catch (const std::exception& e) {
     std::cerr << "cpt-sim: internal error: " << e.what() << '\n';
     return 1;

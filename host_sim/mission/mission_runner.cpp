@@ -3,6 +3,7 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 #include "host_sim/plume/plume_model.hpp"
 
@@ -133,6 +134,15 @@ MissionResult run_mission(const Scenario& placed, std::uint64_t seed,
   while (!terminal(app->telemetry().behaviour) && seconds(world.now_us()) < limit_s) {
     world.step();
     observer.after_step(world.now_us() % control.period_us == control.phase_us);
+  }
+  // A release that found the filament arrays full left a gap in the plume: the run flew
+  // another plume than the scenario's, so it has no result (the paper scenario keeps under
+  // 500 of its 4096 filaments alive).
+  if (const std::uint64_t dropped = plume_view.filaments().dropped_releases(); dropped > 0) {
+    throw std::invalid_argument("the plume dropped " + std::to_string(dropped) +
+                             " filament releases, its plume.max_filaments (" +
+                             std::to_string(scenario.plume.max_filaments) +
+                             ") being full: raise plume.max_filaments");
   }
   const MissionResult result =
       outcome_of(scenario, app->telemetry(), world, observer.distance_m(), seed);

@@ -25,7 +25,9 @@ struct MissionOptions {
 // Runs the scenario with `seed` (which determines the plume, the sensors' noise, everything,
 // and the source itself when the scenario's placement draws it: the run flies
 // scenario.for_run(seed), and the result says where its source was).
-// Throws std::invalid_argument for an invalid scenario.
+// Throws std::invalid_argument for an invalid scenario, and for a run whose plume dropped a
+// filament release (plume.max_filaments was full): that run flew a plume with gaps, not the
+// scenario's.
 MissionResult run_mission(const Scenario& scenario, std::uint64_t seed,
                           const MissionOptions& options = {});
 

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 #include "counting_allocator.hpp"
 #include "host_sim/mission/mission_runner.hpp"
@@ -87,6 +89,24 @@ TEST(ClosedLoop, TheFirmwareAllocatesNothingDuringAWholeMission) {
   EXPECT_TRUE(r.home_reached);
   EXPECT_GT(r.mission_time_s, 200.0);
   EXPECT_GT(static_cast<double>(calls), 99.0 * r.mission_time_s);
+}
+
+}  // namespace
+
+namespace {
+
+// A run whose plume dropped a release (its filament arrays full) flew a plume with gaps, not
+// the scenario's: it is an error naming the key to raise, not a result.
+TEST(ClosedLoop, ARunWhosePlumeDroppedReleasesIsAnErrorNotAResult) {
+  Scenario scenario;
+  scenario.plume.max_filaments = 50;  // the paper scenario keeps a few hundred alive
+  try {
+    (void)cpt::sim::run_mission(scenario, 1);
+    FAIL() << "a run with dropped releases gave a result";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("raise plume.max_filaments"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

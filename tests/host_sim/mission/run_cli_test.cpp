@@ -88,4 +88,21 @@ TEST(RunCli, ABadScenarioIsAnErrorNamingTheKey) {
   EXPECT_EQ(run_cpt_sim({"run", "--scenario", "/nonexistent.json"}).status, 2);
 }
 
+// A scenario whose plume fills its filament capacity cannot be flown as given: `run` and
+// `campaign` say so as an error of the input (status 2), naming the key to raise and, for a
+// campaign, the run and its seed; neither prints a result.
+TEST(RunCli, APlumeThatFillsItsFilamentCapacityIsAnErrorOfTheInput) {
+  const std::string file = write_temp_file("full.json", R"({"plume": {"max_filaments": 50}})");
+  const auto run = run_cpt_sim({"run", "--scenario", file});
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_TRUE(run.out.empty()) << run.out;
+  EXPECT_NE(run.err.find("cpt-sim: error: the plume dropped"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("raise plume.max_filaments"), std::string::npos) << run.err;
+  const auto campaign = run_cpt_sim(
+      {"campaign", "--runs", "2", "--jobs", "1", "--progress", "none", "--scenario", file});
+  EXPECT_EQ(campaign.status, 2) << campaign.err;
+  EXPECT_TRUE(campaign.out.empty()) << campaign.out;
+  EXPECT_NE(campaign.err.find("cpt-sim: error: run 0 (seed "), std::string::npos) << campaign.err;
+}
+
 }  // namespace
