@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "host_sim/text/shortest_number.hpp"
+
 namespace cpt::sim {
 namespace {
 
@@ -47,6 +49,13 @@ void Fluorometer::update(std::uint64_t now_us, double dt_s, const VehicleTruth& 
   const hal::Vec2 at = sensor_position(params_, vehicle);
   const double seen =
       chemistry.concentration_at(at.x, at.y, vehicle.depth_m + params_.offset_down_m);
+  // The lag would keep a NaN or an infinity for the rest of the run, reported as valid: the
+  // field is broken, which is the simulator's fault, so say so instead of sensing it.
+  if (!std::isfinite(seen)) {
+    throw std::runtime_error("Fluorometer: the chemical field's concentration at (" +
+                             shortest_number(at.x) + ", " + shortest_number(at.y) +
+                             ") is not finite");
+  }
   if (!started_) {
     lagged_ = seen;
     started_ = true;

@@ -89,6 +89,19 @@ TEST(Fluorometer, LagsAStepWithItsTimeConstant) {
   }
 }
 
+// A concentration that is not finite would stay in the lag for the rest of the run and be
+// reported as valid; it is the field's fault, so the fluorometer says so instead.
+TEST(Fluorometer, AFieldThatIsNotFiniteIsAnErrorNotAReading) {
+  Fluorometer f(FluorometerParams{}, 1, 2);
+  StepField field;
+  const VehicleTruth v = vehicle_at({0.0, 0.0}, 0.0);
+  f.update(0, kDt, v, field);
+  field.value = std::nan("");
+  EXPECT_THROW(f.update(kDtUs, kDt, v, field), std::runtime_error);
+  field.value = INFINITY;
+  EXPECT_THROW(f.update(2 * kDtUs, kDt, v, field), std::runtime_error);
+}
+
 TEST(Fluorometer, ReportsAtItsSampleRateOnThePhysicsGrid) {
   FluorometerParams p;
   p.sample_rate_hz = 3.0;  // period 333 333 us: not a multiple of the physics step
