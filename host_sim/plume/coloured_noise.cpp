@@ -49,11 +49,7 @@ ColouredNoise::ColouredNoise(const ColouredNoiseParams& params, double noise_ref
   }
 }
 
-double ColouredNoise::stationary_std() const {
-  const double w = params_.bandwidth_rad_s;
-  const double b = params_.gain * w * w * sigma_n_;
-  return b / (2.0 * std::sqrt(params_.damping * w * w * w));
-}
+double ColouredNoise::stationary_std() const { return params_.stationary_std(sigma_n_); }
 
 void ColouredNoise::step() {
   for (std::size_t c = 0; c < x_.size(); ++c) {

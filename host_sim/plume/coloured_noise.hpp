@@ -36,7 +36,7 @@ class ColouredNoise {
   double rate(std::size_t channel) const { return xdot_[channel]; }
   double step_s() const { return step_s_; }
 
-  // Stationary standard deviation of the output: b / (2 sqrt(zeta w^3)), b = G w^2 sigma_n.
+  // Stationary standard deviation of the output (ColouredNoiseParams::stationary_std).
   double stationary_std() const;
 
   // The discretisation (for tests).

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "host_sim/plume/wind_field.hpp"
 #include "host_sim/text/shortest_number.hpp"
 
 namespace cpt::sim {
@@ -34,8 +35,7 @@ void non_negative(const std::string& field, double v) {
 void check_meander(const PlumeParams& p) {
   const double w = p.meander.bandwidth_rad_s;
   const double zeta = p.meander.damping;
-  const double b = p.meander.gain * w * w * std::sqrt(p.noise_reference_dt_s);
-  const double stationary_std = b / (2.0 * std::sqrt(zeta * w * w * w));
+  const double stationary_std = p.meander.stationary_std(std::sqrt(p.noise_reference_dt_s));
   if (!(stationary_std <= 10.0)) {
     bad("meander", "gives a boundary wind of std " + shortest_number(stationary_std) +
                        " m/s (G w^2 sqrt(noise_reference_dt_s) / (2 sqrt(zeta w^3))): must "
@@ -53,9 +53,9 @@ void check_meander(const PlumeParams& p) {
 // (WindField::max_stable_step_s); past 1e5 of them it gives up, so refuse such a diffusivity
 // here rather than as a "diverged" field in the middle of a run.
 void check_diffusion(const PlumeParams& p) {
-  const double dx2 = p.grid_spacing_m * p.grid_spacing_m;
   const double limit_s =
-      0.5 / ((0.5 * p.diffusivity_x_m2_s + 0.5 * p.diffusivity_y_m2_s) / dx2);
+      ftcs_diffusion_limit_s(0.5 * p.diffusivity_x_m2_s, 0.5 * p.diffusivity_y_m2_s,
+                             p.grid_spacing_m, p.grid_spacing_m);
   if (!(p.wind_step_s / limit_s <= 1e4)) {
     bad("diffusivity_x_m2_s", "and diffusivity_y_m2_s need more than 1e4 wind solver "
                               "sub-steps per wind_step_s at this grid_spacing_m (the "

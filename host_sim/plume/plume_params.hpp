@@ -7,6 +7,7 @@
 // model values; the comment next to each says where it comes from. "pompy" is the public Python
 // re-implementation of the model (InsectRobotics/pompy), whose per-step noise updates define what
 // "the published per-step update" means for the stochastic terms (see noise_reference_dt_s).
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -20,6 +21,13 @@ struct ColouredNoiseParams {
   double gain = 20.0;            // G (dimensionless; output in m/s)
   double bandwidth_rad_s = 0.2;  // w, natural frequency
   double damping = 0.1;          // zeta
+
+  // Stationary standard deviation of the output, m/s, for white noise of intensity sigma_n:
+  // b / (2 sqrt(zeta w^3)), b = G w^2 sigma_n.
+  double stationary_std(double sigma_n) const {
+    const double b = gain * bandwidth_rad_s * bandwidth_rad_s * sigma_n;
+    return b / (2.0 * std::sqrt(damping * bandwidth_rad_s * bandwidth_rad_s * bandwidth_rad_s));
+  }
 };
 
 enum class Meander { kSmall, kLarge };

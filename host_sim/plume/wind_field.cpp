@@ -157,7 +157,7 @@ double WindField::max_stable_step_s() const {
   // The diffusion the hybrid differencing uses at the fastest node (see ftcs_interior).
   const double kx = std::max(0.5 * params_.diffusivity_x_m2_s, 0.5 * umax * dx_);
   const double ky = std::max(0.5 * params_.diffusivity_y_m2_s, 0.5 * vmax * dy_);
-  const double diffusion = 0.5 / (kx / (dx_ * dx_) + ky / (dy_ * dy_));
+  const double diffusion = ftcs_diffusion_limit_s(kx, ky, dx_, dy_);
   const double adv_diff = 2.0 / (umax * umax / kx + vmax * vmax / ky + 1e-300);
   const double cfl = 1.0 / (umax / dx_ + vmax / dy_ + 1e-300);
   return kSafety * std::min({diffusion, adv_diff, cfl});

@@ -32,6 +32,13 @@
 
 namespace cpt::sim {
 
+// The longest FTCS step the diffusion allows (Hindmarsh, Gresho and Griffiths 1984: the
+// diffusion numbers kx h / dx^2 + ky h / dy^2 at most 1/2), for the diffusivities kx, ky the
+// equations use (K/2, raised by the hybrid differencing) on a dx by dy grid.
+inline double ftcs_diffusion_limit_s(double kx, double ky, double dx, double dy) {
+  return 0.5 / (kx / (dx * dx) + ky / (dy * dy));
+}
+
 // What the filament loop needs: the wind at the current time in single precision.
 struct WindGridView {
   const float* u = nullptr;  // node (i, j) at index j * nx + i

@@ -1,14 +1,14 @@
 // The parameter set: published defaults and validation that names the bad field.
 #include "host_sim/plume/plume_params.hpp"
 
-#include "host_sim/plume/plume_model.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 #include <stdexcept>
 #include <string>
+
+#include "host_sim/plume/plume_model.hpp"
 
 namespace cpt::sim {
 namespace {
