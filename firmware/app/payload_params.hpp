@@ -88,7 +88,8 @@ struct PayloadParams {
       if (!hal::ok(s)) return s;
     }
     if (!siz_fits_queue() || !search_fits_area() || !trace_threshold_fits() ||
-        !near_source_threshold_fits() || !deadline_fits() || !suspected_source_fits() ||
+        !near_source_threshold_fits() || !near_source_within_full_scale() ||
+        !deadline_fits() || !deadline_within_full_scale() || !suspected_source_fits() ||
         !suspected_source_cast_fits()) {
       return hal::Status::kInvalidArgument;
     }
@@ -119,6 +120,15 @@ struct PayloadParams {
   // the rule would declare on the first detection, wherever it came. 0 turns the rule off.
   bool near_source_threshold_fits() const {
     return !near_source.enabled() || near_source.concentration > detector.threshold;
+  }
+  // The detector refuses a reading above its full scale, so a rule that waits for a reading
+  // strictly above full_scale or at it would never fire: a switched-on rule that is silently
+  // off. (The detector's own threshold is held below full_scale by full_scale_fits().)
+  bool near_source_within_full_scale() const {
+    return !near_source.enabled() || near_source.concentration < detector.full_scale;
+  }
+  bool deadline_within_full_scale() const {
+    return !deadline.enabled() || deadline.min_concentration < detector.full_scale;
   }
   // The deadline rule declares lead_s before T_max, so within the mission: a lead of T_max or
   // more would declare at the start.

@@ -163,7 +163,7 @@ struct CrossFieldRule {
 
 // Checked in this order once every key is read; the last catches whatever validate() refuses
 // that no rule above names.
-inline constexpr std::array<CrossFieldRule, 17> kCrossFieldRules{{
+inline constexpr std::array<CrossFieldRule, 19> kCrossFieldRules{{
     {"mission.area_max_m", "must be above and right of mission.area_min_m",
      [](const app::PayloadParams& p) {
        const auto& a = p.mission.operation_area;
@@ -190,6 +190,10 @@ inline constexpr std::array<CrossFieldRule, 17> kCrossFieldRules{{
      [](const app::PayloadParams& p) { return p.trace_threshold_fits(); }},
     {"near_source.concentration", "must be above detector.threshold (or 0: off)",
      [](const app::PayloadParams& p) { return p.near_source_threshold_fits(); }},
+    {"near_source.concentration",
+     "must be below detector.full_scale (a reading above it is refused, so the rule could not "
+     "fire)",
+     [](const app::PayloadParams& p) { return p.near_source_within_full_scale(); }},
     {"find_plume.suspected_source_m",
      "must lie in the operation area (when find_plume.go_to_suspected_source is set)",
      [](const app::PayloadParams& p) { return p.suspected_source_fits(); }},
@@ -198,6 +202,10 @@ inline constexpr std::array<CrossFieldRule, 17> kCrossFieldRules{{
      [](const app::PayloadParams& p) { return p.suspected_source_cast_fits(); }},
     {"deadline.lead_s", "must be below behaviour.t_max_s",
      [](const app::PayloadParams& p) { return p.deadline_fits(); }},
+    {"deadline.min_concentration",
+     "must be below detector.full_scale when deadline.lead_s is set (a reading above it is "
+     "refused, so the rule could not fire)",
+     [](const app::PayloadParams& p) { return p.deadline_within_full_scale(); }},
     {"waypoint.passing_radius_m", "must be >= waypoint.acceptance_radius_m",
      [](const app::PayloadParams& p) {
        return p.waypoint.passing_radius_m >= p.waypoint.acceptance_radius_m;

@@ -125,6 +125,47 @@ TEST(AppPayloadParams, MissionPointsBeyondReachAreInvalid) {
   }
 }
 
+// The detector refuses a reading above its full scale, so a near-source or deadline rule
+// that waits for a reading above full_scale (or above full_scale itself, which a reading can
+// at most equal) would never fire: switched on and silently off. Such a set is refused; a
+// threshold just below full_scale, or a rule that is off, is not.
+TEST(AppPayloadParams, ARuleThatWaitsForAReadingAboveFullScaleIsInvalid) {
+  PayloadParams p;
+  p.detector.threshold = 1e10;
+  p.detector.full_scale = 1e11;
+  p.near_source.concentration = std::nextafter(1e11, 0.0);
+  p.deadline.lead_s = 10.0;
+  p.deadline.min_concentration = std::nextafter(1e11, 0.0);
+  EXPECT_TRUE(p.near_source_within_full_scale());
+  EXPECT_TRUE(p.deadline_within_full_scale());
+  EXPECT_EQ(p.validate(), Status::kOk);
+  EXPECT_EQ(app_configure(p), Status::kOk);
+
+  for (const double at_or_above : {1e11, 2e11}) {
+    PayloadParams near = p;
+    near.near_source.concentration = at_or_above;
+    ASSERT_EQ(near.near_source.validate(), Status::kOk);  // its own check knows no full scale
+    EXPECT_FALSE(near.near_source_within_full_scale()) << at_or_above;
+    EXPECT_EQ(near.validate(), Status::kInvalidArgument) << at_or_above;
+    EXPECT_EQ(app_configure(near), Status::kInvalidArgument) << at_or_above;
+
+    PayloadParams deadline = p;
+    deadline.deadline.min_concentration = at_or_above;
+    ASSERT_EQ(deadline.deadline.validate(), Status::kOk);
+    EXPECT_FALSE(deadline.deadline_within_full_scale()) << at_or_above;
+    EXPECT_EQ(deadline.validate(), Status::kInvalidArgument) << at_or_above;
+    EXPECT_EQ(app_configure(deadline), Status::kInvalidArgument) << at_or_above;
+
+    deadline.deadline.lead_s = 0.0;  // the rule is off: its threshold is never used
+    EXPECT_TRUE(deadline.deadline_within_full_scale()) << at_or_above;
+    EXPECT_EQ(deadline.validate(), Status::kOk) << at_or_above;
+  }
+  p.near_source.concentration = 0.0;  // off
+  p.detector.full_scale = 2e10;
+  p.deadline.min_concentration = 0.0;
+  EXPECT_EQ(p.validate(), Status::kOk);
+}
+
 // The two together, and each with a change elsewhere in the set that is fine on its own
 // (the audit's case: a new detector threshold with an n_ini the queue cannot reach): whatever
 // validate() accepts, the application accepts; whatever it refuses, the application refuses.

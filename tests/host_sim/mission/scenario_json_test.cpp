@@ -123,6 +123,11 @@ TEST(ScenarioJson, TheNearSourceRuleIsASectionOfItsOwn) {
             "firmware.near_source.concentration: must be in [0, 1e+30], got -1");
   EXPECT_EQ(error_of(json::parse(R"({"firmware": {"near_source": {"concentration": 5e9}}})")),
             "firmware.near_source.concentration: must be above detector.threshold (or 0: off)");
+  // The detector refuses a reading above its full scale: a rule waiting for one never fires.
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"detector": {"full_scale": 1e11},
+                                                  "near_source": {"concentration": 1e11}}})")),
+            "firmware.near_source.concentration: must be below detector.full_scale (a reading "
+            "above it is refused, so the rule could not fire)");
   EXPECT_EQ(error_of(json::parse(R"({"firmware": {"near_source": {"shift": 1}}})")),
             "firmware.near_source.shift: unknown key");
 }
@@ -143,6 +148,11 @@ TEST(ScenarioJson, TheDeadlineRuleIsASectionOfItsOwn) {
             "firmware.deadline.lead_s: must be in [0, 3600], got -1");
   EXPECT_EQ(error_of(json::parse(R"({"firmware": {"deadline": {"min_concentration": -1}}})")),
             "firmware.deadline.min_concentration: must be in [0, 1e+30], got -1");
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"detector": {"full_scale": 1e10},
+                                                  "near_source": {"concentration": 0},
+                                                  "deadline": {"min_concentration": 1e10}}})")),
+            "firmware.deadline.min_concentration: must be below detector.full_scale when "
+            "deadline.lead_s is set (a reading above it is refused, so the rule could not fire)");
   // The lead must leave some of the mission: T_max is 1000 s.
   EXPECT_EQ(error_of(json::parse(R"({"firmware": {"deadline": {"lead_s": 1000}}})")),
             "firmware.deadline.lead_s: must be below behaviour.t_max_s");
