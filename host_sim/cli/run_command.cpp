@@ -121,8 +121,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--svg", o->svg_file, "write the mission figure (SVG) here");
   cmd->add_option("--csv", o->csv_file, "write the trace (one row per control step) here");
   cmd->add_flag("--json", o->json,
-                "print the outcome as one JSON object: outcome, source, error_m, "
-                "declared_by, identification_time_s, true_source, lcdps, distance_m, "
+                "print the outcome as one JSON object: seed, outcome, source, declared_by, "
+                "error_m, identification_time_s, true_source, lcdps, distance_m, "
                 "home_reached, mission_time_s");
   cmd->callback([o, cmd] {
     refuse_empty_file_names(*cmd, {"--scenario", "--params", "--svg", "--csv"});

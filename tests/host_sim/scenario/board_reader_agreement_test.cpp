@@ -4,7 +4,10 @@
 // that a file tuned and flown in the simulator is what the vehicle flies.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cstddef>
+#include <filesystem>
 #include <random>
 #include <string>
 #include <string_view>
@@ -227,20 +230,37 @@ TEST(BoardReaderAgreement, OnStringsAndNumbersBeyondADouble) {
 }
 
 // The params files the README points users at are what the board would fly: both readers
-// accept each one and read the same parameters from it. compensated.json, robust.json and
-// small_meander_50hz.json undo the simulated fluorometer's 0.5 s lag, and robust.json reads its
-// traces on the sensor's own reading; the others do neither.
+// accept each one and read the same parameters from it. compensated.json, drawn_source.json,
+// robust.json and small_meander_50hz.json undo the simulated fluorometer's 0.5 s lag, and
+// robust.json reads its traces on the sensor's own reading; the others do neither. Every file
+// in examples/params/ is one of them, so a file added there is checked too.
 struct ShippedFile {
   const char* name;
   double response_time_s;
   bool trace_on_sensor_reading;
 };
 
+constexpr std::array kShippedFiles{
+    ShippedFile{"tuned.json", 0.0, false},       ShippedFile{"compensated.json", 0.5, false},
+    ShippedFile{"robust.json", 0.5, true},       ShippedFile{"searched.json", 0.0, false},
+    ShippedFile{"small_meander_50hz.json", 0.5, false},
+    ShippedFile{"drawn_source.json", 0.5, false}};
+
+TEST(BoardReaderAgreement, EveryExampleParamsFileIsOneOfTheShippedFiles) {
+  std::vector<std::string> found;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(CPT_SOURCE_DIR) + "/examples/params")) {
+    found.push_back(entry.path().filename().string());
+  }
+  std::vector<std::string> listed;
+  for (const ShippedFile& file : kShippedFiles) listed.emplace_back(file.name);
+  std::sort(found.begin(), found.end());
+  std::sort(listed.begin(), listed.end());
+  EXPECT_EQ(found, listed);
+}
+
 TEST(BoardReaderAgreement, OnTheShippedExampleFilesBothReadTheSameParameters) {
-  for (const ShippedFile& file :
-       {ShippedFile{"tuned.json", 0.0, false}, ShippedFile{"compensated.json", 0.5, false},
-        ShippedFile{"robust.json", 0.5, true}, ShippedFile{"searched.json", 0.0, false},
-        ShippedFile{"small_meander_50hz.json", 0.5, false}}) {
+  for (const ShippedFile& file : kShippedFiles) {
     const std::string text = cpt::sim::read_whole_file(std::string(CPT_SOURCE_DIR) +
                                                        "/examples/params/" + file.name);
     const Verdict host = host_verdict(text);
