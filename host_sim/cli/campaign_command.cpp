@@ -52,23 +52,18 @@ cg::ProgressStyle parse_style(const std::string& s) {
   throw CommandError("--progress must be auto, bar, lines or none, not '" + s + "'");
 }
 
-// Rank 0's output: the files asked for, then the summary (of the completed runs). Each file
+// Rank 0's output: the summary (of the completed runs), then the files asked for. Each file
 // takes its place only here, complete: a campaign ended before (a second Ctrl-C, mpirun's
-// Ctrl-C, a kill) leaves the files of an earlier campaign at those paths as they were.
+// Ctrl-C, a kill) leaves the files of an earlier campaign at those paths as they were. The
+// summary comes first so that a file that cannot be written now (a full disk) does not take
+// the campaign's result with it; the files are replaced together or not at all, so a CSV
+// and a JSON at those paths always come from the same campaign.
 void report(const cg::CampaignRuns& result, std::uint64_t seed, const CampaignOptions& o,
             StagedOutput* csv_file, StagedOutput* json_file) {
   const cg::CampaignSummary summary = cg::summarize(result.results, result.requested);
   nlohmann::ordered_json json;
   json["seed"] = seed;
   json.update(cg::to_json(summary));
-  if (csv_file) {
-    cg::write_runs_csv(csv_file->stream(), result);
-    csv_file->commit();
-  }
-  if (json_file) {
-    json_file->stream() << json.dump(2) << '\n';
-    json_file->commit();
-  }
   const std::string text = "campaign seed " + std::to_string(seed) + "\n" + cg::to_text(summary);
   if (o.json == "-") {
     std::cout << json.dump(2) << '\n';
@@ -77,6 +72,19 @@ void report(const cg::CampaignRuns& result, std::uint64_t seed, const CampaignOp
     std::cout << text;
   }
   std::cout.flush();
+
+  if (csv_file) cg::write_runs_csv(csv_file->stream(), result);
+  if (json_file) json_file->stream() << json.dump(2) << '\n';
+  try {
+    if (csv_file) csv_file->finish();
+    if (json_file) json_file->finish();
+  } catch (const OutputError& e) {
+    throw OutputError(std::string(e.what()) +
+                      " (the summary above is the campaign's; no file was replaced)");
+  }
+  // Renames within each file's own directory, which fail only if that directory changed.
+  if (csv_file) csv_file->commit();
+  if (json_file) json_file->commit();
 }
 
 void run_campaign_command(const CampaignOptions& o, const MissionFactory& factory) {
@@ -138,7 +146,7 @@ void run_campaign_command(const CampaignOptions& o, const MissionFactory& factor
       "campaign", share);
   if (root && style != cg::ProgressStyle::kNone) {
     std::cerr << "campaign: seed " << seed << ", " << cg::counted(runs, "run", "runs") << ", "
-              << cg::counted(options.jobs, "thread", "threads")
+              << cg::counted(threads_started(options.jobs, runs, *cluster), "thread", "threads")
               << (cluster->size() > 1 ? " per rank, " : ", ") << cluster->description() << '\n';
   }
 
@@ -173,11 +181,13 @@ void add_campaign_command(CLI::App& app, MissionFactory factory) {
       "before they summarise: send SIGUSR1 to mpirun (kill -USR1 <its pid>), which\n"
       "forwards it to every rank; rank 0 then summarises the runs all ranks completed.");
   cmd->add_option("--runs", options->runs, "number of runs N (required, 1 .. 1000000)")
+      ->check(plain_decimal())
       ->required()
       ->type_name("N");
   cmd->add_option("--jobs", options->jobs,
                   "worker threads J per process; 0 = every core (default; shared between the "
                   "MPI ranks on one machine)")
+      ->check(plain_decimal())
       ->type_name("J")
       ->capture_default_str();
   cmd->add_option("--seed", options->seed, "campaign seed S, an unsigned 64-bit integer")

@@ -12,6 +12,15 @@ struct CommandError : std::runtime_error {
 
 constexpr int kExitBadInput = 2;
 
+// What a subcommand throws when an output it had opened could not be written at the end (a
+// full disk, a quota, a device error), once it has printed its result: the input was fine,
+// so main() exits with kExitOutputFailed, not kExitBadInput, after the message.
+struct OutputError : std::runtime_error {
+  explicit OutputError(const std::string& message) : std::runtime_error(message) {}
+};
+
+constexpr int kExitOutputFailed = 1;
+
 // What a subcommand throws when Ctrl-C cut it short, once it has written what it writes for
 // the part that was done (a campaign's summary of the completed runs, tune's best so far):
 // main() exits with kExitInterrupted, so that scripts can tell a partial result from a whole

@@ -1,8 +1,10 @@
 #include "host_sim/cli/command_support.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <optional>
+#include <string_view>
 #include <system_error>
 
 #include <CLI/CLI.hpp>
@@ -10,6 +12,26 @@
 #include "host_sim/cli/command_error.hpp"
 
 namespace cpt::sim {
+namespace {
+
+// "" when `text` is an optional '-' and then digits without a leading zero (but "0").
+std::string plain_decimal_error(const std::string& text) {
+  const std::size_t start = !text.empty() && text[0] == '-' ? 1 : 0;
+  const std::string_view digits = std::string_view(text).substr(start);
+  const bool all_digits =
+      !digits.empty() &&
+      std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (all_digits && (digits.size() == 1 || digits[0] != '0')) return "";
+  return "'" + text + "' is not a plain decimal integer";
+}
+
+}  // namespace
+
+const CLI::Validator& plain_decimal() {
+  static const CLI::Validator check(
+      [](std::string& text) { return plain_decimal_error(text); }, "", "plain decimal");
+  return check;
+}
 
 void refuse_empty_file_names(const CLI::App& cmd, std::initializer_list<const char*> options) {
   for (const char* name : options) {
@@ -75,7 +97,13 @@ void refuse_same_file(const FileOption& output, std::initializer_list<FileOption
 
 void finish_output(std::ofstream& f, const std::string& path) {
   f.flush();
-  if (!f) throw CommandError("writing '" + path + "' failed");
+  if (!f) throw OutputError("writing '" + path + "' failed");
+}
+
+std::size_t threads_started(std::size_t jobs, std::size_t runs, const campaign::Cluster& cluster) {
+  const auto ranks = static_cast<std::size_t>(cluster.size());
+  const std::size_t rank0_share = (runs + ranks - 1) / ranks;  // rank 0 has the most
+  return std::max<std::size_t>(1, std::min(jobs, rank0_share));
 }
 
 campaign::Cluster& process_cluster_or_error() {

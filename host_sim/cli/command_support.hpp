@@ -2,6 +2,7 @@
 // The input and output checks that cpt-sim's long-running subcommands (campaign, tune) share,
 // and `run` for its file names: every failure is a CommandError naming the option, raised
 // before any mission is flown where it can be.
+#include <cstddef>
 #include <cstdint>
 #include <fstream>
 #include <initializer_list>
@@ -10,9 +11,7 @@
 
 #include "host_sim/campaign/cluster.hpp"
 
-namespace CLI {
-class App;
-}
+#include <CLI/CLI.hpp>
 
 namespace cpt::sim {
 
@@ -23,6 +22,11 @@ void refuse_empty_file_names(const CLI::App& cmd, std::initializer_list<const ch
 
 // `text` as an unsigned 64-bit integer (all of it); otherwise a CommandError naming `option`.
 std::uint64_t parse_u64(const std::string& text, const char* option);
+
+// A check for an integer option: CLI11 reads integers in base 0, so "010" would be 8, "0x10"
+// 16 and "+5" 5. This lets through only plain decimal ("0", "12", "-3": a sign for the
+// option's own range check to refuse with its bounds) and refuses the rest as a usage error.
+const CLI::Validator& plain_decimal();
 
 // An output file, opened (and so checked) before the command spends its time.
 std::unique_ptr<std::ofstream> open_output(const std::string& path, const char* option);
@@ -44,8 +48,13 @@ struct FileOption {
 // given are skipped.
 void refuse_same_file(const FileOption& output, std::initializer_list<FileOption> others);
 
-// Flushes `f` and checks that everything written to `path` got there.
+// Flushes `f` and checks that everything written to `path` got there; OutputError otherwise.
 void finish_output(std::ofstream& f, const std::string& path);
+
+// The worker threads this rank starts for its share of `runs` (split round robin across the
+// ranks) with `jobs` per rank: never more than it has runs, so that the start line says what
+// runs ("1 run, 1 thread", not the 2 threads asked for).
+std::size_t threads_started(std::size_t jobs, std::size_t runs, const campaign::Cluster& cluster);
 
 // This process's cluster (MPI ranks under mpirun, else one rank); a CommandError if MPI could
 // not start.

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "host_sim/cli/command_error.hpp"
+#include "host_sim/cli/command_support.hpp"
 #include "host_sim/cli/commands.hpp"
 #include "host_sim/plume/plume_model.hpp"
 #include "host_sim/plume/plume_svg.hpp"
@@ -25,6 +26,7 @@ namespace {
 struct PlumeOptions {
   double seconds = 120.0;
   std::uint64_t seed = 1;
+  std::string seed_text = "1";  // --seed as given: parse_u64 refuses what CLI11 would bend
   double dt_s = 0.01;
   std::string meander = "large";
   std::string release = "regular";
@@ -189,7 +191,7 @@ void run_plume(const PlumeOptions& o) {
     }
     if (csv.is_open()) csv << '\n';
   }
-  if (csv.is_open() && !csv.flush()) throw CommandError("--csv: writing '" + o.csv + "' failed");
+  if (csv.is_open() && !csv.flush()) throw OutputError("--csv: writing '" + o.csv + "' failed");
 
   if (svg.is_open()) {
     SvgOptions so;
@@ -203,7 +205,7 @@ void run_plume(const PlumeOptions& o) {
           << " filaments; discs: 2R, arrows: 2 s of current";
     so.title = title.str();
     write_plume_svg(svg, plume, so);
-    if (!svg.flush()) throw CommandError("--svg: writing '" + o.svg + "' failed");
+    if (!svg.flush()) throw OutputError("--svg: writing '" + o.svg + "' failed");
   }
 
   const auto n = static_cast<double>(u_stat.n);
@@ -267,7 +269,8 @@ void add_plume_command(CLI::App& app) {
       "filaments, center_u_mean, center_u_std, center_v_std, center_heading_std_deg, probes.\n"
       "Bad arguments print a reason on stderr and exit with status 2.");
   cmd->add_option("--seconds", o->seconds, "simulated time, s")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "run seed (the same seed gives the same run)")
+  cmd->add_option("--seed", o->seed_text,
+                  "run seed, an unsigned 64-bit integer (the same seed gives the same run)")
       ->capture_default_str();
   cmd->add_option("--dt", o->dt_s, "time step, s, in (0, 1]")->capture_default_str();
   cmd->add_option("--meander", o->meander, "small | large (Farrell 2002's two settings)")
@@ -290,7 +293,10 @@ void add_plume_command(CLI::App& app) {
   cmd->add_option("--svg", o->svg, "write a picture of the final state to this file");
   cmd->add_option("--csv", o->csv, "write t_s and the concentration at each probe, per step");
   cmd->add_flag("--json", o->json, "print the summary as one JSON object");
-  cmd->callback([o] { run_plume(*o); });
+  cmd->callback([o] {
+    o->seed = parse_u64(o->seed_text, "--seed");
+    run_plume(*o);
+  });
 }
 
 }  // namespace cpt::sim

@@ -1,7 +1,6 @@
 // `cpt-sim run`: one closed-loop mission of the firmware against the simulated plume and
 // vehicle, from home to a declared source and back home.
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -12,6 +11,7 @@
 #include "host_sim/cli/command_error.hpp"
 #include "host_sim/cli/command_support.hpp"
 #include "host_sim/cli/commands.hpp"
+#include "host_sim/cli/staged_output.hpp"
 #include "host_sim/mission/mission_csv.hpp"
 #include "host_sim/mission/mission_runner.hpp"
 #include "host_sim/mission/mission_svg.hpp"
@@ -21,7 +21,7 @@ namespace cpt::sim {
 namespace {
 
 struct RunOptions {
-  std::uint64_t seed = 1;
+  std::string seed = "1";
   std::string scenario_file;
   std::string params_file;
   std::string svg_file;
@@ -70,37 +70,45 @@ void print_text(const MissionResult& r) {
 }
 
 void run(const RunOptions& o) {
+  const std::uint64_t seed = parse_u64(o.seed, "--seed");
   refuse_same_file({"--svg", o.svg_file}, {{"--csv", o.csv_file},
                                            {"--scenario", o.scenario_file},
                                            {"--params", o.params_file}});
   refuse_same_file({"--csv", o.csv_file},
                    {{"--scenario", o.scenario_file}, {"--params", o.params_file}});
   // The run's own scenario: its source drawn, when the scenario draws one per run.
-  const Scenario scenario = load_scenario(o.scenario_file, o.params_file).for_run(o.seed);
+  const Scenario scenario = load_scenario(o.scenario_file, o.params_file).for_run(seed);
   MissionTrace trace;
   MissionOptions options;
   const bool want_trace = !o.svg_file.empty() || !o.csv_file.empty();
   if (want_trace) options.trace = &trace;
-  std::ofstream svg;
-  if (!o.svg_file.empty()) {
-    svg.open(o.svg_file);
-    if (!svg) throw CommandError(o.svg_file + ": cannot write");
-  }
-  std::ofstream csv;
-  if (!o.csv_file.empty()) {
-    csv.open(o.csv_file);
-    if (!csv) throw CommandError(o.csv_file + ": cannot write");
-  }
+  // Opened now, so that a path that cannot be written fails before the mission flies; each
+  // replaces its file only once complete, so a mission that fails leaves earlier files as
+  // they were.
+  std::unique_ptr<StagedOutput> svg, csv;
+  if (!o.svg_file.empty()) svg = std::make_unique<StagedOutput>(o.svg_file, "--svg");
+  if (!o.csv_file.empty()) csv = std::make_unique<StagedOutput>(o.csv_file, "--csv");
   options.at_end = [&](const PlumeModel& plume, const MissionResult& r) {
-    if (svg.is_open()) write_mission_svg(svg, scenario, plume, trace, r);
+    if (svg) write_mission_svg(svg->stream(), scenario, plume, trace, r);
   };
-  const MissionResult result = run_mission(scenario, o.seed, options);
-  if (csv.is_open()) write_trace_csv(csv, trace);
+  const MissionResult result = run_mission(scenario, seed, options);
   if (o.json) {
     std::cout << to_json(result).dump() << '\n';
   } else {
     print_text(result);
   }
+  std::cout.flush();
+  // After the result, which a file that cannot be written now (a full disk) must not cost.
+  if (csv) write_trace_csv(csv->stream(), trace);
+  try {
+    if (svg) svg->finish();
+    if (csv) csv->finish();
+  } catch (const OutputError& e) {
+    throw OutputError(std::string(e.what()) + " (the result above is the run's; no file was "
+                      "replaced)");
+  }
+  if (svg) svg->commit();
+  if (csv) csv->commit();
 }
 
 }  // namespace
@@ -112,7 +120,10 @@ void add_run_command(CLI::App& app) {
       "Run one closed-loop mission: the firmware's payload application on the simulated HAL,\n"
       "against the filament plume and the vehicle model, from home to a declared source and\n"
       "back home. Without --scenario it runs the built-in paper scenario.");
-  cmd->add_option("--seed", o->seed, "the run's seed: it determines plume, noise, everything")
+  cmd->add_option("--seed", o->seed,
+                  "the run's seed, an unsigned 64-bit integer: it determines plume, noise, "
+                  "everything")
+      ->type_name("S")
       ->capture_default_str();
   cmd->add_option("--scenario", o->scenario_file, "scenario JSON file (see docs/scenario.md)");
   cmd->add_option("--params", o->params_file,

@@ -13,6 +13,7 @@
 #include "firmware/siz/lcdp_queue.hpp"
 #include "firmware/siz/siz_f.hpp"
 #include "host_sim/cli/command_error.hpp"
+#include "host_sim/cli/command_support.hpp"
 #include "host_sim/cli/commands.hpp"
 #include "host_sim/cli/lcdp_csv.hpp"
 #include "host_sim/scenario/firmware_params_json.hpp"
@@ -130,8 +131,10 @@ void add_siz_command(CLI::App& app) {
   cmd->add_option("--eps-f", options->eps_f_m, "SIZ_F size eps_F in metres (> 0)")
       ->capture_default_str();
   cmd->add_option("--n-min", options->n_min, "minimum LCDPs kept to declare, 1 <= N_min <= N_ini")
+      ->check(plain_decimal())
       ->capture_default_str();
   cmd->add_option("--n-ini", options->n_ini, "LCDPs needed before any evaluation, <= 128")
+      ->check(plain_decimal())
       ->capture_default_str();
   cmd->add_option("--flow-dir-deg", options->flow_dir_deg,
                   "direction the water moves toward, degrees counter-clockwise from +x (east)")
@@ -147,6 +150,7 @@ void add_siz_command(CLI::App& app) {
   cmd->add_option("--cross-flow-front-count", options->cross_flow_front_count,
                   "declare at the mean cross-flow position of the first this many kept LCDPs, "
                   "most up-flow first, at most all kept (1: the front's own, the paper)")
+      ->check(plain_decimal())
       ->capture_default_str();
   cmd->add_option("FILE", options->file, "CSV file of LCDPs")->required();
   cmd->callback([options] { run_siz(*options); });

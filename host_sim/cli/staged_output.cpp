@@ -51,9 +51,15 @@ StagedOutput::~StagedOutput() {
   fs::remove(staged_, ec);  // nothing more to do if it fails: the file at the path is intact
 }
 
-void StagedOutput::commit() {
+void StagedOutput::finish() {
+  if (finished_) return;
   file_.close();  // flushes; a failed write or close leaves the stream failed
-  if (!file_) throw CommandError("writing '" + path_ + "' failed");
+  if (!file_) throw OutputError("writing '" + path_ + "' failed");
+  finished_ = true;
+}
+
+void StagedOutput::commit() {
+  finish();
   if (!staged_.empty()) {
     std::error_code ec;
     // A file replaced keeps its permissions (a private file stays private), not its owner,
@@ -61,7 +67,7 @@ void StagedOutput::commit() {
     const fs::file_status old = fs::status(target_, ec);
     if (!ec && fs::is_regular_file(old)) fs::permissions(staged_, old.permissions(), ec);
     fs::rename(staged_, target_, ec);
-    if (ec) throw CommandError("writing '" + path_ + "' failed: " + ec.message());
+    if (ec) throw OutputError("writing '" + path_ + "' failed: " + ec.message());
   }
   committed_ = true;
 }

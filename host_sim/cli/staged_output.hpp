@@ -21,8 +21,12 @@ class StagedOutput {
   StagedOutput& operator=(const StagedOutput&) = delete;
 
   std::ostream& stream() { return file_; }
-  // Flushes and closes what was written and renames it over the path (a symbolic link's
-  // target, so the link stays a link); CommandError "writing 'PATH' failed" otherwise.
+  // Flushes and closes what was written and checks that all of it got there; OutputError
+  // "writing 'PATH' failed" otherwise. The path is not touched yet: finishing every output
+  // of a command before committing any lets it replace all of its files or none.
+  void finish();
+  // finish(), then renames what was written over the path (a symbolic link's target, so the
+  // link stays a link); OutputError "writing 'PATH' failed ..." otherwise.
   void commit();
 
  private:
@@ -30,6 +34,7 @@ class StagedOutput {
   std::string target_;  // the file commit() replaces
   std::string staged_;  // the temporary file; empty when written directly
   std::ofstream file_;
+  bool finished_ = false;
   bool committed_ = false;
 };
 

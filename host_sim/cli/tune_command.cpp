@@ -217,10 +217,29 @@ struct Outputs {
   std::unique_ptr<StagedOutput> out;
 };
 
-void write_params(StagedOutput& out, const app::PayloadParams& p) {
+// Writes `p` to --out; the failure's message, or "" when it was written.
+std::string write_params(StagedOutput& out, const app::PayloadParams& p) {
   out.stream() << firmware_params_to_json(p).dump(2) << '\n';
-  out.commit();
+  try {
+    out.commit();
+  } catch (const OutputError& e) {
+    return e.what();
+  }
+  return "";
 }
+
+// What rank 0 could not write. It is reported only once the command has done everything
+// else: the ranks go on together into the validation (rank 0 leaving early would leave the
+// others waiting for it), and what was computed is printed all the same.
+struct OutputFailures {
+  std::string trace;  // the first failed row's, or the final flush's
+  std::string out;
+  bool any() const { return !trace.empty() || !out.empty(); }
+  void throw_if_any() const {
+    if (!any()) return;
+    throw OutputError(trace.empty() ? out : out.empty() ? trace : trace + "; " + out);
+  }
+};
 
 // Why `p` fails PayloadParams::validate(), in the params-file reader's words (which name the
 // key, e.g. "behaviour.lambda_s: must exceed behaviour.track_in_s"): validate() only says no.
@@ -258,7 +277,8 @@ std::string summary_line(const cg::CampaignSummary& s) {
          fixed(s.error_m.mean, 2, " m");
 }
 
-void print_result(const tu::TuneResult& r, const TunePlan& plan, const std::string& out_path) {
+void print_result(const tu::TuneResult& r, const TunePlan& plan, const std::string& out_path,
+                  bool written) {
   std::cout << "tuning: " << tu::to_string(plan.algorithm) << ", "
             << cg::counted(r.trace.size(), "evaluation", "evaluations") << " (" << r.evaluated
             << " flown, " << cg::counted(r.cache_hits, "cache hit", "cache hits") << ", "
@@ -270,9 +290,9 @@ void print_result(const tu::TuneResult& r, const TunePlan& plan, const std::stri
     std::cout << "best:  " << assignments(plan.params, best.values) << " (eval " << best.eval
               << "): J " << fixed(best.result.objective, 4) << ", " << describe(best.result) << '\n';
   } else {
-    std::cout << "best:  nothing was evaluated; the start point is written\n";
+    std::cout << "best:  nothing was evaluated; the start point is the result\n";
   }
-  std::cout << "wrote " << out_path << '\n';
+  std::cout << (written ? "wrote " + out_path : "could not write " + out_path) << '\n';
 }
 
 // Flies the start (as the tuner flew it, clamped into the bounds) and the best parameters on
@@ -340,9 +360,17 @@ void run_tune(const TuneArgs& args) {
   options.max_evals = plan.max_evals;
   options.rng_seed = plan.seed;
   options.invalid_objective = tu::invalid_objective(objective);
+  OutputFailures failed;
   options.on_eval = [&](const tu::TraceRow& row) {
     if (!root) return;
-    if (trace) trace->write(row);
+    if (trace && failed.trace.empty()) {
+      trace->write(row);  // flushed: a row that did not get there fails the stream now
+      if (!*files.trace) {
+        failed.trace = "writing '" + args.trace + "' failed at evaluation " +
+                       std::to_string(row.eval);
+        std::cerr << "tune: " << failed.trace << "; the tuning goes on without its trace\n";
+      }
+    }
     std::cerr << progress_line(row, plan) << std::endl;
   };
   // The tuner has checked PayloadParams::validate(); the rest of the scenario was valid.
@@ -353,26 +381,38 @@ void run_tune(const TuneArgs& args) {
   if (root) {
     std::cerr << "tune: " << tu::to_string(plan.algorithm) << " over " << bounds_text(plan) << "; "
               << cg::counted(plan.runs, "run", "runs") << " of seed " << plan.seed
-              << " per evaluation, " << cg::counted(runner.jobs, "thread", "threads")
+              << " per evaluation, "
+              << cg::counted(threads_started(runner.jobs, plan.runs, cluster), "thread", "threads")
               << (cluster.size() > 1 ? " per rank, " : ", ") << cluster.description() << '\n';
   }
   const tu::TuneResult result = tu::tune(scenario.firmware, plan.params, evaluate, options);
-  if (files.trace) finish_output(*files.trace, args.trace);
+  if (files.trace && failed.trace.empty()) {
+    try {
+      finish_output(*files.trace, args.trace);
+    } catch (const OutputError& e) {
+      failed.trace = e.what();
+    }
+  }
   if (!hal::ok(result.best_params.validate())) {
     throw CommandError(no_valid_candidate(result, plan));  // --out is left as it was
   }
   if (root) {
-    write_params(*files.out, result.best_params);
-    print_result(result, plan, args.out);
+    failed.out = write_params(*files.out, result.best_params);
+    print_result(result, plan, args.out, failed.out.empty());
   }
   if (result.interrupted) {
-    if (root) std::cout << "interrupted: the best parameters so far are written; no validation\n";
+    if (root) {
+      std::cout << (failed.out.empty()
+                        ? "interrupted: the best parameters so far are written; no validation\n"
+                        : "interrupted: no validation\n");
+    }
+    failed.throw_if_any();
     throw CommandInterrupted();
   }
-  if (plan.validate_runs > 0 &&
-      !validate(flier, result.start_params, result.best_params, plan, root)) {
-    throw CommandInterrupted();
-  }
+  const bool validated = plan.validate_runs == 0 ||
+                         validate(flier, result.start_params, result.best_params, plan, root);
+  failed.throw_if_any();
+  if (!validated) throw CommandInterrupted();
 }
 
 std::string param_help() {
@@ -442,12 +482,15 @@ void add_tune_command(CLI::App& app) {
       ->type_name("NAME")
       ->capture_default_str();
   cmd->add_option("--param", a->params, param_help())->required()->type_name("SPEC");
-  cmd->add_option("--max-evals", a->max_evals, "objective evaluations N (>= 1)")
+  cmd->add_option("--max-evals", a->max_evals, "objective evaluations N (1 .. 100000)")
+      ->check(plain_decimal())
       ->type_name("N")
       ->capture_default_str();
-  cmd->add_option("--runs", a->runs, "missions K per evaluation")->type_name("K")->capture_default_str();
+  cmd->add_option("--runs", a->runs, "missions K per evaluation (1 .. 1000000)")
+      ->check(plain_decimal())->type_name("K")->capture_default_str();
   cmd->add_option("--seed", a->seed, "seed S of the tuning runs")->type_name("S")->capture_default_str();
   cmd->add_option("--jobs", a->jobs, "worker threads per process; 0 = every core")
+      ->check(plain_decimal())
       ->type_name("J")
       ->capture_default_str();
   cmd->add_option("--time-weight", a->time_weight, "w_time in J (>= 0)")
@@ -471,11 +514,13 @@ void add_tune_command(CLI::App& app) {
                   "objective, best_so_far")
       ->type_name("FILE");
   cmd->add_option("--validate-runs", a->validate_runs,
-                  "missions M flown with the start and the best parameters after tuning (0: none)")
+                  "missions M flown with the start and the best parameters after tuning (0 .. 1000000; 0: "
+                  "none)")
+      ->check(plain_decimal())
       ->type_name("M")
       ->capture_default_str();
   cmd->add_option("--validate-seed", a->validate_seed,
-                  "seed V of the validation runs; must differ from S (default S + 1000)")
+                  "seed V of the validation runs; must differ from S (default S + 1000, modulo 2^64)")
       ->type_name("V");
   cmd->callback([a, cmd] {
     refuse_empty_file_names(*cmd, {"--scenario", "--params", "--out", "--trace"});

@@ -124,6 +124,29 @@ TEST(CampaignCli, ACampaignEndedBeforeItsSummaryLeavesTheEarlierFilesAsTheyWere)
   }
 }
 
+// A file that cannot be written when the campaign ends (here /dev/full, where every write
+// fails) costs the files, not the campaign: the summary is printed first, neither file is
+// replaced (so a CSV and a JSON at those paths always come from one campaign), and the status
+// is 1, not bad input's 2.
+TEST(CampaignCli, AFileThatCannotBeWrittenAtTheEndCostsTheFilesNotTheSummary) {
+  const std::string json = write_temp_file("kept_summary.json", "{\"runs\": 1}\n");
+  const auto r = run_cpt_sim(campaign({"--runs", "4", "--csv", "/dev/full", "--json", json}));
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(r.out.rfind("campaign seed 1\n", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("runs              4\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find(": error: writing '/dev/full' failed (the summary above is the "
+                       "campaign's; no file was replaced)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(read_text_file(json), "{\"runs\": 1}\n");
+
+  const std::string csv = write_temp_file("kept_runs.csv", "index\n0\n");
+  const auto j = run_cpt_sim(campaign({"--runs", "4", "--csv", csv, "--json", "/dev/full"}));
+  EXPECT_EQ(j.status, 1) << j.err;
+  EXPECT_EQ(j.out.rfind("campaign seed 1\n", 0), 0u) << j.out;
+  EXPECT_EQ(read_text_file(csv), "index\n0\n");
+}
+
 TEST(CampaignCli, AFailingMissionNamesItsRunAndSeed) {
   const std::string scenario = write_temp_file("throw.json", R"({"throw_at": 5})");
   const auto r = run_cpt_sim(campaign({"--runs", "10", "--scenario", scenario}));
@@ -137,6 +160,13 @@ TEST(CampaignCli, BadArgumentsAreRejected) {
   expect_rejected(run_cpt_sim(campaign({"--runs", "0"})), "--runs");
   expect_rejected(run_cpt_sim(campaign({"--runs", "-3"})), "--runs");
   expect_rejected(run_cpt_sim(campaign({"--runs", "many"})), "--runs");
+  // CLI11 alone reads integers in base 0: 010 would be 8 runs, 0x10 16.
+  for (const char* bent : {"010", "0x10", "+5", "0b11"}) {
+    expect_rejected(run_cpt_sim(campaign({"--runs", bent})),
+                    "--runs: '" + std::string(bent) + "' is not a plain decimal integer");
+  }
+  expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--jobs", "02"})),
+                  "--jobs: '02' is not a plain decimal integer");
   // Every run's result is held for the summary: the limit is what a machine can hold.
   expect_rejected(run_cpt_sim(campaign({"--runs", "1000001"})),
                   "--runs must be in [1, 1000000]: every run's result is kept in memory");

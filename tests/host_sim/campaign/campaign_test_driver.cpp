@@ -20,6 +20,7 @@
 #include "host_sim/campaign/distributed.hpp"
 #include "host_sim/cli/campaign_command.hpp"
 #include "host_sim/cli/command_error.hpp"
+#include "host_sim/cli/command_line.hpp"
 #include "synthetic_mission.hpp"
 
 namespace {
@@ -87,21 +88,5 @@ int main(int argc, char** argv) {
   b->add_option("--seed", batch->seed);
   b->add_option("--out", batch->out)->required();
   b->callback([batch] { run_batch(*batch); });
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::Success& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    (void)app.exit(e);
-    return cpt::sim::kExitBadInput;
-  } catch (const cpt::sim::CommandInterrupted&) {
-    return cpt::sim::kExitInterrupted;
-  } catch (const CommandError& e) {
-    std::cerr << "campaign_test_driver: error: " << e.what() << '\n';
-    return cpt::sim::kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "campaign_test_driver: internal error: " << e.what() << '\n';
-    return 1;
-  }
-  return 0;
+  return cpt::sim::run_command_line(app, argc, argv, "campaign_test_driver");
 }

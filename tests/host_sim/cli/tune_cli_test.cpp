@@ -242,6 +242,15 @@ TEST(TuningCli, BadInputIsRefusedBeforeAnythingFlies) {
                   "--validate-seed 7 equals --seed");
   expect_rejected({"--param", "siz.n_min", "--params", "/nonexistent.json"}, "/nonexistent.json");
   expect_rejected({}, "--param");  // at least one parameter
+  // CLI11 alone reads integers in base 0: --max-evals 010 would be 8 evaluations.
+  expect_rejected({"--param", "siz.n_min", "--max-evals", "010"},
+                  "--max-evals: '010' is not a plain decimal integer");
+  expect_rejected({"--param", "siz.n_min", "--runs", "0x2"},
+                  "--runs: '0x2' is not a plain decimal integer");
+  expect_rejected({"--param", "siz.n_min", "--jobs", "+1"},
+                  "--jobs: '+1' is not a plain decimal integer");
+  expect_rejected({"--param", "siz.n_min", "--validate-runs", "01"},
+                  "--validate-runs: '01' is not a plain decimal integer");
 }
 
 // The paper scenario's behaviour.track_in_s is 4 s and lambda_s must exceed it: no lambda_s
@@ -335,6 +344,47 @@ TEST(TuningCli, AFinishedRunReplacesAnExistingOut) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(read_text_file(out))["siz"]["eps_f_m"], 25.0);
   EXPECT_EQ(leftovers_in(dir), std::vector<std::string>{});
+}
+
+// A trace that cannot be written (here /dev/full, where every write fails) is noticed at its
+// first row and costs only the trace: the tuning goes on, --out is written, the validation
+// flies, and the status is 1 (not bad input's 2) once all of that is done.
+TEST(TuningCli, ATraceThatCannotBeWrittenCostsTheTraceNotTheResult) {
+  if (kSanitizedBuild) GTEST_SKIP() << "flies real missions: run by the host preset";
+  const std::string dir = cpt::test::temp_dir_path() + "/trace_full";
+  std::filesystem::create_directories(dir);
+  const std::string out = dir + "/best.json";
+  std::filesystem::remove(out);
+  const auto r = run_cpt_sim(tune({"--param", "siz.eps_f_m", "--runs", "1", "--max-evals", "2",
+                                   "--validate-runs", "1", "--jobs", "1", "--out", out,
+                                   "--trace", "/dev/full"}));
+  EXPECT_EQ(r.status, 1) << r.err;
+  for (const char* said : {"tune: writing '/dev/full' failed at evaluation 1; the tuning goes on "
+                           "without its trace",
+                           "eval 2/2", "cpt-sim: error: writing '/dev/full' failed at evaluation 1"}) {
+    EXPECT_NE(r.err.find(said), std::string::npos) << said << "\n" << r.err;
+  }
+  EXPECT_NE(r.out.find("wrote " + out), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("validation: 1 run of seed 1001"), std::string::npos) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(read_text_file(out))["siz"]["eps_f_m"], 25.0);
+}
+
+// An --out that cannot be written at the end is an error too, after the result (which names
+// the best values) and the validation are printed; the trace is complete.
+TEST(TuningCli, AnOutThatCannotBeWrittenAtTheEndIsAnErrorAfterTheResult) {
+  if (kSanitizedBuild) GTEST_SKIP() << "flies real missions: run by the host preset";
+  const std::string trace = write_temp_file("out_full_trace.csv", "");
+  const auto r = run_cpt_sim(tune({"--param", "siz.eps_f_m", "--runs", "1", "--max-evals", "2",
+                                   "--validate-runs", "1", "--jobs", "1", "--out", "/dev/full",
+                                   "--trace", trace}));
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("cpt-sim: error: writing '/dev/full' failed"), std::string::npos) << r.err;
+  for (const char* said : {"best:  siz.eps_f_m=", "could not write /dev/full",
+                           "validation: 1 run of seed 1001"}) {
+    EXPECT_NE(r.out.find(said), std::string::npos) << said << "\n" << r.out;
+  }
+  EXPECT_EQ(r.out.find("wrote "), std::string::npos) << r.out;
+  EXPECT_EQ(lines_of(read_text_file(trace)).size(), 3u) << read_text_file(trace);
 }
 
 TEST(TuningCli, OutAndTraceSpellingOneFileAreRefused) {

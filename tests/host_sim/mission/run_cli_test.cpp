@@ -1,7 +1,9 @@
 // `cpt-sim run` as a user meets it.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <fstream>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -9,6 +11,7 @@
 
 namespace {
 
+using cpt::test::read_text_file;
 using cpt::test::run_cpt_sim;
 using cpt::test::write_temp_file;
 
@@ -16,8 +19,9 @@ TEST(RunCli, JsonHasEveryDocumentedKey) {
   const auto r = run_cpt_sim({"run", "--seed", "2", "--json"});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"outcome", "source", "declared_by", "error_m", "identification_time_s",
-                          "lcdps", "distance_m", "home_reached", "mission_time_s"}) {
+  for (const char* key : {"seed", "outcome", "source", "declared_by", "error_m",
+                          "identification_time_s", "true_source", "lcdps", "distance_m",
+                          "home_reached", "mission_time_s"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   const std::string outcome = j["outcome"];
@@ -103,6 +107,51 @@ TEST(RunCli, APlumeThatFillsItsFilamentCapacityIsAnErrorOfTheInput) {
   EXPECT_EQ(campaign.status, 2) << campaign.err;
   EXPECT_TRUE(campaign.out.empty()) << campaign.out;
   EXPECT_NE(campaign.err.find("cpt-sim: error: run 0 (seed "), std::string::npos) << campaign.err;
+}
+
+// An output that cannot be written at the end (here /dev/full, where every write fails) costs
+// the file, not the run: the result is printed first, the error says so, and the status is 1,
+// not bad input's 2.
+TEST(RunCli, AnOutputThatCannotBeWrittenIsAnErrorAfterTheResult) {
+  for (const char* option : {"--csv", "--svg"}) {
+    const auto r = run_cpt_sim({"run", "--seed", "1", "--json", option, "/dev/full"});
+    EXPECT_EQ(r.status, 1) << option << ": " << r.err;
+    ASSERT_FALSE(r.out.empty()) << option;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["seed"], 1) << option;
+    EXPECT_NE(r.err.find("cpt-sim: error: writing '/dev/full' failed (the result above is the "
+                         "run's; no file was replaced)"),
+              std::string::npos)
+        << option << ": " << r.err;
+  }
+}
+
+// The figure and the trace replace files at their paths only once complete: a mission that
+// fails leaves what was there.
+TEST(RunCli, AFailingMissionLeavesEarlierFilesAsTheyWere) {
+  const std::string scenario = write_temp_file("full2.json", R"({"plume": {"max_filaments": 50}})");
+  const std::string csv = write_temp_file("kept.csv", "an earlier trace\n");
+  const std::string svg = write_temp_file("kept.svg", "an earlier figure\n");
+  const auto r = run_cpt_sim({"run", "--scenario", scenario, "--csv", csv, "--svg", svg});
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(read_text_file(csv), "an earlier trace\n");
+  EXPECT_EQ(read_text_file(svg), "an earlier figure\n");
+}
+
+// --seed is read as campaign's and tune's are: all of it, decimal, 0 .. 2^64 - 1. CLI11 alone
+// turned -1 into 2^64 - 1, saturated 2^64 to it and read 0x10 as 16.
+TEST(RunCli, TheSeedIsAnUnsigned64BitDecimalInteger) {
+  for (const char* bad : {"-1", "18446744073709551616", "0x10", "+5", "5x", ""}) {
+    const auto r = run_cpt_sim({"run", "--json", "--seed", bad});
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_TRUE(r.out.empty()) << bad << ": " << r.out;
+    EXPECT_NE(r.err.find("--seed must be an unsigned 64-bit integer, not '" + std::string(bad) +
+                         "'"),
+              std::string::npos)
+        << bad << ": " << r.err;
+  }
+  const auto max = run_cpt_sim({"run", "--json", "--seed", "18446744073709551615"});
+  ASSERT_EQ(max.status, 0) << max.err;
+  EXPECT_EQ(nlohmann::json::parse(max.out)["seed"].get<std::uint64_t>(), 18446744073709551615u);
 }
 
 }  // namespace
