@@ -11,7 +11,7 @@ cpt_add_test(sensing_test
           sensing/flow_estimator_test.cpp sensing/response_compensator_test.cpp
   LIBS cpt::firmware)
 cpt_add_test(behaviour_test
-  SOURCES behaviour/transition_table_test.cpp behaviour/behaviour_machine_test.cpp
+  SOURCES behaviour/transition_table_test.cpp behaviour/behaviour_machine_test.cpp behaviour/behaviour_params_test.cpp
   LIBS cpt::firmware)
 cpt_add_test(guidance_test SOURCES guidance/guidance_test.cpp LIBS cpt::firmware)
 cpt_add_test(payload_app_test

@@ -25,10 +25,22 @@ struct FakeHal final : hal::Clock,
   // watchdog's answer to arm().
   hal::Status chemical_fault = hal::Status::kOk, dvl_fault = hal::Status::kOk,
               nav_fault = hal::Status::kOk, arm_answer = hal::Status::kOk;
+  // The command sink's answer to send() and the mission log's to write(): kOk takes the
+  // command or record (and keeps it below); anything else refuses it, which keeps nothing.
+  hal::Status send_answer = hal::Status::kOk, write_answer = hal::Status::kOk;
   int arms = 0;
   std::vector<hal::VehicleCommand> commands;
   std::vector<hal::LogRecord> records;
   int kicks = 0;
+
+  // The records of one kind, oldest first.
+  std::vector<hal::LogRecord> records_of(hal::LogEvent event) const {
+    std::vector<hal::LogRecord> out;
+    for (const hal::LogRecord& r : records) {
+      if (r.event == event) out.push_back(r);
+    }
+    return out;
+  }
 
   std::uint64_t now_us() const override { return now; }
   hal::Status read(hal::ChemicalSample& out) override {
@@ -52,12 +64,12 @@ struct FakeHal final : hal::Clock,
     return hal::Status::kOk;
   }
   hal::Status send(const hal::VehicleCommand& c) override {
-    commands.push_back(c);
-    return hal::Status::kOk;
+    if (hal::ok(send_answer)) commands.push_back(c);
+    return send_answer;
   }
   hal::Status write(const hal::LogRecord& r) override {
-    records.push_back(r);
-    return hal::Status::kOk;
+    if (hal::ok(write_answer)) records.push_back(r);
+    return write_answer;
   }
   hal::Status arm(std::uint32_t) override {
     ++arms;

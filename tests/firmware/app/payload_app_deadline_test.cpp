@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <vector>
 
 #include "fake_hal.hpp"
 #include "firmware/app/payload_app.hpp"
@@ -48,6 +49,10 @@ struct DeadlineAppTest : ::testing::Test {
   void run_until_mission_time(double t_s, Vec2 p, double concentration = 0.0) {
     while (mission_time_s() < t_s) run(0.01, p, concentration);
   }
+  // The declarations reported to the mission log so far.
+  std::vector<cpt::hal::LogRecord> source_reports() const {
+    return hal.records_of(cpt::hal::LogEvent::kSourceDeclared);
+  }
 };
 
 TEST_F(DeadlineAppTest, DeclaresTheLoneLcdpLeadSecondsBeforeTMaxAndGoesHome) {
@@ -71,13 +76,12 @@ TEST_F(DeadlineAppTest, DeclaresTheLoneLcdpLeadSecondsBeforeTMaxAndGoesHome) {
   EXPECT_EQ(t.behaviour, Behaviour::kReturnHome);
   EXPECT_FALSE(t.over_time);  // declared in time: not an over-time run
 
-  bool logged = false;
-  for (const auto& r : hal.records) {
-    if (r.event != cpt::hal::LogEvent::kSourceDeclared) continue;
-    logged = true;
-    EXPECT_EQ(r.values[2], static_cast<double>(DeclaredBy::kDeadline));
-  }
-  EXPECT_TRUE(logged);
+  const auto reports = source_reports();
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_EQ(reports[0].values[0], 40.0);
+  EXPECT_EQ(reports[0].values[1], 3.0);
+  EXPECT_EQ(reports[0].values[2], static_cast<double>(DeclaredBy::kDeadline));
+  EXPECT_EQ(reports[0].values[3], 1.0);  // the one LCDP queued
 }
 
 TEST_F(DeadlineAppTest, RanksTheLcdpsAlongTheFlowAndAnchorsAsSizFDoes) {
@@ -95,6 +99,10 @@ TEST_F(DeadlineAppTest, RanksTheLcdpsAlongTheFlowAndAnchorsAsSizFDoes) {
   EXPECT_TRUE(t.siz_anchored);
   EXPECT_NEAR(t.source_m.x, 18.0, 1e-9);  // the front LCDP's detection, 2 m up-flow
   EXPECT_NEAR(t.source_m.y, 3.0, 1e-9);
+  const auto reports = source_reports();
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_NEAR(reports[0].values[0], 18.0, 1e-9);
+  EXPECT_EQ(reports[0].values[3], 2.0);  // both LCDPs queued
 }
 
 TEST_F(DeadlineAppTest, WithoutAnLcdpTheStrongestDetectionIsDeclared) {
@@ -109,6 +117,11 @@ TEST_F(DeadlineAppTest, WithoutAnLcdpTheStrongestDetectionIsDeclared) {
   ASSERT_TRUE(t.source_declared);
   EXPECT_EQ(t.deadline_basis, cpt::siz::DeadlineBasis::kPeakOnly);
   EXPECT_EQ(t.source_m, (Vec2{41, 3}));  // no anchor shift in these parameters
+  const auto reports = source_reports();
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_EQ(reports[0].values[0], 41.0);
+  EXPECT_EQ(reports[0].values[1], 3.0);
+  EXPECT_EQ(reports[0].values[3], 0.0);  // no LCDP
 }
 
 TEST_F(DeadlineAppTest, ALeadShorterThanTheControlPeriodStillDeclaresInTime) {
@@ -122,9 +135,9 @@ TEST_F(DeadlineAppTest, ALeadShorterThanTheControlPeriodStillDeclaresInTime) {
   EXPECT_EQ(t.declared_by, DeclaredBy::kDeadline);
   EXPECT_FALSE(t.over_time);  // the declaration outranked T_max: reported, then home
   EXPECT_EQ(t.behaviour, Behaviour::kReturnHome);
-  bool logged = false;
-  for (const auto& r : hal.records) logged |= r.event == cpt::hal::LogEvent::kSourceDeclared;
-  EXPECT_TRUE(logged);
+  const auto reports = source_reports();
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_EQ(reports[0].values[2], static_cast<double>(DeclaredBy::kDeadline));
 }
 
 TEST_F(DeadlineAppTest, NothingIsDeclaredOnTheWayHomeAfterTMax) {
@@ -139,6 +152,7 @@ TEST_F(DeadlineAppTest, NothingIsDeclaredOnTheWayHomeAfterTMax) {
   run(1.0, {60, 20}, 100.0 * kContact);
   EXPECT_FALSE(app->telemetry().source_declared);
   EXPECT_EQ(app->telemetry().behaviour, Behaviour::kReturnHome);
+  EXPECT_TRUE(source_reports().empty());
 }
 
 TEST_F(DeadlineAppTest, FaintContactsAloneDeclareNothingAndTheRunEndsOverTime) {
@@ -152,6 +166,7 @@ TEST_F(DeadlineAppTest, FaintContactsAloneDeclareNothingAndTheRunEndsOverTime) {
   EXPECT_EQ(t.deadline_basis, cpt::siz::DeadlineBasis::kNone);
   EXPECT_TRUE(t.over_time);
   EXPECT_EQ(t.behaviour, Behaviour::kReturnHome);
+  EXPECT_TRUE(source_reports().empty());
 }
 
 TEST_F(DeadlineAppTest, IsOffWithALeadOfZero) {
@@ -162,6 +177,7 @@ TEST_F(DeadlineAppTest, IsOffWithALeadOfZero) {
   run_until_mission_time(params.behaviour.t_max_s + 0.5, {45, 3});
   EXPECT_FALSE(app->telemetry().source_declared);
   EXPECT_TRUE(app->telemetry().over_time);
+  EXPECT_TRUE(source_reports().empty());
 }
 
 TEST_F(DeadlineAppTest, NeverDeclaresBeforeTheStart) {
@@ -170,6 +186,7 @@ TEST_F(DeadlineAppTest, NeverDeclaresBeforeTheStart) {
   run(params.behaviour.t_max_s + 1.0, {40, 3}, 100.0 * kContact);
   EXPECT_EQ(app->telemetry().behaviour, Behaviour::kIdle);
   EXPECT_FALSE(app->telemetry().source_declared);
+  EXPECT_TRUE(source_reports().empty());
 }
 
 TEST(DeadlineAppParams, ALeadOfTMaxOrMoreIsRejected) {

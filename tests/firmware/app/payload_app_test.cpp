@@ -5,12 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "fake_hal.hpp"
-#include "firmware/guidance/current_compensation.hpp"
 
 namespace {
 
@@ -18,6 +21,16 @@ using cpt::app::PayloadApp;
 using cpt::app::PayloadParams;
 using cpt::behaviour::Behaviour;
 using cpt::hal::Vec2;
+
+// The direction of the track over ground that a heading makes good: the vehicle's velocity
+// through the water (speed_mps along heading_rad) plus the current.
+double track_made_good_rad(double heading_rad, double speed_mps, Vec2 current_mps) {
+  return std::atan2(speed_mps * std::sin(heading_rad) + current_mps.y,
+                    speed_mps * std::cos(heading_rad) + current_mps.x);
+}
+
+// a - b, in [-pi, pi].
+double angle_between(double a, double b) { return std::remainder(a - b, 2 * std::numbers::pi); }
 
 struct AppTest : ::testing::Test {
   cpt::test::FakeHal hal;
@@ -40,6 +53,10 @@ struct AppTest : ::testing::Test {
     }
   }
   Behaviour behaviour() const { return app->telemetry().behaviour; }
+  // The declarations reported to the mission log so far.
+  std::vector<cpt::hal::LogRecord> source_reports() const {
+    return hal.records_of(cpt::hal::LogEvent::kSourceDeclared);
+  }
 };
 
 TEST_F(AppTest, StartsWithATransitTowardTheSearchArea) {
@@ -182,21 +199,159 @@ TEST_F(AppTest, SensorDeviceErrorsAreCountedPerSensor) {
 }
 
 // The health task (once a second) writes each sensor fault counter that grew to the mission
-// log, the board's only record: once, with its new value.
+// log, the board's only record: once, with its new value (not by how much it grew).
 TEST_F(AppTest, GrownSensorFaultCountersReachTheMissionLog) {
+  using cpt::app::FaultCode;
+  using cpt::hal::Status;
+  // The kFault records logged since the last call, as (code, value), in code order.
+  const auto faults = [&] {
+    std::vector<std::pair<double, double>> out;
+    for (const auto& r : hal.records_of(cpt::hal::LogEvent::kFault)) {
+      out.emplace_back(r.values[0], r.values[1]);
+    }
+    std::sort(out.begin(), out.end());
+    hal.records.clear();
+    return out;
+  };
+  const auto fault = [](FaultCode code, double value) {
+    return std::pair<double, double>{static_cast<double>(code), value};
+  };
   run(0.5, params.mission.home_m);
-  hal.chemical_fault = cpt::hal::Status::kIoError;
-  run(0.2, params.mission.home_m);  // 10 acquire ticks, before the health task at 1.05 s
-  hal.chemical_fault = cpt::hal::Status::kOk;
-  hal.records.clear();
-  run(2.0, params.mission.home_m);  // two health ticks
-  std::vector<std::pair<double, double>> faults;
-  for (const auto& r : hal.records) {
-    if (r.event == cpt::hal::LogEvent::kFault) faults.emplace_back(r.values[0], r.values[1]);
+  (void)faults();
+  // Before the health task at 1.05 s, each counter grows to a value of its own: a read error
+  // on every acquire tick (every 20 ms) of 10 ticks for the chemical sensor, 5 for the DVL and
+  // 3 for navigation; and 7 samples the chemical sensor's queue had no room for.
+  hal.chemical_fault = Status::kIoError;
+  run(0.2, params.mission.home_m);
+  hal.chemical_fault = Status::kOk;
+  hal.dvl_fault = Status::kCorrupt;
+  run(0.1, params.mission.home_m);
+  hal.dvl_fault = Status::kOk;
+  hal.nav_fault = Status::kStale;
+  run(0.06, params.mission.home_m);
+  hal.nav_fault = Status::kOk;
+  hal.chemical_overruns = 7;
+  run(2.0, params.mission.home_m);  // health ticks at 1.05 s and 2.05 s: the second logs nothing
+  const std::vector<std::pair<double, double>> grown{
+      fault(FaultCode::kChemicalOverruns, 7), fault(FaultCode::kChemicalDeviceErrors, 10),
+      fault(FaultCode::kDvlDeviceErrors, 5), fault(FaultCode::kNavigationDeviceErrors, 3)};
+  EXPECT_EQ(faults(), grown);
+  hal.dvl_fault = Status::kCorrupt;
+  run(0.04, params.mission.home_m);  // two more DVL errors
+  hal.dvl_fault = Status::kOk;
+  run(1.0, params.mission.home_m);  // the health tick at 3.05 s
+  const std::vector<std::pair<double, double>> dvl_again{fault(FaultCode::kDvlDeviceErrors, 7)};
+  EXPECT_EQ(faults(), dvl_again);
+}
+
+// Once a second, 50 ms past, the health task logs the LCDPs recorded and the samples each
+// sensor has had rejected, in that order: here 7 chemical samples (NaN), 3 DVL pings and 2
+// navigation samples (both flagged invalid), all rejected between the first two snapshots.
+TEST_F(AppTest, TheHealthTaskLogsACounterSnapshotEverySecond) {
+  run(0.5, params.mission.home_m);
+  for (int i = 1; i <= 20; ++i) {  // 0.51 .. 0.70 s: acquire reads DVL and navigation on even i
+    hal.now += 10'000;
+    hal.sense(params.mission.home_m, 0.0, i <= 7 ? std::nan("") : 0.0);
+    if (i == 2 || i == 4 || i == 6) hal.dvl.bottom_valid = false;
+    if (i == 8 || i == 10) hal.nav.valid = false;
+    app->run_once(hal.now);
   }
-  const std::vector<std::pair<double, double>> want{
-      {static_cast<double>(cpt::app::FaultCode::kChemicalDeviceErrors), 10.0}};
-  EXPECT_EQ(faults, want);
+  run(0.5, params.mission.home_m);  // to 1.2 s
+  const auto snapshots = hal.records_of(cpt::hal::LogEvent::kCounterSnapshot);
+  ASSERT_EQ(snapshots.size(), 2u);
+  EXPECT_EQ(snapshots[0].time_us, 50'000u);
+  EXPECT_EQ(snapshots[0].values, (std::array<double, 4>{0, 0, 0, 0}));
+  EXPECT_EQ(snapshots[1].time_us, 1'050'000u);
+  EXPECT_EQ(snapshots[1].values, (std::array<double, 4>{0, 7, 3, 2}));
+}
+
+// Each change of behaviour is logged with where from, where to and the event that made it.
+// A detection that restarts Track-In is no change.
+TEST_F(AppTest, EachBehaviourChangeIsLoggedWithItsEvent) {
+  run(0.5, params.mission.home_m);
+  run(0.5, {95, 40});       // the entry point
+  run(0.5, {70, 10}, 1e6);  // in the plume for five control steps
+  ASSERT_EQ(behaviour(), Behaviour::kTrackIn);
+  const auto change = [](Behaviour from, Behaviour to, cpt::behaviour::Event e) {
+    return std::array<double, 3>{static_cast<double>(from), static_cast<double>(to),
+                                 static_cast<double>(e)};
+  };
+  std::vector<std::array<double, 3>> changes;
+  for (const auto& r : hal.records_of(cpt::hal::LogEvent::kBehaviourChange)) {
+    changes.push_back({r.values[0], r.values[1], r.values[2]});
+  }
+  using cpt::behaviour::Event;
+  const std::vector<std::array<double, 3>> want{
+      change(Behaviour::kIdle, Behaviour::kTransit, Event::kStart),
+      change(Behaviour::kTransit, Behaviour::kFindPlume, Event::kArrived),
+      change(Behaviour::kFindPlume, Behaviour::kTrackIn, Event::kDetection)};
+  EXPECT_EQ(changes, want);
+}
+
+// A command the vehicle computer refuses (busy, a bus error) is counted, and the application
+// flies on: the control task keeps running and its later commands go through.
+TEST_F(AppTest, CommandsTheSinkRefusesAreCountedAndTheMissionFliesOn) {
+  run(0.5, params.mission.home_m);
+  EXPECT_EQ(app->telemetry().commands_rejected, 0u);
+  const std::size_t sent = hal.commands.size();
+  const int kicks = hal.kicks;
+  hal.send_answer = cpt::hal::Status::kWouldBlock;
+  run(0.5, params.mission.home_m);  // five control steps (every 100 ms)
+  EXPECT_EQ(app->telemetry().commands_rejected, 5u);
+  EXPECT_EQ(hal.commands.size(), sent);
+  EXPECT_EQ(hal.kicks, kicks + 5);
+  hal.send_answer = cpt::hal::Status::kOk;
+  run(0.5, {95, 40});  // at the entry point: on to Find-Plume
+  EXPECT_EQ(behaviour(), Behaviour::kFindPlume);
+  EXPECT_EQ(hal.commands.size(), sent + 5);
+  EXPECT_EQ(app->telemetry().commands_rejected, 5u);
+}
+
+// A record the mission log refuses (full) is counted, not retried, and the mission flies on.
+TEST_F(AppTest, LogRecordsTheLogRefusesAreCountedAndTheMissionFliesOn) {
+  run(0.5, params.mission.home_m);
+  EXPECT_EQ(app->telemetry().log_records_dropped, 0u);
+  const std::size_t written = hal.records.size();
+  hal.write_answer = cpt::hal::Status::kCapacity;
+  // Two records refused: the 1.05 s counter snapshot and the change Transit -> Find-Plume.
+  run(1.0, {95, 40});
+  EXPECT_EQ(behaviour(), Behaviour::kFindPlume);
+  EXPECT_EQ(app->telemetry().log_records_dropped, 2u);
+  EXPECT_EQ(hal.records.size(), written);
+  hal.write_answer = cpt::hal::Status::kOk;
+  run(1.0, {95, 40});  // the 2.05 s snapshot
+  EXPECT_EQ(app->telemetry().log_records_dropped, 2u);
+  ASSERT_EQ(hal.records.size(), written + 1);
+  EXPECT_EQ(hal.records.back().event, cpt::hal::LogEvent::kCounterSnapshot);
+}
+
+// A control step without a valid flow estimate (no DVL, or too few pings in the window yet) is
+// counted; once the estimate is valid the count stops.
+TEST_F(AppTest, ControlStepsWithoutAFlowEstimateAreCounted) {
+  for (int i = 0; i < 100; ++i) {  // the first second without a DVL: ten control steps
+    hal.now += 10'000;
+    hal.sense(params.mission.home_m, 0.0, 0.0);
+    hal.have_dvl = false;
+    app->run_once(hal.now);
+  }
+  ASSERT_EQ(behaviour(), Behaviour::kTransit);
+  EXPECT_FALSE(app->telemetry().flow.valid);
+  EXPECT_EQ(app->telemetry().control_steps_without_flow, 10u);
+  // Half a second more at the entry point, still without: the step that starts Find-Plume
+  // reads the estimate twice (the lanes' direction, then the steering) and is one step.
+  for (int i = 0; i < 50; ++i) {
+    hal.now += 10'000;
+    hal.sense({95, 40}, 0.0, 0.0);
+    hal.have_dvl = false;
+    app->run_once(hal.now);
+  }
+  ASSERT_EQ(behaviour(), Behaviour::kFindPlume);
+  EXPECT_EQ(app->telemetry().control_steps_without_flow, 15u);
+  run(0.3, params.mission.home_m);  // the DVL is back
+  ASSERT_TRUE(app->telemetry().flow.valid);
+  const std::uint32_t before = app->telemetry().control_steps_without_flow;
+  run(1.0, params.mission.home_m);
+  EXPECT_EQ(app->telemetry().control_steps_without_flow, before);
 }
 
 // Telemetry's health is current: navigation_ok and detecting go false once their samples age.
@@ -213,24 +368,37 @@ TEST_F(AppTest, TelemetrySaysWhenNavigationAndTheDetectionAreNoLongerFresh) {
   EXPECT_FALSE(app->telemetry().detecting);
 }
 
+// The first Track-In heads up-flow offset by beta to the left (side +1, the machine's first
+// side); the bow crabs into the 1 m/s current so that the track over ground holds that line.
+// Once Track-In expires without another detection, Track-Out counter-turns to up-flow offset
+// by cast_rad on the other side. The vehicle is held at (50, 0); the flow runs toward +x, so
+// up-flow is pi, and each set-point is the lookahead_m (20 m) point along the track, well
+// inside the fence.
 TEST_F(AppTest, ADetectionStartsTrackInTowardUpFlowWithTheOffset) {
   run(0.5, params.mission.home_m);
   run(0.3, {50, 0}, 1e6);
-  EXPECT_EQ(behaviour(), Behaviour::kTrackIn);
-  // The ground track heads up-flow (flow toward +x) offset by beta; the bow crabs into the
-  // 1 m/s current to hold that track.
+  ASSERT_EQ(behaviour(), Behaviour::kTrackIn);
   const double upflow = std::numbers::pi;
-  const double h = app->telemetry().command.heading_rad;
-  const Vec2 flow = app->telemetry().flow.mean_flow_mps;
-  const double side = app->telemetry().behaviour == Behaviour::kTrackIn ? 1.0 : 0.0;
-  ASSERT_EQ(side, 1.0);
-  bool matched = false;
-  for (const double s : {1.0, -1.0}) {
-    const double track = upflow + s * params.behaviour.beta_rad;
-    const double want = cpt::guidance::crab_heading(track, flow, params.mission.cruise_speed_mps);
-    matched |= std::abs(std::remainder(h - want, 2 * std::numbers::pi)) < 1e-6;
-  }
-  EXPECT_TRUE(matched) << h;
+  const double speed = params.mission.cruise_speed_mps;
+  const double ahead = params.mission.lookahead_m;
+  const double track_in = upflow + params.behaviour.beta_rad;  // 200 degrees
+  EXPECT_NEAR(app->telemetry().goal_m.x, 50.0 + ahead * std::cos(track_in), 1e-9);  // 31.21
+  EXPECT_NEAR(app->telemetry().goal_m.y, ahead * std::sin(track_in), 1e-9);         // -6.84
+  EXPECT_NEAR(angle_between(track_made_good_rad(app->telemetry().command.heading_rad, speed,
+                                                hal.flow_mps),
+                            track_in),
+              0.0, 1e-9);
+
+  run(params.behaviour.track_in_s + 0.2, {50, 0}, 0.0);  // longer than Track-In, not lambda
+  ASSERT_EQ(behaviour(), Behaviour::kTrackOut);
+  const double track_out = upflow - params.behaviour.cast_rad;  // 100 degrees
+  EXPECT_NEAR(app->telemetry().goal_m.x, 50.0 + ahead * std::cos(track_out), 1e-9);  // 46.53
+  EXPECT_NEAR(app->telemetry().goal_m.y, ahead * std::sin(track_out), 1e-9);         // 19.70
+  EXPECT_NEAR(angle_between(track_made_good_rad(app->telemetry().command.heading_rad, speed,
+                                                hal.flow_mps),
+                            track_out),
+              0.0, 1e-9);
+  EXPECT_EQ(app->telemetry().geofence_clamps, 0u);  // every set-point so far was inside it
 }
 
 TEST_F(AppTest, LosingContactForLambdaRecordsAnLcdpAtTheLastDetection) {
@@ -243,9 +411,11 @@ TEST_F(AppTest, LosingContactForLambdaRecordsAnLcdpAtTheLastDetection) {
   EXPECT_EQ(app->lcdps().at(0).position_m, (Vec2{41, 3}));
   EXPECT_NEAR(app->lcdps().at(0).upflow_rad, std::numbers::pi, 1e-9);
   EXPECT_EQ(app->telemetry().lcdps, 1u);
-  // The cloverleaf's first leaf points down-flow (+x) from the LCDP.
+  // The cloverleaf is centred on the LCDP (41, 3), not on the vehicle (45, 3): its first leaf
+  // runs leaf_length_m down-flow (+x) from there, to (61, 3).
   const Vec2 g = app->telemetry().goal_m;
-  EXPECT_GT(g.x, 41.0);
+  EXPECT_NEAR(g.x, 41.0 + params.cloverleaf.leaf_length_m, 1e-9);
+  EXPECT_NEAR(g.y, 3.0, 1e-9);
 }
 
 // Contact lost after a detection made while navigation was stale: that detection has no
@@ -264,8 +434,10 @@ TEST_F(AppTest, NoLcdpAtAnOlderDetectionWhenTheLastOneHadNoPosition) {
   EXPECT_EQ(behaviour(), Behaviour::kReacquire);
   EXPECT_EQ(app->lcdps().size(), 0u);
   EXPECT_EQ(app->telemetry().lcdps_without_position, 1u);
-  // The cast starts where the vehicle is, not at the older detection.
-  EXPECT_GT(app->telemetry().goal_m.x, 45.0);
+  // The cast is centred where the vehicle is, (45, 3), not on the older detection (40, 3):
+  // its first leaf runs leaf_length_m down-flow (+x) from there, to (65, 3).
+  EXPECT_NEAR(app->telemetry().goal_m.x, 45.0 + params.cloverleaf.leaf_length_m, 1e-9);
+  EXPECT_NEAR(app->telemetry().goal_m.y, 3.0, 1e-9);
 }
 
 // Before any flow estimate, Track-In steers by the fallback up-flow direction every other
@@ -495,17 +667,16 @@ TEST_F(AppTest, EnoughClusteredLcdpsDeclareTheSourceAndSendTheVehicleHome) {
   EXPECT_NEAR(app->telemetry().source_m.x, 12.0, 1e-9);
   run(0.3, {20, 20});
   EXPECT_EQ(behaviour(), Behaviour::kReturnHome);
-  bool logged = false;
-  for (const auto& r : hal.records) {
-    if (r.event != cpt::hal::LogEvent::kSourceDeclared) continue;
-    logged = true;
-    EXPECT_EQ(r.values[2], static_cast<double>(cpt::app::DeclaredBy::kSizF));
-    EXPECT_EQ(r.values[3], static_cast<double>(params.siz.n_ini));  // LCDPs queued
-  }
-  EXPECT_TRUE(logged);
+  const auto reports = source_reports();
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_NEAR(reports[0].values[0], 12.0, 1e-9);
+  EXPECT_NEAR(reports[0].values[1], 0.0, 1e-9);
+  EXPECT_EQ(reports[0].values[2], static_cast<double>(cpt::app::DeclaredBy::kSizF));
+  EXPECT_EQ(reports[0].values[3], static_cast<double>(params.siz.n_ini));  // LCDPs queued
   run(0.3, params.mission.home_m);
   EXPECT_EQ(behaviour(), Behaviour::kAtHome);
   EXPECT_DOUBLE_EQ(hal.commands.back().speed_mps, 0.0);
+  EXPECT_EQ(source_reports().size(), 1u);  // reported once, for the whole mission
 }
 
 // The same application with SIZ_F's peak anchor on: the declared point moves from the front
@@ -537,6 +708,11 @@ TEST_F(AnchoredSizAppTest, SizDeclaresUpFlowOfTheStrongestDetectionNearItsPoint)
   EXPECT_NEAR(t.source_m.x, 10.5, 1e-6);           // 12.5 - 2: the flow runs toward +x
   EXPECT_NEAR(t.source_m.y, 0.3, 1e-6);
   EXPECT_EQ(app->detection_peaks().size(), 5u);  // one per contact
+  // The report carries the anchored point, not SIZ_F's own.
+  const auto reports = source_reports();
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_NEAR(reports[0].values[0], 10.5, 1e-6);
+  EXPECT_NEAR(reports[0].values[1], 0.3, 1e-6);
 }
 
 TEST_F(AppTest, ADetectionWithoutNavigationEndsARunOfDetections) {
@@ -555,6 +731,66 @@ TEST_F(AppTest, ADetectionWithoutNavigationEndsARunOfDetections) {
   EXPECT_EQ(app->detection_peaks().size(), 2u);
 }
 
+// The detection peaks hold the newest kDetectionPeakCapacity runs of detections; one more
+// overwrites the oldest, and the telemetry counts it. Detections alternate with clean samples
+// every 10 ms, so that each is a run of its own; the first, the strongest, is the one to go.
+TEST_F(AppTest, ARunOfDetectionsPastThePeakCapacityOverwritesTheOldestPeakAndIsCounted) {
+  run(0.5, params.mission.home_m);
+  const auto one_run = [&](Vec2 at, double concentration) {
+    hal.now += 10'000;
+    hal.sense(at, 0.0, concentration);
+    app->run_once(hal.now);
+    hal.now += 10'000;
+    hal.sense(at, 0.0, 0.0);
+    app->run_once(hal.now);
+  };
+  constexpr std::size_t kCapacity = PayloadApp::kDetectionPeakCapacity;
+  one_run({40, 0}, 9e6);
+  for (std::size_t i = 1; i < kCapacity; ++i) one_run({50, 0}, 1e6);
+  cpt::siz::DetectionPeak strongest{};
+  ASSERT_EQ(app->detection_peaks().size(), kCapacity);
+  EXPECT_EQ(app->telemetry().detection_peaks_overwritten, 0u);
+  ASSERT_TRUE(app->detection_peaks().strongest(strongest));
+  EXPECT_EQ(strongest.position_m, (Vec2{40, 0}));
+  one_run({50, 0}, 1e6);
+  EXPECT_EQ(app->detection_peaks().size(), kCapacity);
+  EXPECT_EQ(app->telemetry().detection_peaks_overwritten, 1u);
+  ASSERT_TRUE(app->detection_peaks().strongest(strongest));
+  EXPECT_EQ(strongest.concentration, 1e6);  // the 9e6 run at (40, 0) is gone
+}
+
+// The same application with SIZ_F waiting for a full queue and a cluster of all of it.
+struct FullQueueAppTest : AppTest {
+  void SetUp() override {
+    params.siz.n_ini = static_cast<std::uint16_t>(PayloadApp::kLcdpCapacity);
+    params.siz.n_min = params.siz.n_ini;
+    AppTest::SetUp();
+  }
+};
+
+// A full LCDP queue overwrites its oldest LCDP and the telemetry counts it. The LCDPs lie
+// alternately at (30, 0) and (60, 0), each 15 m (more than eps_F) from their mean: SIZ_F keeps
+// no cluster of all of them, declares nothing, and the search goes on.
+TEST_F(FullQueueAppTest, AnLcdpPastTheQueuesCapacityOverwritesTheOldestAndIsCounted) {
+  constexpr std::size_t kCapacity = PayloadApp::kLcdpCapacity;
+  run(0.5, params.mission.home_m);
+  for (std::size_t i = 0; i <= kCapacity; ++i) {
+    if (i == kCapacity) {
+      ASSERT_EQ(app->lcdps().size(), kCapacity);
+      EXPECT_EQ(app->telemetry().lcdps_overwritten, 0u);
+    }
+    run(0.2, i % 2 == 0 ? Vec2{30, 0} : Vec2{60, 0}, 1e6);
+    run(params.behaviour.lambda_s + 0.3, {20, 20}, 0.0);
+    ASSERT_EQ(behaviour(), Behaviour::kReacquire) << i;
+  }
+  ASSERT_FALSE(app->telemetry().source_declared);
+  EXPECT_EQ(app->telemetry().lcdps, kCapacity + 1);
+  EXPECT_EQ(app->lcdps().size(), kCapacity);
+  EXPECT_EQ(app->telemetry().lcdps_overwritten, 1u);
+  EXPECT_EQ(app->lcdps().at(0).sequence, 1u);  // the first LCDP, sequence 0, is gone
+  EXPECT_EQ(app->lcdps().at(kCapacity - 1).sequence, kCapacity);
+}
+
 TEST_F(AppTest, WithoutTheAnchorSizDeclaresItsOwnPoint) {
   run(0.5, params.mission.home_m);
   for (int i = 0; i < params.siz.n_ini; ++i) {
@@ -564,6 +800,9 @@ TEST_F(AppTest, WithoutTheAnchorSizDeclaresItsOwnPoint) {
   ASSERT_TRUE(app->telemetry().source_declared);
   EXPECT_FALSE(app->telemetry().siz_anchored);
   EXPECT_NEAR(app->telemetry().source_m.x, 12.0, 1e-9);
+  const auto reports = source_reports();
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_NEAR(reports[0].values[0], 12.0, 1e-9);
 }
 
 // The same application with the near-source rule on: a sample 100 times the detector's
@@ -591,15 +830,12 @@ TEST_F(NearSourceAppTest, AStrongSampleWhileSearchingDeclaresTheSourceUpFlowOfIt
   EXPECT_NEAR(t.source_m.y, 5.0, 1e-6);
   run(0.3, {30, 5});
   EXPECT_EQ(behaviour(), Behaviour::kReturnHome);
-  bool logged = false;
-  for (const auto& r : hal.records) {
-    if (r.event != cpt::hal::LogEvent::kSourceDeclared) continue;
-    logged = true;
-    EXPECT_NEAR(r.values[0], 28.0, 1e-6);
-    EXPECT_EQ(r.values[2], static_cast<double>(cpt::app::DeclaredBy::kNearSource));
-    EXPECT_EQ(r.values[3], 0.0);  // no LCDP queued
-  }
-  EXPECT_TRUE(logged);
+  const auto reports = source_reports();
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_NEAR(reports[0].values[0], 28.0, 1e-6);
+  EXPECT_NEAR(reports[0].values[1], 5.0, 1e-6);
+  EXPECT_EQ(reports[0].values[2], static_cast<double>(cpt::app::DeclaredBy::kNearSource));
+  EXPECT_EQ(reports[0].values[3], 0.0);  // no LCDP queued
 }
 
 TEST_F(NearSourceAppTest, TheFirstDeclarationStands) {
@@ -611,6 +847,10 @@ TEST_F(NearSourceAppTest, TheFirstDeclarationStands) {
   run(0.05, {60, -5}, strong());  // returning home now: not searching
   EXPECT_EQ(app->telemetry().declared_at_us, at);
   EXPECT_NEAR(app->telemetry().source_m.x, 28.0, 1e-6);
+  run(0.3, {60, -5}, strong());
+  const auto reports = source_reports();
+  ASSERT_EQ(reports.size(), 1u);  // the first, alone
+  EXPECT_NEAR(reports[0].values[0], 28.0, 1e-6);
 }
 
 TEST_F(NearSourceAppTest, ADetectionBelowItsThresholdDeclaresNothing) {
@@ -632,11 +872,12 @@ TEST_F(NearSourceAppTest, AfterAnLcdpThatDidNotDeclareTheRuleStillDeclares) {
   ASSERT_TRUE(app->telemetry().source_declared);
   EXPECT_EQ(app->telemetry().declared_by, cpt::app::DeclaredBy::kNearSource);
   run(0.3, {30, 5});
-  for (const auto& r : hal.records) {
-    if (r.event != cpt::hal::LogEvent::kSourceDeclared) continue;
-    EXPECT_EQ(r.values[2], static_cast<double>(cpt::app::DeclaredBy::kNearSource));
-    EXPECT_EQ(r.values[3], 1.0);
-  }
+  const auto reports = source_reports();
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_NEAR(reports[0].values[0], 28.0, 1e-6);  // 2 m up-flow (-x) of the strong sample
+  EXPECT_NEAR(reports[0].values[1], 5.0, 1e-6);
+  EXPECT_EQ(reports[0].values[2], static_cast<double>(cpt::app::DeclaredBy::kNearSource));
+  EXPECT_EQ(reports[0].values[3], 1.0);  // the one LCDP queued
 }
 
 // The rule never declares outside the search: not before the start, and not on the way home
@@ -694,6 +935,7 @@ TEST_F(NearSourceOverTimeAppTest, NeitherBeforeTheStartNorOnTheWayHome) {
   EXPECT_EQ(behaviour(), Behaviour::kReturnHome);
   EXPECT_FALSE(app->telemetry().source_declared);
   EXPECT_EQ(app->telemetry().declared_by, cpt::app::DeclaredBy::kNone);
+  EXPECT_TRUE(source_reports().empty());
 }
 
 struct ConfirmingNearSourceAppTest : NearSourceAppTest {
@@ -748,6 +990,10 @@ TEST_F(AppTest, SizRanksAlongTheMeanOfTheRecordedUpFlowDirections) {
   ASSERT_TRUE(params.siz.mean_flow_frame);  // the default
   record_five_lcdps_as_the_flow_turns(*this);
   EXPECT_EQ(app->telemetry().source_m, (Vec2{12, 0}));
+  const auto reports = source_reports();
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_EQ(reports[0].values[0], 12.0);
+  EXPECT_EQ(reports[0].values[1], 0.0);
 }
 
 struct CurrentFrameAppTest : AppTest {
@@ -760,6 +1006,10 @@ struct CurrentFrameAppTest : AppTest {
 TEST_F(CurrentFrameAppTest, ThePapersFrameRanksAlongTheCurrentUpFlowDirection) {
   record_five_lcdps_as_the_flow_turns(*this);
   EXPECT_EQ(app->telemetry().source_m, (Vec2{13, -2}));
+  const auto reports = source_reports();
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_EQ(reports[0].values[0], 13.0);
+  EXPECT_EQ(reports[0].values[1], -2.0);
 }
 
 TEST_F(AppTest, StaleNavigationHoldsTheLastSetPointThenAborts) {
@@ -792,7 +1042,8 @@ TEST_F(AppTest, InvalidChemicalSamplesAreCountedAndNeverDetections) {
     hal.sense({50, 0}, 0, std::nan(""));
     app->run_once(hal.now);
   }
-  EXPECT_NE(behaviour(), Behaviour::kTrackIn);
+  EXPECT_EQ(behaviour(), Behaviour::kTransit);  // still on its way to the search area
+  EXPECT_EQ(app->detector().detections(), 0u);
   EXPECT_EQ(app->detector().health().counters().rejected_non_finite, 50u);  // each one, once
 }
 
@@ -839,12 +1090,60 @@ TEST_F(AppTest, TheSensorsOverrunsReachTheTelemetry) {
   EXPECT_EQ(app->telemetry().chemical_overruns, 7u);
 }
 
-TEST_F(AppTest, SetPointsNeverLeaveTheGeofence) {
-  run(0.5, params.mission.home_m);
-  run(0.2, {98, 48}, 1e6);  // Track-In at the corner: the look-ahead point is outside
-  const Vec2 g = app->telemetry().goal_m;
-  EXPECT_LE(g.x, 110 + params.mission.geofence_margin_m);
-  EXPECT_LE(g.y, 50 + params.mission.geofence_margin_m);
+// The fence is the operation area [0, 100] x [-50, 50] grown to contain home (110, 40), then by
+// the 5 m margin on every side: [-5, 115] x [-55, 55]. Track-In's first set-point is the point
+// 20 m (lookahead_m) from the vehicle along up-flow + beta (20 degrees, side +1); where the
+// vehicle is and which way the current runs put that point past each edge in turn. The goal
+// is the fence's nearest point, each clamp is counted, and the command steers the track over
+// ground to the clamped goal.
+TEST(AppGeofence, SetPointsNeverLeaveTheGeofence) {
+  const PayloadParams p;
+  ASSERT_EQ(p.mission.operation_area.min_m, (Vec2{0, -50}));
+  ASSERT_EQ(p.mission.operation_area.max_m, (Vec2{100, 50}));
+  ASSERT_EQ(p.mission.home_m, (Vec2{110, 40}));
+  ASSERT_EQ(p.mission.geofence_margin_m, 5.0);
+  ASSERT_EQ(p.mission.lookahead_m, 20.0);
+  const double beta = p.behaviour.beta_rad;
+  const double ahead = p.mission.lookahead_m;
+  struct Case {
+    const char* what;
+    Vec2 flow_mps;  // up-flow is the opposite way
+    Vec2 at;        // where the vehicle meets the plume
+    Vec2 want;      // the clamped set-point
+  };
+  const Case cases[] = {
+      // Up-flow 0 rad: (98 + 20 cos 20, 48 + 20 sin 20) = (116.79, 54.84), past the east edge.
+      {"east edge", {-1, 0}, {98, 48}, {115, 48 + ahead * std::sin(beta)}},
+      // Up-flow pi/2: (50 + 20 cos 110, 48 + 20 sin 110) = (43.16, 66.79), past the north edge.
+      {"north edge", {0, -1}, {50, 48}, {50 + ahead * std::cos(std::numbers::pi / 2 + beta), 55}},
+      // Up-flow pi: (2 + 20 cos 200, -50 + 20 sin 200) = (-16.79, -56.84), past the south-west
+      // corner.
+      {"south-west corner", {1, 0}, {2, -50}, {-5, -55}},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    cpt::test::FakeHal hal;
+    hal.flow_mps = c.flow_mps;
+    PayloadApp app(hal.payload_hal());
+    ASSERT_EQ(app.configure(p), cpt::hal::Status::kOk);
+    hal.run(app, 0.5, p.mission.home_m, 0.0, 0.0);  // Transit, toward a goal inside the fence
+    ASSERT_EQ(app.telemetry().behaviour, Behaviour::kTransit);
+    EXPECT_EQ(app.telemetry().geofence_clamps, 0u);
+    for (int i = 0; i < 30 && app.telemetry().behaviour != Behaviour::kTrackIn; ++i) {
+      hal.run(app, 0.01, c.at, 0.0, 1e6);
+    }
+    ASSERT_EQ(app.telemetry().behaviour, Behaviour::kTrackIn);  // its first control step
+    const Vec2 g = app.telemetry().goal_m;
+    EXPECT_NEAR(g.x, c.want.x, 1e-9);
+    EXPECT_NEAR(g.y, c.want.y, 1e-9);
+    EXPECT_TRUE(g.x >= -5.0 && g.x <= 115.0 && g.y >= -55.0 && g.y <= 55.0) << g.x << ", " << g.y;
+    EXPECT_EQ(app.telemetry().geofence_clamps, 1u);  // this step's set-point
+    const double to_goal = std::atan2(g.y - c.at.y, g.x - c.at.x);
+    EXPECT_NEAR(angle_between(track_made_good_rad(app.telemetry().command.heading_rad,
+                                                  p.mission.cruise_speed_mps, c.flow_mps),
+                              to_goal),
+                0.0, 1e-9);
+  }
 }
 
 TEST_F(AppTest, TasksRunAtTheirDocumentedRates) {

@@ -1,5 +1,6 @@
 // Every (behaviour, event) pair of the mission state machine, against a matrix written out
-// here independently of firmware/behaviour/transition_table.hpp.
+// here independently of firmware/behaviour/transition_table.hpp; and which behaviours count as
+// searching for the source.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -85,6 +86,21 @@ TEST(TransitionTable, EveryBehaviourAndEventHasADistinctName) {
   EXPECT_EQ(events.size(), kEventCount);
   EXPECT_EQ(std::string(to_string(Behaviour::kReacquire)), "reacquire");
   EXPECT_EQ(std::string(to_string(Behaviour::kTrackOut)), "track_out");
+}
+
+// is_searching(): the vehicle is looking for the source on the way in, in the search and in
+// the three tracking behaviours; not before the start, nor once a source is declared, on the
+// way home or after. Those are exactly the behaviours in which a detection is acted on.
+TEST(TransitionTable, TheSearchingBehavioursAreThoseInWhichADetectionIsActedOn) {
+  const std::set<Behaviour> searching{Behaviour::kTransit, Behaviour::kFindPlume,
+                                      Behaviour::kTrackIn, Behaviour::kTrackOut,
+                                      Behaviour::kReacquire};
+  for (Behaviour b : kAllBehaviours) {
+    EXPECT_EQ(cpt::behaviour::is_searching(b), searching.count(b) == 1) << to_string(b);
+    EXPECT_EQ(cpt::behaviour::is_searching(b),
+              cpt::behaviour::has_transition(b, Event::kDetection))
+        << to_string(b);
+  }
 }
 
 }  // namespace

@@ -179,6 +179,14 @@ INSTANTIATE_TEST_SUITE_P(
                 ParamsError::kInconsistent, "deadline.min_concentration"},
         Refusal{R"({"cloverleaf": {"leaf_length_m": 5}})", ParamsError::kInconsistent,
                 "cloverleaf"},
+        Refusal{R"({"mission": {"area_min_m": [10, 0], "area_max_m": [5, 50]}})",
+                ParamsError::kInconsistent, "mission.area_max_m"},
+        Refusal{R"({"behaviour": {"beta_deg": 30, "cast_deg": 20}})", ParamsError::kInconsistent,
+                "behaviour.cast_deg"},
+        Refusal{R"({"flow": {"window_samples": 4, "min_samples": 5}})",
+                ParamsError::kInconsistent, "flow.min_samples"},
+        Refusal{R"({"waypoint": {"acceptance_radius_m": 10, "passing_radius_m": 5}})",
+                ParamsError::kInconsistent, "waypoint.passing_radius_m"},
         Refusal{R"({"find_plume": {"edge_margin_m": 50}})", ParamsError::kInconsistent,
                 "find_plume.edge_margin_m"},
         Refusal{R"({"find_plume": {"suspected_source_passes": 0}})", ParamsError::kOutOfRange,
@@ -250,6 +258,97 @@ TEST(ParamsTextReader, AValueErrorPointsAtTheValue) {
 TEST(ParamsTextReader, ARuleBetweenKeysSaysWhichRule) {
   const ParamsReadResult r = verdict(R"({"siz": {"n_min": 6, "n_ini": 5}})");
   EXPECT_EQ(std::string_view(r.detail), "must be <= siz.n_ini");
+}
+
+// A rule between keys at its boundary: the file just past it is refused with the rule's key
+// and reason, the file at it (or just inside, for a strict rule) is read. Each pair differs
+// only in the value the rule is about, so a rule checked the wrong way round, with the wrong
+// comparison or not at all is caught: without the rule the refused file would still be
+// refused, but only by the catch-all at the end of the table, which names no key.
+struct RuleBoundary {
+  const char* refused;
+  const char* accepted;
+  const char* key;
+  const char* detail;
+};
+
+class ParamsTextReaderRule : public ::testing::TestWithParam<RuleBoundary> {};
+
+TEST_P(ParamsTextReaderRule, RefusesPastItsBoundaryNamingTheKeyAndReadsTheBoundary) {
+  const RuleBoundary& b = GetParam();
+  const ParamsReadResult r = verdict(b.refused);
+  EXPECT_EQ(r.error, ParamsError::kInconsistent) << b.refused << ": " << to_string(r.error);
+  EXPECT_EQ(r.key.view(), b.key) << b.refused;
+  EXPECT_EQ(std::string_view(r.detail), b.detail) << b.refused;
+  PayloadParams p;
+  const ParamsReadResult ok = read(b.accepted, p);
+  EXPECT_TRUE(ok.ok()) << b.accepted << ": " << to_string(ok.error) << " " << ok.key.view();
+  EXPECT_EQ(p.validate(), cpt::hal::Status::kOk) << b.accepted;  // what is read, flies
+}
+
+// The operation area's rule is strict on both axes. The lanes' edge margin is 0 here so that
+// a sliver of an area is not refused by the edge-margin rule, which comes after it.
+INSTANTIATE_TEST_SUITE_P(
+    Boundaries, ParamsTextReaderRule,
+    ::testing::Values(
+        RuleBoundary{R"({"mission": {"area_min_m": [100, -50], "area_max_m": [100, 50]},
+                         "find_plume": {"edge_margin_m": 0}})",
+                     R"({"mission": {"area_min_m": [99.999, -50], "area_max_m": [100, 50]},
+                         "find_plume": {"edge_margin_m": 0}})",
+                     "mission.area_max_m", "must be above and right of mission.area_min_m"},
+        RuleBoundary{R"({"mission": {"area_min_m": [0, 50], "area_max_m": [100, 50]},
+                         "find_plume": {"edge_margin_m": 0}})",
+                     R"({"mission": {"area_min_m": [0, 49.999], "area_max_m": [100, 50]},
+                         "find_plume": {"edge_margin_m": 0}})",
+                     "mission.area_max_m", "must be above and right of mission.area_min_m"},
+        // Corners given the wrong way round: the same two x values, swapped.
+        RuleBoundary{R"({"mission": {"area_min_m": [10, 0], "area_max_m": [5, 50]},
+                         "find_plume": {"edge_margin_m": 0}})",
+                     R"({"mission": {"area_min_m": [5, 0], "area_max_m": [10, 50]},
+                         "find_plume": {"edge_margin_m": 0}})",
+                     "mission.area_max_m", "must be above and right of mission.area_min_m"},
+        // Track-Out's counter-turn must be wider than Track-In's offset (strict).
+        RuleBoundary{R"({"behaviour": {"beta_deg": 30, "cast_deg": 30}})",
+                     R"({"behaviour": {"beta_deg": 30, "cast_deg": 30.001}})",
+                     "behaviour.cast_deg", "must exceed behaviour.beta_deg"},
+        RuleBoundary{R"({"flow": {"window_samples": 4, "min_samples": 5}})",
+                     R"({"flow": {"window_samples": 4, "min_samples": 4}})",
+                     "flow.min_samples", "must be <= flow.window_samples"},
+        RuleBoundary{R"({"waypoint": {"acceptance_radius_m": 10, "passing_radius_m": 9.999}})",
+                     R"({"waypoint": {"acceptance_radius_m": 10, "passing_radius_m": 10}})",
+                     "waypoint.passing_radius_m", "must be >= waypoint.acceptance_radius_m"}));
+
+// The last rule of the table (key "") refuses whatever PayloadParams::validate() refuses that
+// no rule above it names. No file read over parameters that validate() accepts can reach it:
+// every key's range lies inside its field's range in validate() (cast_deg 90, the top of its
+// range, converts to exactly pi/2, which validate() still accepts), and every check in
+// validate() that ties fields together has a rule of its own above (the LCDP queue's capacity
+// is n_ini's range). The reader checks the whole set, though, not only the keys the file
+// names: parameters already broken before the file is read (set in code, not by a file) reach
+// the catch-all, whatever the file, until a file mends them.
+TEST(ParamsTextReader, ParametersBrokenWhereNoRuleNamesAreRefusedByTheCatchAll) {
+  PayloadParams p;
+  p.behaviour.navigation_timeout_s = 0.0;  // validate() refuses it; the file does not set it
+  p.siz.eps_f_m = 31.0;
+  ASSERT_NE(p.validate(), cpt::hal::Status::kOk);
+  const ParamsReadResult r = read(R"({"siz": {"eps_f_m": 12}})", p);
+  EXPECT_EQ(r.error, ParamsError::kInconsistent) << to_string(r.error);
+  EXPECT_EQ(r.key.view(), "");
+  EXPECT_EQ(std::string_view(r.detail), "the firmware parameters are inconsistent");
+  EXPECT_EQ(p.siz.eps_f_m, 31.0);  // refused: nothing applied
+  EXPECT_EQ(p.behaviour.navigation_timeout_s, 0.0);
+  // A file that sets the broken field is read, and the other keys with it.
+  ASSERT_TRUE(read(R"({"siz": {"eps_f_m": 12}, "behaviour": {"navigation_timeout_s": 5}})", p)
+                  .ok());
+  EXPECT_EQ(p.siz.eps_f_m, 12.0);
+  EXPECT_EQ(p.behaviour.navigation_timeout_s, 5.0);
+  EXPECT_EQ(p.validate(), cpt::hal::Status::kOk);
+  // Cast at the top of its range: the one key whose unit conversion lands on validate()'s
+  // bound. It is read, so the catch-all is not reached through it.
+  PayloadParams widest;
+  ASSERT_TRUE(read(R"({"behaviour": {"cast_deg": 90}})", widest).ok());
+  EXPECT_EQ(widest.behaviour.cast_rad, std::numbers::pi / 2.0);
+  EXPECT_EQ(widest.validate(), cpt::hal::Status::kOk);
 }
 
 // As the simulator's reader (nlohmann) decodes them, so does this one.

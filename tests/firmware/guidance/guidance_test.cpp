@@ -29,7 +29,8 @@ void expect_at(Vec2 got, Vec2 want) {
   EXPECT_NEAR(got.y, want.y, 1e-9);
 }
 
-TEST(Cloverleaf, FirstLeafPointsDownFlowAndEveryLeafIsLongerThanTheTurningRadius) {
+// (The next test checks the length of every leaf.)
+TEST(Cloverleaf, FirstLeafPointsDownFlowAtTheLeafLengthAndReturnsToTheCentre) {
   CloverleafPlanner p;
   CloverleafParams params;
   ASSERT_EQ(p.configure(params), Status::kOk);
@@ -41,7 +42,6 @@ TEST(Cloverleaf, FirstLeafPointsDownFlowAndEveryLeafIsLongerThanTheTurningRadius
   const Vec2 out = far - centre;
   EXPECT_NEAR(std::atan2(out.y, out.x), 0.0, 1e-12);  // down-flow
   EXPECT_NEAR(norm(out), params.leaf_length_m, 1e-9);
-  EXPECT_GT(norm(out), params.turning_radius_m);
   p.advance();
   ASSERT_EQ(p.current(back), Status::kOk);
   EXPECT_EQ(back, centre);  // each leaf returns to the centre
@@ -57,6 +57,8 @@ TEST(Cloverleaf, LeavesAreEvenlySpacedAndThePatternRepeatsNRe) {
   while (!p.done()) {
     Vec2 far, back;
     ASSERT_EQ(p.current(far), Status::kOk);
+    // Every leaf is leaf_length_m long, not only the first.
+    EXPECT_NEAR(norm(far), params.leaf_length_m, 1e-9) << axes.size();
     p.advance();
     ASSERT_EQ(p.current(back), Status::kOk);
     EXPECT_EQ(back, (Vec2{0, 0}));
@@ -112,6 +114,118 @@ TEST(Cloverleaf, ParametersThatTheVehicleCannotFlyAreRejected) {
   CloverleafPlanner planner;
   Vec2 w;
   EXPECT_EQ(planner.current(w), Status::kNoData);  // not started
+}
+
+// Each bound of CloverleafParams, just past it (refused) and at it (accepted).
+TEST(Cloverleaf, EachParameterIsRefusedJustPastItsRangeAndAcceptedAtItsEdge) {
+  const auto with = [](auto change) {
+    CloverleafParams p;
+    change(p);
+    return p.validate();
+  };
+  // At most 8 leaves, at most 10 repetitions.
+  EXPECT_EQ(with([](CloverleafParams& p) { p.leaves = 8; }), Status::kOk);
+  EXPECT_EQ(with([](CloverleafParams& p) { p.leaves = 9; }), Status::kInvalidArgument);
+  EXPECT_EQ(with([](CloverleafParams& p) { p.repetitions = 10; }), Status::kOk);
+  EXPECT_EQ(with([](CloverleafParams& p) { p.repetitions = 11; }), Status::kInvalidArgument);
+  EXPECT_EQ(with([](CloverleafParams& p) { p.repetitions = 1; }), Status::kOk);
+  // The turning radius is positive and finite; any positive one shorter than the leaf will do.
+  EXPECT_EQ(with([](CloverleafParams& p) { p.turning_radius_m = 1e-9; }), Status::kOk);
+  for (const double bad : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    EXPECT_EQ(with([bad](CloverleafParams& p) { p.turning_radius_m = bad; }),
+              Status::kInvalidArgument)
+        << bad;
+  }
+  // A leaf is at most 1000 m long, and finite.
+  EXPECT_EQ(with([](CloverleafParams& p) { p.leaf_length_m = 1000.0; }), Status::kOk);
+  EXPECT_EQ(with([](CloverleafParams& p) { p.leaf_length_m = std::nextafter(1000.0, 2000.0); }),
+            Status::kInvalidArgument);
+  EXPECT_EQ(with([](CloverleafParams& p) {
+              p.leaf_length_m = std::numeric_limits<double>::infinity();
+            }),
+            Status::kInvalidArgument);
+  // ... and longer than the turning radius, however little.
+  EXPECT_EQ(with([](CloverleafParams& p) {
+              p.leaf_length_m = std::nextafter(p.turning_radius_m, 1000.0);
+            }),
+            Status::kOk);
+  // The last leaf can be the first one flown.
+  EXPECT_EQ(with([](CloverleafParams& p) {
+              p.first_leaf = static_cast<std::uint8_t>(p.leaves - 1);
+            }),
+            Status::kOk);
+}
+
+TEST(Cloverleaf, ARefusedConfigurationKeepsThePatternBeingFlown) {
+  CloverleafPlanner p;
+  CloverleafParams params;
+  params.leaf_length_m = 30.0;
+  params.leaves = 3;
+  params.repetitions = 1;
+  ASSERT_EQ(p.configure(params), Status::kOk);
+  p.start({0, 0}, 0.0);
+  p.advance();
+  p.advance();  // on the second leaf
+  CloverleafParams bad;
+  bad.leaves = 9;
+  EXPECT_EQ(p.configure(bad), Status::kInvalidArgument);
+  EXPECT_EQ(p.params().leaf_length_m, 30.0);
+  EXPECT_EQ(p.params().leaves, 3u);
+  EXPECT_EQ(p.params().repetitions, 1u);
+  EXPECT_EQ(p.total(), 6u);
+  EXPECT_EQ(p.index(), 2u);
+  Vec2 far;
+  ASSERT_EQ(p.current(far), Status::kOk);  // still under way, on the old second leaf
+  expect_at(far, 30.0 * unit(2 * kPi / 3));
+}
+
+TEST(Cloverleaf, AdvancingPastTheEndStaysAtTheEnd) {
+  CloverleafPlanner p;
+  CloverleafParams params;
+  params.repetitions = 1;
+  ASSERT_EQ(p.configure(params), Status::kOk);
+  p.start({0, 0}, 0.0);
+  for (unsigned i = 0; i < p.total(); ++i) {
+    EXPECT_EQ(p.index(), i);
+    p.advance();
+  }
+  ASSERT_TRUE(p.done());
+  for (int extra = 0; extra < 3; ++extra) p.advance();  // a waypoint "reached" again
+  EXPECT_EQ(p.index(), p.total());
+  EXPECT_TRUE(p.done());
+  Vec2 w;
+  EXPECT_EQ(p.current(w), Status::kNoData);
+}
+
+TEST(Cloverleaf, StartingAgainMidPatternBeginsAtTheDownFlowLeafOfTheNewCentre) {
+  CloverleafPlanner p;
+  CloverleafParams params;
+  ASSERT_EQ(p.configure(params), Status::kOk);
+  p.start({0, 0}, 0.0);
+  for (int i = 0; i < 3; ++i) p.advance();  // out on the second leaf
+  ASSERT_EQ(p.index(), 3u);
+  p.start({40, 10}, kPi / 2);  // a new LCDP, the flow now toward +y
+  EXPECT_EQ(p.index(), 0u);
+  EXPECT_FALSE(p.done());
+  Vec2 far;
+  ASSERT_EQ(p.current(far), Status::kOk);
+  expect_at(far, {40, 10 + params.leaf_length_m});  // down-flow of the new centre
+}
+
+TEST(Cloverleaf, ANewConfigurationEndsTheCastUntilTheNextStart) {
+  CloverleafPlanner p;
+  ASSERT_EQ(p.configure(CloverleafParams{}), Status::kOk);
+  p.start({0, 0}, 0.0);
+  p.advance();
+  CloverleafParams longer;
+  longer.leaf_length_m = 25.0;
+  ASSERT_EQ(p.configure(longer), Status::kOk);
+  EXPECT_EQ(p.index(), 0u);
+  Vec2 w;
+  EXPECT_EQ(p.current(w), Status::kNoData);  // no cast until one is started
+  p.start({0, 0}, 0.0);
+  ASSERT_EQ(p.current(w), Status::kOk);
+  expect_at(w, {25.0, 0});
 }
 
 TEST(FindPlume, LanesCrossTheFlowAndWorkUpFlowInsideTheArea) {
@@ -531,6 +645,72 @@ TEST(WaypointFollower, SteersAtTheGoalAndAcceptsItInsideTheRadius) {
   EXPECT_FALSE(reached);
   (void)f.heading({8, 8}, reached);
   EXPECT_TRUE(reached);
+}
+
+// The passing radius may equal the acceptance radius but not be smaller; both are finite and
+// the acceptance radius positive.
+TEST(WaypointParams, ValidationRefusesEachBadRadiusAndAcceptsTheBoundaries) {
+  const auto radii = [](double acceptance, double passing) {
+    WaypointParams p;
+    p.acceptance_radius_m = acceptance;
+    p.passing_radius_m = passing;
+    return p.validate();
+  };
+  EXPECT_EQ(WaypointParams{}.validate(), Status::kOk);
+  EXPECT_EQ(radii(4.0, 4.0), Status::kOk);
+  EXPECT_EQ(radii(4.0, std::nextafter(4.0, 0.0)), Status::kInvalidArgument);
+  EXPECT_EQ(radii(1e-9, 12.0), Status::kOk);
+  EXPECT_EQ(radii(0.0, 12.0), Status::kInvalidArgument);
+  EXPECT_EQ(radii(-1.0, 12.0), Status::kInvalidArgument);
+  const double nan = std::nan("");
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(radii(nan, 12.0), Status::kInvalidArgument);
+  EXPECT_EQ(radii(inf, inf), Status::kInvalidArgument);
+  EXPECT_EQ(radii(4.0, nan), Status::kInvalidArgument);
+  EXPECT_EQ(radii(4.0, inf), Status::kInvalidArgument);
+}
+
+TEST(WaypointFollower, ARefusedConfigurationKeepsTheRadiiInUse) {
+  WaypointFollower f;
+  WaypointParams tight;
+  tight.acceptance_radius_m = 2.0;
+  tight.passing_radius_m = 2.0;
+  ASSERT_EQ(f.configure(tight), Status::kOk);
+  WaypointParams bad;
+  bad.acceptance_radius_m = 10.0;  // would accept the goal below from 3 m
+  bad.passing_radius_m = 5.0;      // but passes it closer than it accepts it
+  EXPECT_EQ(f.configure(bad), Status::kInvalidArgument);
+  f.set_goal({0, 0});
+  bool reached = true;
+  (void)f.heading({3, 0}, reached);
+  EXPECT_FALSE(reached);  // still the 2 m radius
+  (void)f.heading({1.5, 0}, reached);
+  EXPECT_TRUE(reached);
+}
+
+// The application sets the goal on every control step: setting the same goal again must not
+// forget how close the vehicle came, or a goal passed within the passing radius would never
+// be accepted.
+TEST(WaypointFollower, TheSameGoalAgainKeepsTheClosestApproachAndANewOneForgetsIt) {
+  WaypointFollower f;
+  ASSERT_EQ(f.configure(WaypointParams{}), Status::kOk);
+  f.set_goal({0, 0});
+  bool reached = true;
+  (void)f.heading({8, 0}, reached);  // 8 m: inside the 12 m passing radius, outside 4 m
+  EXPECT_FALSE(reached);
+  f.set_goal({0, 0});
+  EXPECT_EQ(f.goal(), (Vec2{0, 0}));
+  (void)f.heading({9, 0}, reached);  // receding from 8 m: passed
+  EXPECT_TRUE(reached);
+  // The same approach, but the goal moved in between: the 8 m belonged to the old goal.
+  WaypointFollower g;
+  ASSERT_EQ(g.configure(WaypointParams{}), Status::kOk);
+  g.set_goal({0, 0});
+  (void)g.heading({8, 0}, reached);
+  g.set_goal({0, 0.25});
+  EXPECT_TRUE(g.has_goal());
+  (void)g.heading({9, 0}, reached);
+  EXPECT_FALSE(reached);
 }
 
 TEST(WaypointFollower, AcceptsAGoalItPassesCloseByInsteadOfCirclingIt) {

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstdint>
+#include <limits>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -114,11 +117,72 @@ TEST_F(SchedulerTest, CountsOverrunsAndExecutionTimes) {
   EXPECT_EQ(sched.counters(0).runs, 2u);
 }
 
+// The time run_once() is given says which tasks are due; how long a task took is read from
+// the HAL clock around it. Here the clock runs far ahead of the loop's time, as it would if
+// the loop passed a stale time: the costs measured are still the tasks' own.
 TEST_F(SchedulerTest, TasksAreTimedWithTheHalClock) {
   rec.cost_us = {0, 0, 7'000};
-  (void)tick(0);
+  clock.now = 123'456;
+  EXPECT_EQ(sched.run_once(0), 2u);
+  EXPECT_EQ(rec.calls, (std::vector<std::string>{"0@0", "2@0"}));  // given the loop's time
   EXPECT_EQ(sched.counters(2).last_us, 7'000u);
   EXPECT_EQ(sched.counters(2).overruns, 1u);
+  EXPECT_EQ(sched.counters(0).last_us, 0u);
+  rec.cost_us = {400, 0, 0};
+  clock.now = 9'000'000;
+  EXPECT_EQ(sched.run_once(10'000), 2u);  // fast and mid
+  EXPECT_EQ(sched.counters(0).last_us, 400u);
+  EXPECT_EQ(sched.counters(0).overruns, 0u);
+}
+
+// A one-task table whose task steps the HAL clock back while it runs (a clock corrected
+// under it): the run is timed as taking no time, not as the 2^64 - 5000 us the unsigned
+// difference would give.
+void steps_clock_back(Recorder& r, std::uint64_t now_us) {
+  r.calls.push_back("back@" + std::to_string(now_us));
+  r.clock->now -= 5'000;
+}
+constexpr std::array<TaskSpec<Recorder>, 1> kSteppingBackTable{{
+    {"back", 10'000, 1'000, 0, &steps_clock_back},
+}};
+static_assert(cpt::sched::is_valid_task_table<Recorder>(kSteppingBackTable));
+
+TEST(Scheduler, AClockSteppingBackDuringATaskTimesItAsTakingNoTime) {
+  FakeClock clock;
+  Recorder rec{&clock, {}, {}};
+  Scheduler<Recorder, 1> sched{kSteppingBackTable, clock, rec};
+  clock.now = 20'000;
+  EXPECT_EQ(sched.run_once(20'000), 1u);
+  EXPECT_EQ(rec.calls, (std::vector<std::string>{"back@20000"}));
+  EXPECT_EQ(clock.now, 15'000u);
+  EXPECT_EQ(sched.counters(0).runs, 1u);
+  EXPECT_EQ(sched.counters(0).last_us, 0u);
+  EXPECT_EQ(sched.counters(0).worst_us, 0u);
+  EXPECT_EQ(sched.counters(0).overruns, 0u);
+  // Only the loop's time counts for clock faults: 30 ms is after 20 ms.
+  EXPECT_EQ(sched.run_once(30'000), 1u);
+  EXPECT_EQ(sched.clock_faults(), 0u);
+}
+
+// A task late by more releases than a 32-bit counter holds (a loop stalled for 1.4 years of
+// 10 ms releases, or a clock that jumped): the count stops at its maximum instead of
+// wrapping round to a small number.
+TEST_F(SchedulerTest, SkippedReleasesSaturateInsteadOfWrapping) {
+  constexpr std::uint64_t kPeriod = 10'000;  // fast
+  constexpr std::uint32_t kMax = std::numeric_limits<std::uint32_t>::max();
+  (void)tick(0);
+  // Released at 10 ms; kMax - 1 whole periods late: counted exactly.
+  const std::uint64_t late = kPeriod + (kMax - 1ull) * kPeriod;
+  (void)tick(late);
+  EXPECT_EQ(sched.counters(0).slips, 1u);
+  EXPECT_EQ(sched.counters(0).skipped_releases, kMax - 1u);
+  EXPECT_EQ(sched.next_release_us(0), late + kPeriod);
+  // Two more missed: kMax + 1 in all, held at kMax.
+  (void)tick(late + 3 * kPeriod);
+  EXPECT_EQ(sched.counters(0).slips, 2u);
+  EXPECT_EQ(sched.counters(0).skipped_releases, kMax);
+  EXPECT_EQ(sched.counters(0).runs, 3u);
+  EXPECT_EQ(sched.next_release_us(0), late + 4 * kPeriod);
 }
 
 TEST_F(SchedulerTest, AClockSteppingBackwardsRunsNothingAndIsCounted) {
@@ -144,7 +208,17 @@ TEST(TaskTable, ValidationRejectsUnusableEntries) {
   static_assert(!cpt::sched::is_valid_task_table<Recorder>(phase_too_big));
   static_assert(!cpt::sched::is_valid_task_table<Recorder>(no_function));
   static_assert(!cpt::sched::is_valid_task_table<Recorder>(no_name));
-  SUCCEED();
+  // A table with no task at all is refused too (a firmware that schedules nothing).
+  static_assert(!cpt::sched::is_valid_task_timing<Recorder>(std::span<const Spec>{}));
+  static_assert(!cpt::sched::is_valid_task_table<Recorder>(std::span<const Spec>{}));
+  // The edges that are still usable: a phase one microsecond inside the period, a budget and
+  // a period of one microsecond.
+  constexpr std::array<Spec, 1> last_phase{{{"t", 10, 1, 9, &task0}}};
+  constexpr std::array<Spec, 1> shortest{{{"t", 1, 1, 0, &task0}}};
+  static_assert(cpt::sched::is_valid_task_table<Recorder>(last_phase));
+  static_assert(cpt::sched::is_valid_task_table<Recorder>(shortest));
+  // Every check above is made when this file compiles: a wrong verdict fails the build, so the
+  // test has nothing left to check when it runs.
 }
 
 }  // namespace

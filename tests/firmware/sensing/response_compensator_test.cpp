@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -127,15 +128,29 @@ TEST(SensingResponseCompensator, ResetForgetsThePreviousReading) {
   EXPECT_EQ(c.update(3e9, kInterval_us, kTau_s, kMaxGap_us), 3e9);
 }
 
-TEST(SensingResponseCompensator, TheSameReadingsGiveTheSameEstimatesBitForBit) {
-  ResponseCompensator a;
-  ResponseCompensator b;
+// A response time other than the fluorometer's and readings a millisecond or two late, as a
+// real sample clock gives them: every estimate is the concentration fed to the independent lag
+// model, to within a part in 1e9: the compensator uses each reading's own interval.
+TEST(SensingResponseCompensator, EveryEstimateOverUnevenIntervalsIsTheConcentrationBehindIt) {
+  constexpr double kTau = 0.37;
+  ResponseCompensator c;
   std::uint64_t t = 0;
+  double reading = 0.0;
+  double largest_lag = 0.0;  // how far the readings trail the concentration
   for (int i = 0; i < 200; ++i) {
-    const double reading = 1e9 * (1.0 + std::sin(0.3 * i));
-    EXPECT_EQ(a.update(reading, t, 0.37, kMaxGap_us), b.update(reading, t, 0.37, kMaxGap_us));
-    t += kInterval_us + static_cast<std::uint64_t>(i % 3) * 1'000;
+    const double concentration = 1e9 * (1.0 + std::sin(0.3 * i));
+    if (i == 0) {
+      reading = concentration;  // settled: the first reading passes through, and is the truth
+    } else {
+      const std::uint64_t interval_us = kInterval_us + static_cast<std::uint64_t>(i % 3) * 1'000;
+      t += interval_us;
+      reading = lagged(reading, concentration, static_cast<double>(interval_us) * 1e-6, kTau);
+    }
+    largest_lag = std::max(largest_lag, std::abs(reading - concentration));
+    EXPECT_NEAR(c.update(reading, t, kTau, kMaxGap_us), concentration, 1.0) << "reading " << i;
   }
+  // The lag is large, so passing the readings through (or a wrong gain) could not pass.
+  EXPECT_GT(largest_lag, 1e8);
 }
 
 }  // namespace

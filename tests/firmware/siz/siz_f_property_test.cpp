@@ -158,6 +158,7 @@ TEST(SizFProperty, RotatingPointsAndFlowTogetherChangesNoDecision) {
 TEST(SizFProperty, TranslatingAllPointsChangesNoDecision) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> shift(-500.0, 500.0);
+  int declared = 0;
   for (int i = 0; i < 1'000; ++i) {
     const Case c = random_case(rng);
     Case moved = c;
@@ -169,8 +170,15 @@ TEST(SizFProperty, TranslatingAllPointsChangesNoDecision) {
     ASSERT_EQ(r0.kept, r1.kept) << "case " << i;
     if (r0.declared) {
       ASSERT_EQ(r0.source_sequence, r1.source_sequence) << "case " << i;
+      // The source moves with the points (the same LCDP, so by exactly the translation, up to
+      // the rounding of adding t).
+      const Vec2 expect = r0.source_m + t;
+      ASSERT_NEAR(r1.source_m.x, expect.x, 1e-9) << "case " << i;
+      ASSERT_NEAR(r1.source_m.y, expect.y, 1e-9) << "case " << i;
+      ++declared;
     }
   }
+  EXPECT_GT(declared, 100);  // the source check above ran
 }
 
 }  // namespace

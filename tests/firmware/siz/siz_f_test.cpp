@@ -108,10 +108,19 @@ TEST(SizF, AnEmptyQueueDeclaresNothing) {
   EXPECT_EQ(r.n_all, 0);
 }
 
-TEST(SizF, ExactlyNMinKeptDeclares) {
-  const auto r = evaluate({{0, 0}, {1, 0}, {2, 0}, {100, 0}}, kFlowEast, params(5, 4, 3));
-  EXPECT_TRUE(r.declared);
+TEST(SizF, ExactlyNMinKeptAfterSeveralDropsDeclaresAndOneMoreNeededDoesNot) {
+  // Three outliers go one per round: (60, 0) at 48 m from the mean of all six, then (-30, 0)
+  // at 34 m, then (10, 40) at 30 m; the three left lie within 1 m of their mean (11, 0).
+  const std::initializer_list<Vec2> points{{10, 0}, {60, 0}, {11, 0}, {-30, 0}, {12, 0}, {10, 40}};
+  const auto r = evaluate(points, kFlowEast, params(5, 6, 3));
+  EXPECT_EQ(r.outcome, SizOutcome::kDeclared);
   EXPECT_EQ(r.kept, 3);
+  EXPECT_EQ(r.source_m, (Vec2{10, 0}));
+  // With N_min = 4 the round with four left still drops (10, 40), and three are too few.
+  const auto one_more = evaluate(points, kFlowEast, params(5, 6, 4));
+  EXPECT_EQ(one_more.outcome, SizOutcome::kNoCluster);
+  EXPECT_FALSE(one_more.declared);
+  EXPECT_EQ(one_more.kept, 3);
 }
 
 TEST(SizF, FewerThanNMinLeftDeclaresNothing) {
