@@ -246,8 +246,6 @@ double PayloadApp::current_upflow(std::uint64_t now_us) {
   if (f.valid) {
     upflow_rad_ = f.upflow_rad;
     has_upflow_ = true;
-  } else {
-    sensing::saturating_increment(telemetry_.control_steps_without_flow);
   }
   return last_upflow();
 }
@@ -370,6 +368,9 @@ hal::Vec2 PayloadApp::goal_for_behaviour(hal::Vec2 p, bool& waypoint_goal) const
 void PayloadApp::steer(std::uint64_t now_us) {
   const Behaviour b = machine_.behaviour;
   (void)current_upflow(now_us);
+  // Counted here, once a control step: the step's other reads of the estimate (an LCDP, a
+  // cloverleaf, a search starting) are not more steps without it.
+  if (!telemetry_.flow.valid) sensing::saturating_increment(telemetry_.control_steps_without_flow);
   hal::VehicleCommand cmd{};
   cmd.time_us = now_us;
   cmd.heading_rad = navigation_.heading_rad;
