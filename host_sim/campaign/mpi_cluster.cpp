@@ -22,11 +22,13 @@ class MpiCluster final : public Cluster {
       if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) {
         throw ClusterError("MPI_Init_thread failed");
       }
-      owns_mpi_ = true;
-      // With fewer than FUNNELED, MPI may misbehave with other threads in the process.
+      // With fewer than FUNNELED, MPI may misbehave with other threads in the process. This
+      // object is never made then, so its destructor would not finalise what was started.
       if (provided < MPI_THREAD_FUNNELED) {
+        MPI_Finalize();
         throw ClusterError("the MPI library does not support MPI_THREAD_FUNNELED");
       }
+      owns_mpi_ = true;
     }
     MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
     MPI_Comm_size(MPI_COMM_WORLD, &size_);

@@ -99,8 +99,7 @@ void run_campaign_command(const CampaignOptions& o, const MissionFactory& factor
   const std::uint64_t seed = parse_u64(o.seed, "--seed");
   const cg::ProgressStyle style = parse_style(o.progress);
   const bool json_to_stdout = o.json == "-";
-  // --json - is stdout, no file; as both, "-" is refused all the same (the CSV would go to a
-  // file named "-").
+  // --json - is stdout, no file (--csv - was refused with the options).
   const std::string json_path = json_to_stdout ? "" : o.json;
   if (!o.csv.empty() && o.csv == o.json) throw CommandError("--csv and --json name the same file");
   refuse_same_file({"--csv", o.csv},
@@ -214,6 +213,7 @@ void add_campaign_command(CLI::App& app, MissionFactory factory) {
       ->capture_default_str();
   cmd->callback([options, factory = std::move(factory), cmd] {
     refuse_empty_file_names(*cmd, {"--scenario", "--params", "--csv", "--json"});
+    refuse_dash_file_names(*cmd, {"--csv"});
     run_campaign_command(*options, factory);
   });
 }

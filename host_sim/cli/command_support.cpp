@@ -41,6 +41,17 @@ void refuse_empty_file_names(const CLI::App& cmd, std::initializer_list<const ch
   }
 }
 
+void refuse_dash_file_names(const CLI::App& cmd, std::initializer_list<const char*> options) {
+  for (const char* name : options) {
+    for (const std::string& value : cmd.get_option(name)->results()) {
+      if (value == "-") {
+        throw CommandError(std::string(name) + ": '-' is not stdout here (only campaign --json "
+                           "prints there); write ./- for a file named '-'");
+      }
+    }
+  }
+}
+
 std::uint64_t parse_u64(const std::string& text, const char* option) {
   std::uint64_t v = 0;
   const char* end = text.data() + text.size();

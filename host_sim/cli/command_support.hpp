@@ -20,6 +20,11 @@ namespace cpt::sim {
 // defaults, or write nothing).
 void refuse_empty_file_names(const CLI::App& cmd, std::initializer_list<const char*> options);
 
+// A CommandError "OPTION: '-' is not stdout here ..." when any of `options` of `cmd` was given
+// as "-": only campaign's --json prints on stdout, and elsewhere a user who wrote "-" meant
+// that, not a file named "-" (write "./-" for one).
+void refuse_dash_file_names(const CLI::App& cmd, std::initializer_list<const char*> options);
+
 // `text` as an unsigned 64-bit integer (all of it); otherwise a CommandError naming `option`.
 std::uint64_t parse_u64(const std::string& text, const char* option);
 

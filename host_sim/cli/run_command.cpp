@@ -137,6 +137,7 @@ void add_run_command(CLI::App& app) {
                 "home_reached, mission_time_s");
   cmd->callback([o, cmd] {
     refuse_empty_file_names(*cmd, {"--scenario", "--params", "--svg", "--csv"});
+    refuse_dash_file_names(*cmd, {"--svg", "--csv"});
     run(*o);
   });
 }

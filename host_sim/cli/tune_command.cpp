@@ -524,6 +524,7 @@ void add_tune_command(CLI::App& app) {
       ->type_name("V");
   cmd->callback([a, cmd] {
     refuse_empty_file_names(*cmd, {"--scenario", "--params", "--out", "--trace"});
+    refuse_dash_file_names(*cmd, {"--out", "--trace"});
     run_tune(*a);
   });
 }

@@ -181,6 +181,11 @@ TEST(CampaignCli, BadArgumentsAreRejected) {
   expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--json", "/nonexistent/dir/s.json"})),
                   "/nonexistent/dir/s.json");
   expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--csv", "same", "--json", "same"})), "same file");
+  // Only --json - is stdout; --csv - was a file named "-" (and with --json - "the same file").
+  for (const char* json : {"-", "s.json"}) {
+    expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--csv", "-", "--json", json})),
+                    "--csv: '-' is not stdout here");
+  }
   expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--scenario", "/nonexistent/scenario.json"})),
                   "/nonexistent/scenario.json");
   expect_rejected(run_cpt_sim(campaign({"--runs", "5", "--params", "/nonexistent/params.json"})),

@@ -249,6 +249,7 @@ TEST(TuningCli, BadInputIsRefusedBeforeAnythingFlies) {
                   "--runs: '0x2' is not a plain decimal integer");
   expect_rejected({"--param", "siz.n_min", "--jobs", "+1"},
                   "--jobs: '+1' is not a plain decimal integer");
+  expect_rejected({"--param", "siz.n_min", "--trace", "-"}, "--trace: '-' is not stdout here");
   expect_rejected({"--param", "siz.n_min", "--validate-runs", "01"},
                   "--validate-runs: '01' is not a plain decimal integer");
 }

@@ -137,6 +137,17 @@ TEST(RunCli, AFailingMissionLeavesEarlierFilesAsTheyWere) {
   EXPECT_EQ(read_text_file(svg), "an earlier figure\n");
 }
 
+// "-" is not stdout for the figure or the trace, nor a file named "-" unless written ./-.
+TEST(RunCli, ADashIsNotAFileName) {
+  for (const char* option : {"--csv", "--svg"}) {
+    const auto r = run_cpt_sim({"run", option, "-"});
+    EXPECT_EQ(r.status, 2) << option;
+    EXPECT_TRUE(r.out.empty()) << option << ": " << r.out;
+    EXPECT_NE(r.err.find(std::string(option) + ": '-' is not stdout here"), std::string::npos)
+        << r.err;
+  }
+}
+
 // --seed is read as campaign's and tune's are: all of it, decimal, 0 .. 2^64 - 1. CLI11 alone
 // turned -1 into 2^64 - 1, saturated 2^64 to it and read 0x10 as 16.
 TEST(RunCli, TheSeedIsAnUnsigned64BitDecimalInteger) {
