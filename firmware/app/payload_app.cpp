@@ -191,10 +191,22 @@ void PayloadApp::check_near_source(std::uint64_t now_us) {
 
 void PayloadApp::declare_source(hal::Vec2 source_m, DeclaredBy rule, std::uint64_t now_us) {
   if (telemetry_.source_declared) return;
+  // T_max bounds the declaration itself, not only the behaviour machine's steps: with a T_max
+  // off the control grid a rule could fire after it, before the step that sees it, and the
+  // report would call the source found in time.
+  if (!within_t_max(now_us)) {
+    sensing::saturating_increment(telemetry_.declarations_after_t_max);
+    return;
+  }
   telemetry_.source_declared = true;
   telemetry_.source_m = source_m;
   telemetry_.declared_at_us = now_us;
   telemetry_.declared_by = rule;
+}
+
+bool PayloadApp::within_t_max(std::uint64_t now_us) const {
+  const std::uint64_t start_us = machine_.mission_start_us;
+  return now_us >= start_us && now_us - start_us <= seconds_to_us(params_.behaviour.t_max_s);
 }
 
 void PayloadApp::acquire_flow(std::uint64_t now_us) {

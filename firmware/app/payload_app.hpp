@@ -83,6 +83,9 @@ struct Telemetry {
                               // peak (anchor_radius_m)
   siz::DeadlineBasis deadline_basis = siz::DeadlineBasis::kNone;  // what the deadline rule used
   std::uint32_t near_source_rejected_non_finite = 0;  // samples the rule could not place
+  // Declarations a rule made after T_max, refused: the behaviour machine sees T_max only at
+  // its control steps, so with a T_max off their 0.1 s grid a rule could fire in between.
+  std::uint32_t declarations_after_t_max = 0;
   // counted troubles
   std::uint32_t chemical_overruns = 0;  // samples the sensor's queue had no room for (its count)
   // Sensor reads that failed (the device's error: not "nothing new"), per sensor.
@@ -169,6 +172,8 @@ class PayloadApp {
   double siz_flow_dir(double upflow_rad) const;
   // The first declaration stands; later ones (SIZ_F after the rule, say) change nothing.
   void declare_source(hal::Vec2 source_m, DeclaredBy rule, std::uint64_t now_us);
+  // Whether `now_us` is at most T_max after the mission's start.
+  bool within_t_max(std::uint64_t now_us) const;
   void steer(std::uint64_t now_us);
   hal::Vec2 goal_for_behaviour(hal::Vec2 position_m, bool& waypoint_goal) const;
   void send_command(const hal::VehicleCommand& command);

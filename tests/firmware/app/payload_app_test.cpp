@@ -838,6 +838,47 @@ TEST_F(NearSourceAppTest, AStrongSampleWhileSearchingDeclaresTheSourceUpFlowOfIt
   EXPECT_EQ(reports[0].values[3], 0.0);  // no LCDP queued
 }
 
+// The behaviour machine sees T_max only at its control steps, every 0.1 s after the start.
+// With a T_max off that grid (1.25 s: the step that sees it is at 1.3 s) a strong sample in
+// between used to be declared and reported as in time, though the simulator then called the
+// run over time. Such a declaration is refused and counted; the same sample before T_max is
+// declared.
+TEST_F(NearSourceAppTest, ADeclarationAfterTMaxIsRefusedAndCountedBeforeTheStepThatSeesIt) {
+  for (const double strong_from_s : {1.20, 1.26}) {  // three 10 ms samples: one acquire tick
+    cpt::test::FakeHal h;
+    const auto a = std::make_unique<PayloadApp>(h.payload_hal());
+    PayloadParams p = params;
+    p.behaviour.t_max_s = 1.25;
+    ASSERT_EQ(a->configure(p), cpt::hal::Status::kOk);
+    h.run(*a, 0.3, p.mission.home_m, 0.0, 0.0);
+    h.run(*a, 0.3, {95, 40}, 0.0, 0.0);
+    ASSERT_EQ(a->telemetry().behaviour, Behaviour::kFindPlume);
+    const std::uint64_t start_us = a->telemetry().mission_start_us;
+    const auto elapsed_us = [&] { return h.now - start_us; };
+    const auto step = [&](double concentration) {
+      h.now += 10'000;
+      h.sense({30, 5}, 0.0, concentration);
+      a->run_once(h.now);
+    };
+    while (elapsed_us() < static_cast<std::uint64_t>(strong_from_s * 1e6 + 0.5)) step(0.0);
+    for (int i = 0; i < 3; ++i) step(strong());
+    ASSERT_EQ(elapsed_us(), static_cast<std::uint64_t>((strong_from_s + 0.03) * 1e6 + 0.5));
+    const auto& t = a->telemetry();
+    if (strong_from_s < 1.25) {
+      ASSERT_TRUE(t.source_declared);
+      EXPECT_LE(t.declared_at_us - start_us, 1'250'000u);
+      EXPECT_EQ(t.declarations_after_t_max, 0u);
+      continue;
+    }
+    EXPECT_FALSE(t.source_declared);
+    EXPECT_GE(t.declarations_after_t_max, 1u);
+    ASSERT_TRUE(cpt::behaviour::is_searching(t.behaviour));  // the step at 1.3 s is still to come
+    for (int i = 0; i < 2; ++i) step(0.0);  // to 1.31 s
+    EXPECT_EQ(t.behaviour, Behaviour::kReturnHome);
+    EXPECT_TRUE(h.records_of(cpt::hal::LogEvent::kSourceDeclared).empty());
+  }
+}
+
 TEST_F(NearSourceAppTest, TheFirstDeclarationStands) {
   run(0.5, params.mission.home_m);
   run(0.5, {95, 40});
