@@ -19,5 +19,5 @@ cpt_add_test(payload_app_test
   app/cross_target_bits_test.cpp
   LIBS cpt::firmware)
 cpt_add_test(config_test
-  SOURCES config/params_text_reader_test.cpp config/params_blob_test.cpp
+  SOURCES config/params_text_reader_test.cpp config/params_blob_test.cpp config/key_units_test.cpp
   LIBS cpt::firmware)

@@ -1,5 +1,6 @@
 // Scenario files: every key optional, unknown keys / wrong types / out-of-range values are
 // errors naming the key, and what is written reads back to the same scenario.
+#include "firmware/config/key_units.hpp"
 #include "host_sim/mission/scenario_json.hpp"
 #include "host_sim/scenario/firmware_params_json.hpp"
 
@@ -159,6 +160,23 @@ TEST(ScenarioJson, TheDeadlineRuleIsASectionOfItsOwn) {
   EXPECT_EQ(error_of(json::parse(
                 R"({"firmware": {"deadline": {"lead_s": 100}, "behaviour": {"t_max_s": 90}}})")),
             "firmware.deadline.lead_s: must be below behaviour.t_max_s");
+}
+
+// An angle in a file is degrees, in the fields radians: written and read back, every field
+// is the same to the bit (the plain rad * 180 / pi wrote 17.3's radians as 17.299999999999997,
+// which read back an ulp away), for the firmware's angles and the scenario's alike.
+TEST(ScenarioJson, AnglesWrittenAndReadBackAreTheSameRadians) {
+  for (int tenths = 1; tenths <= 900; ++tenths) {  // the cast must exceed beta
+    Scenario s;
+    s.firmware.behaviour.beta_rad = cpt::config::degrees_to_rad(tenths / 20.0);
+    s.firmware.behaviour.cast_rad = cpt::config::degrees_to_rad(tenths / 10.0);
+    s.plume.mean_flow_dir_rad = cpt::config::degrees_to_rad(-tenths / 10.0);
+    const Scenario back =
+        cpt::sim::scenario_from_json(json::parse(cpt::sim::scenario_to_json(s).dump()));
+    EXPECT_EQ(back.firmware.behaviour.beta_rad, s.firmware.behaviour.beta_rad) << tenths;
+    EXPECT_EQ(back.firmware.behaviour.cast_rad, s.firmware.behaviour.cast_rad) << tenths;
+    EXPECT_EQ(back.plume.mean_flow_dir_rad, s.plume.mean_flow_dir_rad) << tenths;
+  }
 }
 
 TEST(ScenarioJson, UnknownKeysAreErrorsNamingThem) {
