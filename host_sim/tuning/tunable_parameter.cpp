@@ -70,6 +70,11 @@ std::vector<TunableParameter> build_catalogue() {
   return out;
 }
 
+// The first step of an integer on a bound whose quarter step would round back onto it, as a
+// fraction of its range (see initial_step in the header): BOBYQA refuses a step above half
+// the range, and one of exactly half may fail its check after it rescales the steps.
+constexpr double kOnBoundIntegerStep = 0.45;
+
 std::string in_quotes(std::string_view s) { return "'" + std::string(s) + "'"; }
 
 double parse_bound(std::string_view text, std::string_view spec) {
@@ -149,7 +154,14 @@ double TunedParameter::initial_step(double start_x) const {
   const double range = search_hi() - search_lo();
   const double quarter = 0.25 * range;
   const double to_bound = std::min(start_x - search_lo(), search_hi() - start_x);
-  if (!(to_bound > 0.0)) return quarter;  // on a bound (or outside): BOBYQA keeps it
+  if (!(to_bound > 0.0)) {  // on a bound (or outside): BOBYQA keeps it and steps inward
+    const double inward = start_x <= search_lo() ? quarter : -quarter;
+    // From 2 in [1, 2] the quarter step reaches 1.75, and twice that 1.5, both 2 again.
+    if (integer() && from_search(start_x + inward) == from_search(start_x)) {
+      return kOnBoundIntegerStep * range;
+    }
+    return quarter;
+  }
   const double step = std::max(0.01 * range, std::min(quarter, to_bound));
   // An integer's first steps must land on its neighbours: from 2 in [1, 3] a step of 0.5
   // reaches 2.5 (3) but 1.5 rounds back to 2, a cache hit that never tries 1.

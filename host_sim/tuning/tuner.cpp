@@ -1,6 +1,7 @@
 #include "host_sim/tuning/tuner.hpp"
 
 #include <array>
+#include <cmath>
 #include <exception>
 #include <map>
 #include <stdexcept>
@@ -42,6 +43,10 @@ const char* describe(nlopt::result r) {
     default: return "converged";
   }
 }
+
+// Whether J `j` beats the best so far, `best`: lower, and a NaN worse than any number. No
+// comparison orders a NaN, so a NaN best would never be beaten.
+bool beats(double j, double best) { return std::isnan(best) ? !std::isnan(j) : j < best; }
 
 // Stop when a step moves every variable by less than this (see tuner.hpp).
 double step_tolerance(const TunedParameter& p) {
@@ -104,7 +109,9 @@ double Loop::objective(const double* x) {
   bool cached = false;
   const EvalResult r = evaluate_values(values, cached);
   record(std::move(values), cached, r);
-  return r.objective;
+  // A NaN J (no valid mission gives one) would leave NLopt's models NaN: it gets the score of
+  // a refused candidate, worse than any flown one.
+  return std::isnan(r.objective) ? options_.invalid_objective : r.objective;
 }
 
 // At the start's own search variable the start's value itself: 10^log10(v) is not always v
@@ -140,7 +147,8 @@ void Loop::record(std::vector<double> values, bool cached, const EvalResult& r) 
   row.values = std::move(values);
   row.cached = cached;
   row.result = r;
-  const bool better = !result_.best_row || r.objective < result_.trace[*result_.best_row].result.objective;
+  const bool better =
+      !result_.best_row || beats(r.objective, result_.trace[*result_.best_row].result.objective);
   if (better) result_.best_row = result_.trace.size();
   row.best_so_far = better ? r.objective : result_.trace[*result_.best_row].result.objective;
   result_.trace.push_back(row);
@@ -183,6 +191,12 @@ TuneResult Loop::run() {
     result_.stop_reason = "max-evals reached";  // unless an evaluation threw: see below
   } catch (const nlopt::roundoff_limited&) {
     result_.stop_reason = "limited by round-off";
+  } catch (const std::exception& e) {
+    // NLopt's own failure: std::runtime_error (NLOPT_FAILURE, e.g. Nelder-Mead's first
+    // simplex too small), std::invalid_argument (NLOPT_INVALID_ARGS) or std::bad_alloc. Keep
+    // what was evaluated; before the first evaluation there is nothing to keep.
+    if (result_.trace.empty()) throw;
+    result_.stop_reason = std::string("NLopt failed: ") + e.what();
   }
   opt_ = nullptr;
   if (error_) {

@@ -15,11 +15,13 @@
 //  3. otherwise, if start-with-values fails PayloadParams::validate(), J = invalid_objective
 //     without calling the evaluation function (a row marked invalid);
 //  4. otherwise J = evaluate(params).
-// The best point is the first with the lowest J among every row.
+// The best point is the first with the lowest J among every row; a NaN J (which no valid
+// mission gives) is worse than any number, and NLopt is given invalid_objective for it.
 //
 // Stopping: after max_evals rows; or earlier when NLopt's steps move every search variable
 // by less than 1e-4 of its range (0.05 for an integer, whose rounded value such steps can
-// hardly change).
+// hardly change); or when NLopt fails (stop_reason "NLopt failed: " and its message), with
+// the rows so far kept.
 //
 // Deterministic: the same inputs give the same trace (NLopt's random generator, used by
 // CRS2, is seeded from TunerOptions::rng_seed before every run), so every MPI rank running
@@ -90,7 +92,9 @@ struct TuneResult {
 // Minimises J over `params` from `start` (its values clamped into the bounds; every other
 // field of `start` is kept in every candidate). Throws TuningError for no parameters or
 // max_evals == 0, and rethrows whatever `evaluate` throws, except campaign::Interrupted,
-// which ends the run with interrupted = true and the best point so far.
+// which ends the run with interrupted = true and the best point so far. An NLopt failure
+// ends the run with the best point so far, unless it comes before the first evaluation
+// (NLopt refusing its arguments): that is thrown, as NLopt's C++ wrapper throws it.
 TuneResult tune(const app::PayloadParams& start, const std::vector<TunedParameter>& params,
                 const EvalFn& evaluate, const TunerOptions& options);
 

@@ -166,6 +166,28 @@ TEST(TuningCatalogue, AnIntegersFirstStepsReachBothNeighbours) {
   EXPECT_DOUBLE_EQ(confirm.initial_step(1.0), 0.5);
 }
 
+// From a bound the quarter step of a small integer range rounds back onto it (6 - 0.5 = 5.5
+// -> 6 in [4, 6]): the optimiser's first steps would never leave the start.
+TEST(TuningCatalogue, AnIntegerOnABoundStepsToAnotherIntegerWhereItsQuarterStepWouldNot) {
+  const TunedParameter n_ini = parse_parameter_spec("siz.n_ini=4:6");
+  const double step = n_ini.initial_step(6.0);
+  EXPECT_DOUBLE_EQ(step, 0.9);  // below half the range, which BOBYQA refuses
+  EXPECT_EQ(n_ini.from_search(6.0 - step), 5.0);
+  EXPECT_EQ(n_ini.from_search(6.0 - 2.0 * step), 4.0);  // BOBYQA's second step from a bound
+  // With a range of 1 no step BOBYQA accepts leaves 2 in [1, 2]; its second step reaches 1.
+  const TunedParameter confirm = parse_parameter_spec("near_source.confirm_samples=1:2");
+  EXPECT_EQ(confirm.from_search(2.0 - 2.0 * confirm.initial_step(2.0)), 1.0);
+  EXPECT_EQ(confirm.from_search(1.0 + 2.0 * confirm.initial_step(1.0)), 2.0);
+  // A quarter step that reaches another integer is kept: the published tunes' N_ini in
+  // [4, 7] and N_min in [3, 6] fly as they did.
+  for (const char* spec : {"siz.n_ini=4:7", "siz.n_min=3:6"}) {
+    const TunedParameter p = parse_parameter_spec(spec);
+    EXPECT_DOUBLE_EQ(p.initial_step(p.lo()), 0.75) << spec;
+    EXPECT_DOUBLE_EQ(p.initial_step(p.hi()), 0.75) << spec;
+  }
+  EXPECT_DOUBLE_EQ(n_ini.initial_step(4.0), 0.5);  // 4.5 rounds to 5
+}
+
 TEST(TuningCatalogue, BoundsAreChecked) {
   const TunableParameter& eps = entry("siz.eps_f_m");
   EXPECT_THROW(TunedParameter(eps, 10, 10), TuningError);

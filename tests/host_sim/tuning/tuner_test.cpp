@@ -3,13 +3,17 @@
 // flies a candidate that fails validate(), keeps the running best, and is deterministic.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "firmware/config/key_units.hpp"
 #include "host_sim/campaign/distributed.hpp"
+#include "host_sim/scenario/firmware_params_json.hpp"
 #include "host_sim/tuning/tune_trace_csv.hpp"
 #include "host_sim/tuning/tuner.hpp"
 
@@ -17,6 +21,8 @@ namespace {
 
 using namespace cpt::sim::tuning;
 using cpt::app::PayloadParams;
+using cpt::config::degrees_to_rad;
+using cpt::config::rad_to_degrees;
 
 // The optimum of the synthetic problem: eps_F = 31.7 m, N_min = 4 (of N_ini = 20).
 constexpr double kBestEps = 31.7;
@@ -130,6 +136,83 @@ TEST(TuningLoop, ALogScaleStartFliesWithItsExactValue) {
   EXPECT_EQ(eval.seen.front().detector.threshold, 6e9);
   EXPECT_EQ(r.trace.front().values, (std::vector<double>{6e9}));
   EXPECT_FALSE(r.trace.front().cached);
+}
+
+// A bowl over the cast angle, lowest at 40 degrees.
+double cast_bowl(const PayloadParams& p) {
+  const double d = p.behaviour.cast_rad - degrees_to_rad(40.0);
+  return d * d;
+}
+
+// Radians * 180 / pi, the plain conversion, which misses the file's degrees for about one
+// angle in 30 (37.5's radians give 37.50000000000001).
+double plain_degrees(double rad) { return rad * 180.0 / std::numbers::pi; }
+
+// An angle's start flies with the radians the start holds, not as the plain conversion to
+// degrees and back would give them: a params file's 37.5 used to fly an ulp away from itself.
+TEST(TuningLoop, AnAngleStartFliesWithItsExactRadians) {
+  PayloadParams start;
+  start.behaviour.cast_rad = degrees_to_rad(37.5);
+  ASSERT_NE(degrees_to_rad(plain_degrees(start.behaviour.cast_rad)), start.behaviour.cast_rad);
+  EXPECT_EQ(rad_to_degrees(start.behaviour.cast_rad), 37.5);
+  CountingEval eval;
+  const std::vector<TunedParameter> cast = {parse_parameter_spec("behaviour.cast_deg=30:45")};
+  const TuneResult r = tune(start, cast, eval.fn(cast_bowl), with(Algorithm::kBobyqa, 3));
+  ASSERT_FALSE(eval.seen.empty());
+  EXPECT_EQ(eval.seen.front().behaviour.cast_rad, start.behaviour.cast_rad);
+  EXPECT_EQ(r.start_params.behaviour.cast_rad, start.behaviour.cast_rad);
+  EXPECT_EQ(r.trace.front().values, r.start_values);
+  EXPECT_FALSE(r.trace.front().cached);
+}
+
+// ... also from a bound that the start's radians used to read as an ulp beyond (a file's 75
+// as 75.00000000000001), under every local algorithm.
+TEST(TuningLoop, AnAngleStartOnABoundFliesWithItsExactRadians) {
+  PayloadParams start;
+  start.behaviour.cast_rad = degrees_to_rad(75.0);
+  const std::vector<TunedParameter> cast = {parse_parameter_spec("behaviour.cast_deg=30:75")};
+  ASSERT_GT(plain_degrees(start.behaviour.cast_rad), 75.0);
+  EXPECT_EQ(rad_to_degrees(start.behaviour.cast_rad), 75.0);
+  for (Algorithm a : {Algorithm::kBobyqa, Algorithm::kCobyla, Algorithm::kSbplx,
+                      Algorithm::kNelderMead}) {
+    CountingEval eval;
+    const TuneResult r = tune(start, cast, eval.fn(cast_bowl), with(a, 3));
+    ASSERT_FALSE(eval.seen.empty()) << to_string(a);
+    EXPECT_EQ(eval.seen.front().behaviour.cast_rad, start.behaviour.cast_rad) << to_string(a);
+    for (const PayloadParams& p : eval.seen) {
+      EXPECT_LE(p.behaviour.cast_rad, start.behaviour.cast_rad) << to_string(a);
+    }
+  }
+}
+
+// The params file a tune writes must fly what the tuner scored: every angle it flies reads
+// back from a params file of that candidate to the bit, and so does the value its trace
+// shows. From 30 in [30, 45] BOBYQA's first steps reach 33.75 and 37.5, whose radians the
+// plain conversion to degrees did not give back.
+TEST(TuningLoop, EveryAngleItFliesIsTheOneItsTraceAndItsParamsFileGive) {
+  PayloadParams start;
+  start.behaviour.cast_rad = degrees_to_rad(30.0);
+  CountingEval eval;
+  const std::vector<TunedParameter> cast = {parse_parameter_spec("behaviour.cast_deg=30:45")};
+  const TuneResult r = tune(start, cast, eval.fn(cast_bowl), with(Algorithm::kBobyqa, 12));
+  std::size_t flown = 0;
+  for (const TraceRow& row : r.trace) {
+    if (row.cached || !row.result.valid) continue;
+    ASSERT_LT(flown, eval.seen.size());
+    const PayloadParams& p = eval.seen[flown++];
+    const auto file = cpt::sim::firmware_params_to_json(p);
+    const PayloadParams back = cpt::sim::load_params_text(file.dump(), "written", PayloadParams{});
+    EXPECT_EQ(back.behaviour.cast_rad, p.behaviour.cast_rad) << "eval " << row.eval;
+    EXPECT_EQ(degrees_to_rad(row.values[0]), p.behaviour.cast_rad) << "eval " << row.eval;
+  }
+  EXPECT_EQ(flown, eval.seen.size());
+  // The best is one of the candidates flown, and so is its params file read back.
+  const double best_rad = r.best_params.behaviour.cast_rad;
+  EXPECT_TRUE(std::any_of(eval.seen.begin(), eval.seen.end(),
+                          [&](const PayloadParams& p) { return p.behaviour.cast_rad == best_rad; }));
+  const auto best_file = cpt::sim::firmware_params_to_json(r.best_params);
+  EXPECT_EQ(cpt::sim::load_params_text(best_file.dump(), "best", PayloadParams{}).behaviour.cast_rad,
+            best_rad);
 }
 
 // A start outside the bounds starts clamped into them; start_params is that start, the
@@ -291,6 +374,44 @@ TEST(TuningLoop, AnInterruptionKeepsTheBestSoFar) {
   EXPECT_EQ(r.trace.size(), 3u);
   ASSERT_TRUE(r.best_row.has_value());
   EXPECT_EQ(r.best_values, r.trace[*r.best_row].values);
+}
+
+// No comparison orders a NaN: a NaN J first (no valid mission gives one) would have stayed
+// the best whatever came after it.
+TEST(TuningLoop, ANaNObjectiveIsNeverTheBest) {
+  int calls = 0;
+  const EvalFn nan_first = [&](const PayloadParams& p) {
+    return synthetic_result(++calls == 1 ? std::nan("") : bowl(p));
+  };
+  const TuneResult r = tune(bad_start(), eps_and_n_min(), nan_first, with(Algorithm::kBobyqa, 10));
+  ASSERT_GT(r.trace.size(), 1u);
+  EXPECT_TRUE(std::isnan(r.trace.front().result.objective));
+  EXPECT_TRUE(std::isnan(r.trace.front().best_so_far));  // nothing better yet
+  ASSERT_TRUE(r.best_row.has_value());
+  EXPECT_NE(*r.best_row, 0u);
+  EXPECT_FALSE(std::isnan(r.trace[*r.best_row].result.objective));
+  for (std::size_t k = 1; k < r.trace.size(); ++k) {
+    EXPECT_FALSE(std::isnan(r.trace[k].best_so_far)) << "eval " << r.trace[k].eval;
+  }
+  EXPECT_EQ(r.best_values, r.trace[*r.best_row].values);
+}
+
+// Nelder-Mead gives up (NLOPT_FAILURE) when its first simplex is too small to tell from the
+// start: here in the anchor shift's range of 1e-12 m, after it has flown the start and its
+// first step in eps_F. The run ends there with what it evaluated, and says why.
+TEST(TuningLoop, AnNLoptFailureEndsTheRunWithTheBestSoFar) {
+  const std::vector<TunedParameter> params = {parse_parameter_spec("siz.eps_f_m=2:50"),
+                                              parse_parameter_spec("siz.anchor_shift_m=4:4.000000000001")};
+  CountingEval eval;
+  const TuneResult r = tune(bad_start(), params, eval.fn(bowl), with(Algorithm::kNelderMead, 20));
+  EXPECT_EQ(r.trace.size(), 2u);
+  EXPECT_EQ(eval.calls, 2);
+  EXPECT_EQ(r.stop_reason.rfind("NLopt failed: ", 0), 0u) << r.stop_reason;
+  EXPECT_GT(r.stop_reason.size(), std::string("NLopt failed: ").size());  // NLopt's message
+  EXPECT_FALSE(r.interrupted);
+  ASSERT_TRUE(r.best_row.has_value());
+  EXPECT_EQ(r.best_values, r.trace[*r.best_row].values);
+  EXPECT_EQ(r.best_params.siz.eps_f_m, r.best_values[0]);
 }
 
 TEST(TuningLoop, RejectsNoParametersAndNoBudget) {
