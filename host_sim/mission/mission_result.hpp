@@ -11,7 +11,9 @@ enum class Outcome : std::uint8_t {
   kSuccess,        // declared within T_max and within the success radius of the true source
   kDeclaredWrong,  // declared within T_max, but farther than the success radius
   kOverTime,       // nothing declared within T_max: returned home as an over-time run
-  kAborted,        // the firmware aborted (a fault), or the run hit the simulator's hard limit
+  kAborted,        // the firmware aborted (a fault), the run hit the simulator's hard limit,
+                   // or the firmware believes it is home but the vehicle is not within
+                   // home_radius_m of it (navigation drift)
 };
 
 constexpr const char* to_string(Outcome o) {
@@ -36,7 +38,7 @@ struct MissionResult {
   std::uint32_t lcdps = 0;
   double distance_m = 0.0;             // ground track length, home to home
   bool home_reached = false;
-  double mission_time_s = 0.0;         // leaving home to the end of the run
+  double mission_time_s = 0.0;         // leaving home to the end of the run (0: never left)
 };
 
 }  // namespace cpt::sim

@@ -1,6 +1,8 @@
 #include "host_sim/mission/mission_runner.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -34,10 +36,16 @@ class MissionObserver {
     const app::Telemetry& t = app_.telemetry();
     if (t.detecting && !was_detecting_) trace_->hits.push_back(t.navigation.position_m);
     was_detecting_ = t.detecting;
-    while (trace_->lcdps.size() < app_.lcdps().size()) {
-      trace_->lcdps.push_back(app_.lcdps().at(trace_->lcdps.size()).position_m);
+    // The LCDPs recorded since the last step, oldest first, from the end of the firmware's
+    // ring: once it is full its size stays at its capacity while new ones overwrite the old.
+    const auto& queue = app_.lcdps();
+    const std::size_t fresh = std::min<std::size_t>(queue.recorded() - lcdps_seen_, queue.size());
+    for (std::size_t k = queue.size() - fresh; k < queue.size(); ++k) {
+      trace_->lcdps.push_back(queue.at(k).position_m);
     }
-    if (control_step) trace_->rows.push_back(row(truth, t));
+    lcdps_seen_ = queue.recorded();
+    // From the mission's start: before it (waiting for navigation) there is no mission time.
+    if (control_step && t.mission_started) trace_->rows.push_back(row(truth, t));
   }
 
   double distance_m() const { return distance_m_; }
@@ -68,6 +76,7 @@ class MissionObserver {
   hal::Vec2 previous_;
   double distance_m_ = 0.0;
   bool was_detecting_ = false;
+  std::uint32_t lcdps_seen_ = 0;  // LCDPs recorded when the trace last took them
 };
 
 MissionResult outcome_of(const Scenario& sc, const app::Telemetry& t, const World& world,
@@ -77,7 +86,8 @@ MissionResult outcome_of(const Scenario& sc, const app::Telemetry& t, const Worl
   r.true_source_m = true_source(sc);
   r.lcdps = t.lcdps;
   r.distance_m = distance_m;
-  r.mission_time_s = seconds(world.now_us() - t.mission_start_us);
+  // A mission that never started (navigation never valid) never left home: 0.
+  r.mission_time_s = t.mission_started ? seconds(world.now_us() - t.mission_start_us) : 0.0;
   r.home_reached = t.behaviour == Behaviour::kAtHome &&
                    hal::norm(world.vehicle().truth().position_m - sc.firmware.mission.home_m) <=
                        sc.home_radius_m;
@@ -128,10 +138,13 @@ MissionResult run_mission(const Scenario& placed, std::uint64_t seed,
   world.set_firmware(&tick);
 
   MissionObserver observer(world, *app, options.trace);
-  const double limit_s = scenario.firmware.behaviour.t_max_s + scenario.return_limit_s;
+  // Counted from the run's beginning, in whole microseconds (not seconds(now) against a
+  // double, which cut some limits a step early and others not).
+  const std::uint64_t limit_us = hal::seconds_to_us(scenario.firmware.behaviour.t_max_s) +
+                                 hal::seconds_to_us(scenario.return_limit_s);
   // Trace rows are taken right after each run of the control task.
   const auto& control = app->scheduler().task(app::PayloadApp::kControlTask);
-  while (!terminal(app->telemetry().behaviour) && seconds(world.now_us()) < limit_s) {
+  while (!terminal(app->telemetry().behaviour) && world.now_us() < limit_us) {
     world.step();
     observer.after_step(world.now_us() % control.period_us == control.phase_us);
   }

@@ -163,6 +163,13 @@ void Scenario::validate() const {
   source_placement.validate(plume);
   source_placement.validate_told(plume, firmware.mission.operation_area);
   world.validate();
+  // The vehicle starts at the firmware's home and survey depth (the files' start_at_home), so
+  // a survey depth the vehicle cannot dive to is the firmware key's error, found at loading,
+  // not the vehicle model's when the first run is built.
+  require(world.initial_pose.depth_m >= 0.0 &&
+              world.initial_pose.depth_m <= world.vehicle.max_depth_m,
+          "firmware.mission.depth_m",
+          "the vehicle starts at it, so it must be at most vehicle.max_depth_m");
   // The physics step must divide the 10 ms grid the firmware's tasks and the sensors run on
   // (otherwise no control step lands on the trace's clock), and the vehicle and wind
   // integrators are only stable for short steps: the paper's 0.01 s is the longest.

@@ -1,6 +1,6 @@
 #pragma once
 // A scenario: everything a simulated mission needs except its seed. The built-in default is
-// the paper scenario (design.md section 5): operation area [0,100] x [-50,50] m, source
+// the paper scenario (the design card, section 5): operation area [0,100] x [-50,50] m, source
 // (10, 0), home (110, 40), mean flow 1 m/s toward +x, 5 filaments per second, dt 0.01 s,
 // T_max 1000 s, a run starting and ending at home.
 #include "firmware/app/payload_params.hpp"

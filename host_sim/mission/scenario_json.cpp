@@ -201,6 +201,13 @@ Scenario load_scenario(const std::string& scenario_file, const std::string& para
   if (!params_file.empty()) {
     s.firmware = load_params_file(params_file, s.firmware, told_source_fixup(s));
     start_at_home(s);
+    // What the params file changed must fit the rest of the scenario (its home and depth
+    // move the vehicle's start): checked now, so the message names the file.
+    try {
+      s.validate();
+    } catch (const std::invalid_argument& e) {
+      throw ScenarioError(params_file + ": " + e.what());
+    }
   }
   return s;
 }

@@ -3,10 +3,11 @@
 // atmospheric dispersion model to achieve short time-scale structure of odor plumes",
 // Environmental Fluid Mechanics 2:143-169 (2002), hereafter "Farrell 2002".
 //
-// Every default is the paper scenario of this project (design.md section 5) with the published
-// model values; the comment next to each says where it comes from. "pompy" is the public Python
-// re-implementation of the model (InsectRobotics/pompy), whose per-step noise updates define what
-// "the published per-step update" means for the stochastic terms (see noise_reference_dt_s).
+// Every default is the paper scenario of this project (the design card, section 5) with the
+// published model values; the comment next to each says where it comes from. "pompy" is the
+// public Python re-implementation of the model (InsectRobotics/pompy), whose per-step noise
+// updates define what "the published per-step update" means for the stochastic terms (see
+// noise_reference_dt_s).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -45,7 +46,8 @@ enum class ReleaseMode {
 
 struct PlumeParams {
   // --- Geometry -----------------------------------------------------------------------------
-  // Operation area (design.md section 5). Filaments live in this area plus filament_margin_m.
+  // Operation area (the design card, section 5). Filaments live in this area plus
+  // filament_margin_m.
   double area_x_min_m = 0.0;
   double area_x_max_m = 100.0;
   double area_y_min_m = -50.0;
@@ -62,7 +64,7 @@ struct PlumeParams {
   double wind_margin_y_min_m = 0.0;
   double wind_margin_y_max_m = 0.0;
   // Wind grid spacing: Farrell 2002 uses a coarse grid; pompy's example is 21 x 21 nodes over
-  // 100 m, i.e. 5 m (design.md section 4: "about 5 m").
+  // 100 m, i.e. 5 m (the design card, section 4: "about 5 m").
   double grid_spacing_m = 5.0;
   // Filaments that leave the area plus this margin are removed. 0 keeps the paper scenario's
   // steady state of about 450 filaments (5 per second, about 90 s from the source to x = 100).
@@ -70,13 +72,13 @@ struct PlumeParams {
   double filament_margin_m = 0.0;
 
   // --- Source -------------------------------------------------------------------------------
-  hal::Vec2 source_m{10.0, 0.0};  // design.md section 5
+  hal::Vec2 source_m{10.0, 0.0};  // the design card, section 5
   double source_depth_m = 0.0;    // z, positive down; sensors query at their own depth
-  double release_rate_hz = 5.0;   // design.md section 5: 5 filaments per second
+  double release_rate_hz = 5.0;   // the design card, section 5: 5 filaments per second
   ReleaseMode release_mode = ReleaseMode::kRegular;
 
   // --- Wind -------------------------------------------------------------------------------------
-  double mean_flow_speed_mps = 1.0;  // design.md section 5 / Farrell 2002: 1 m/s
+  double mean_flow_speed_mps = 1.0;  // the design card, section 5 / Farrell 2002: 1 m/s
   double mean_flow_dir_rad = 0.0;    // toward +x
   double tide_rotation_rad_s = 0.0;  // slow rotation of the mean flow's direction (tides)
   double diffusivity_x_m2_s = 10.0;  // Kx (Farrell 2002; pompy's Farrell example: k_x = 10)

@@ -2,9 +2,11 @@
 // home, never a set-point outside the geofence, and no heap allocation inside the firmware.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "counting_allocator.hpp"
 #include "host_sim/mission/mission_runner.hpp"
@@ -107,6 +109,69 @@ TEST(ClosedLoop, ARunWhosePlumeDroppedReleasesIsAnErrorNotAResult) {
     EXPECT_NE(std::string(e.what()).find("raise plume.max_filaments"), std::string::npos)
         << e.what();
   }
+}
+
+// The trace holds every LCDP the firmware recorded, in order, also past the 128 its queue
+// holds: once the ring is full its size stays put while new LCDPs overwrite the oldest, and
+// the trace used to stop at the first 128 (the ones near the source came later).
+TEST(ClosedLoop, TheTraceHoldsEveryLcdpAlsoPastTheQueuesCapacity) {
+  Scenario scenario;
+  auto& fw = scenario.firmware;
+  fw.siz.n_ini = 128;  // SIZ_F never declares, nor the other rules: LCDPs pile up
+  fw.siz.n_min = 128;
+  fw.near_source.concentration = 0.0;
+  fw.deadline.lead_s = 0.0;
+  fw.behaviour.track_in_s = 1.0;
+  fw.behaviour.lambda_s = 1.5;
+  fw.behaviour.t_max_s = 12000.0;
+  std::vector<cpt::hal::Vec2> recorded;  // each LCDP as the firmware records it
+  std::uint32_t seen = 0;
+  MissionTrace trace;
+  MissionOptions options;
+  options.trace = &trace;
+  options.run_firmware = [&](cpt::app::PayloadApp& app, std::uint64_t now_us) {
+    app.run_once(now_us);
+    const auto& queue = app.lcdps();
+    if (queue.recorded() == seen) return;
+    ASSERT_EQ(queue.recorded(), seen + 1);  // at most one a step
+    recorded.push_back(queue.at(queue.size() - 1).position_m);
+    seen = queue.recorded();
+  };
+  const MissionResult r = cpt::sim::run_mission(scenario, 1, options);
+  ASSERT_GT(r.lcdps, 128u);
+  ASSERT_EQ(recorded.size(), r.lcdps);
+  ASSERT_EQ(trace.lcdps.size(), recorded.size());
+  for (std::size_t k = 0; k < recorded.size(); ++k) {
+    EXPECT_TRUE(same_bits(trace.lcdps[k].x, recorded[k].x) &&
+                same_bits(trace.lcdps[k].y, recorded[k].y))
+        << k;
+  }
+}
+
+// Before the mission starts (the firmware waits for valid navigation) there is no mission
+// time: the trace begins at the start, its time never runs backwards, and a mission that
+// never started never left home (its time used to be the whole run, T_max + the return limit).
+TEST(ClosedLoop, MissionTimeBeginsAtTheStart) {
+  Scenario waits;
+  waits.world.navigation.dropout_probability = 0.9;
+  MissionTrace trace;
+  MissionOptions options;
+  options.trace = &trace;
+  (void)cpt::sim::run_mission(waits, 1, options);
+  ASSERT_FALSE(trace.rows.empty());
+  EXPECT_EQ(trace.rows.front().t_s, 0.0);
+  for (std::size_t i = 1; i < trace.rows.size(); ++i) {
+    ASSERT_GT(trace.rows[i].t_s, trace.rows[i - 1].t_s) << i;
+  }
+
+  Scenario never;
+  never.world.navigation.dropout_probability = 1.0;
+  MissionTrace none;
+  options.trace = &none;
+  const MissionResult r = cpt::sim::run_mission(never, 1, options);
+  EXPECT_EQ(r.outcome, cpt::sim::Outcome::kAborted);
+  EXPECT_EQ(r.mission_time_s, 0.0);
+  EXPECT_TRUE(none.rows.empty());
 }
 
 }  // namespace

@@ -362,6 +362,30 @@ TEST(ScenarioJson, AParamsFileThatMovesHomeMovesTheVehiclesStartToo) {
   EXPECT_DOUBLE_EQ(s.world.initial_pose.depth_m, 3.0);
 }
 
+// The vehicle starts at the firmware's survey depth, so one the vehicle cannot dive to is an
+// error of that key when the file loads, naming the file (it used to surface only when the
+// first run was built, as "VehiclePose.depth_m must be in [0, max_depth_m]").
+TEST(ScenarioJson, ASurveyDepthTheVehicleCannotReachIsTheFilesError) {
+  const std::string message =
+      "scenario.firmware.mission.depth_m: the vehicle starts at it, so it must be at most "
+      "vehicle.max_depth_m";
+  EXPECT_EQ(error_of(json::parse(R"({"firmware": {"mission": {"depth_m": 500}}})")), message);
+  EXPECT_EQ(error_of(json::parse(R"({"vehicle": {"max_depth_m": 1}})")), message);  // at 2 m
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / "cpt_scenario_json_test_deep_params.json";
+  {
+    std::ofstream out(file);
+    out << R"({"mission": {"depth_m": 500}})";
+  }
+  try {
+    (void)cpt::sim::load_scenario("", file.string());
+    ADD_FAILURE() << "a params file with a depth the vehicle cannot reach loaded";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), file.string() + ": " + message);
+  }
+  std::filesystem::remove(file);
+}
+
 // A told firmware needs no suspected source of the file's: the point it is checked with is
 // one the placement can give. A params file that narrows the operation area is checked against
 // the told sources too, and the error names it.
