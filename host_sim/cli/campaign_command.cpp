@@ -75,16 +75,7 @@ void report(const cg::CampaignRuns& result, std::uint64_t seed, const CampaignOp
 
   if (csv_file) cg::write_runs_csv(csv_file->stream(), result);
   if (json_file) json_file->stream() << json.dump(2) << '\n';
-  try {
-    if (csv_file) csv_file->finish();
-    if (json_file) json_file->finish();
-  } catch (const OutputError& e) {
-    throw OutputError(std::string(e.what()) +
-                      " (the summary above is the campaign's; no file was replaced)");
-  }
-  // Renames within each file's own directory, which fail only if that directory changed.
-  if (csv_file) csv_file->commit();
-  if (json_file) json_file->commit();
+  commit_together({csv_file, json_file}, "the summary above is the campaign's");
 }
 
 void run_campaign_command(const CampaignOptions& o, const MissionFactory& factory) {

@@ -100,15 +100,7 @@ void run(const RunOptions& o) {
   std::cout.flush();
   // After the result, which a file that cannot be written now (a full disk) must not cost.
   if (csv) write_trace_csv(csv->stream(), trace);
-  try {
-    if (svg) svg->finish();
-    if (csv) csv->finish();
-  } catch (const OutputError& e) {
-    throw OutputError(std::string(e.what()) + " (the result above is the run's; no file was "
-                      "replaced)");
-  }
-  if (svg) svg->commit();
-  if (csv) csv->commit();
+  commit_together({svg.get(), csv.get()}, "the result above is the run's");
 }
 
 }  // namespace

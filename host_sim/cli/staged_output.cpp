@@ -72,4 +72,18 @@ void StagedOutput::commit() {
   committed_ = true;
 }
 
+void commit_together(std::initializer_list<StagedOutput*> outputs, const std::string& result) {
+  try {
+    for (StagedOutput* out : outputs) {
+      if (out) out->finish();
+    }
+  } catch (const OutputError& e) {
+    throw OutputError(std::string(e.what()) + " (" + result + "; no file was replaced)");
+  }
+  // Renames within each file's own directory, which fail only if that directory changed.
+  for (StagedOutput* out : outputs) {
+    if (out) out->commit();
+  }
+}
+
 }  // namespace cpt::sim

@@ -7,6 +7,7 @@
 // regular file (/dev/null, /dev/stdout, a pipe) is written directly: it holds no result to
 // keep, and renaming over it would replace the device itself.
 #include <fstream>
+#include <initializer_list>
 #include <string>
 
 namespace cpt::sim {
@@ -37,5 +38,11 @@ class StagedOutput {
   bool finished_ = false;
   bool committed_ = false;
 };
+
+// Commits a command's outputs together, or none of them: every one (null: not asked for) is
+// finish()ed before any is renamed. When one cannot be written, OutputError with its message
+// and "(RESULT; no file was replaced)", RESULT saying what the command has printed instead
+// ("the summary above is the campaign's").
+void commit_together(std::initializer_list<StagedOutput*> outputs, const std::string& result);
 
 }  // namespace cpt::sim
