@@ -25,6 +25,16 @@ std::string plain_decimal_error(const std::string& text) {
   return "'" + text + "' is not a plain decimal integer";
 }
 
+// A CommandError "OPTION: `why`" for the first value of `options` given as `refused`.
+void refuse_file_name(const CLI::App& cmd, std::initializer_list<const char*> options,
+                      const std::string& refused, const std::string& why) {
+  for (const char* name : options) {
+    for (const std::string& value : cmd.get_option(name)->results()) {
+      if (value == refused) throw CommandError(std::string(name) + ": " + why);
+    }
+  }
+}
+
 }  // namespace
 
 const CLI::Validator& plain_decimal() {
@@ -34,22 +44,13 @@ const CLI::Validator& plain_decimal() {
 }
 
 void refuse_empty_file_names(const CLI::App& cmd, std::initializer_list<const char*> options) {
-  for (const char* name : options) {
-    for (const std::string& value : cmd.get_option(name)->results()) {
-      if (value.empty()) throw CommandError(std::string(name) + ": empty file name");
-    }
-  }
+  refuse_file_name(cmd, options, "", "empty file name");
 }
 
 void refuse_dash_file_names(const CLI::App& cmd, std::initializer_list<const char*> options) {
-  for (const char* name : options) {
-    for (const std::string& value : cmd.get_option(name)->results()) {
-      if (value == "-") {
-        throw CommandError(std::string(name) + ": '-' is not stdout here (only campaign --json "
-                           "prints there); write ./- for a file named '-'");
-      }
-    }
-  }
+  refuse_file_name(cmd, options, "-",
+                   "'-' is not stdout here (only campaign --json prints there); write ./- for "
+                   "a file named '-'");
 }
 
 std::uint64_t parse_u64(const std::string& text, const char* option) {

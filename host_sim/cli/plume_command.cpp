@@ -25,8 +25,7 @@ namespace {
 
 struct PlumeOptions {
   double seconds = 120.0;
-  std::uint64_t seed = 1;
-  std::string seed_text = "1";  // --seed as given: parse_u64 refuses what CLI11 would bend
+  std::string seed = "1";  // as given: parse_u64 refuses what CLI11 would bend
   double dt_s = 0.01;
   std::string meander = "large";
   std::string release = "regular";
@@ -140,6 +139,7 @@ std::string probe_label(const Probe& p) {
 }
 
 void run_plume(const PlumeOptions& o) {
+  const std::uint64_t seed = parse_u64(o.seed, "--seed");
   check_run_options(o);
   const PlumeParams params = to_params(o);
   try {
@@ -166,7 +166,7 @@ void run_plume(const PlumeOptions& o) {
     if (!svg) throw CommandError("--svg: cannot write '" + o.svg + "'");
   }
 
-  PlumeModel plume(params, o.seed);
+  PlumeModel plume(params, seed);
   const auto steps = static_cast<std::uint64_t>(std::llround(o.seconds / o.dt_s));
   const double cx = 0.5 * (params.area_x_min_m + params.area_x_max_m);
   const double cy = 0.5 * (params.area_y_min_m + params.area_y_max_m);
@@ -200,7 +200,7 @@ void run_plume(const PlumeOptions& o) {
     }
     so.home = SvgMarker{{110.0, 40.0}, "home"};
     std::ostringstream title;
-    title << "Filament plume (Farrell et al. 2002), " << o.meander << " meander, seed " << o.seed
+    title << "Filament plume (Farrell et al. 2002), " << o.meander << " meander, seed " << seed
           << ", t = " << plume.time_s() << " s, " << plume.filaments().size()
           << " filaments; discs: 2R, arrows: 2 s of current";
     so.title = title.str();
@@ -211,7 +211,7 @@ void run_plume(const PlumeOptions& o) {
   const auto n = static_cast<double>(u_stat.n);
   if (o.json) {
     nlohmann::ordered_json out;
-    out["seed"] = o.seed;
+    out["seed"] = seed;
     out["seconds"] = plume.time_s();
     out["dt"] = o.dt_s;
     out["meander"] = o.meander;
@@ -241,7 +241,7 @@ void run_plume(const PlumeOptions& o) {
     std::cout << out.dump() << '\n';
     return;
   }
-  std::cout << "plume: " << o.meander << " meander, seed " << o.seed << ", t = " << plume.time_s()
+  std::cout << "plume: " << o.meander << " meander, seed " << seed << ", t = " << plume.time_s()
             << " s, dt = " << o.dt_s << " s\n"
             << "filaments: " << plume.filaments().size() << " alive, "
             << plume.filaments().released() << " released, " << plume.filaments().removed()
@@ -269,7 +269,7 @@ void add_plume_command(CLI::App& app) {
       "filaments, center_u_mean, center_u_std, center_v_std, center_heading_std_deg, probes.\n"
       "Bad arguments print a reason on stderr and exit with status 2.");
   cmd->add_option("--seconds", o->seconds, "simulated time, s")->capture_default_str();
-  cmd->add_option("--seed", o->seed_text,
+  cmd->add_option("--seed", o->seed,
                   "run seed, an unsigned 64-bit integer (the same seed gives the same run)")
       ->capture_default_str();
   cmd->add_option("--dt", o->dt_s, "time step, s, in (0, 1]")->capture_default_str();
@@ -293,10 +293,7 @@ void add_plume_command(CLI::App& app) {
   cmd->add_option("--svg", o->svg, "write a picture of the final state to this file");
   cmd->add_option("--csv", o->csv, "write t_s and the concentration at each probe, per step");
   cmd->add_flag("--json", o->json, "print the summary as one JSON object");
-  cmd->callback([o] {
-    o->seed = parse_u64(o->seed_text, "--seed");
-    run_plume(*o);
-  });
+  cmd->callback([o] { run_plume(*o); });
 }
 
 }  // namespace cpt::sim
