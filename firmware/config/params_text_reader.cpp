@@ -38,8 +38,8 @@ class SectionReader {
     out = x;
   }
   void degrees(const char* key, double& out_rad, double lo_deg, double hi_deg) {
-    double deg = rad_to_degrees(out_rad);
     if (!has(key)) return;
+    double deg = rad_to_degrees(out_rad);  // the field's own, should the file's be refused
     number(key, deg, lo_deg, hi_deg);
     out_rad = degrees_to_rad(deg);
   }

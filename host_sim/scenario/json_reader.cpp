@@ -154,8 +154,8 @@ void JsonReader::number(const char* key, double& out, double lo, double hi, Boun
 }
 
 void JsonReader::degrees(const char* key, double& out_rad, double lo_deg, double hi_deg) {
-  double deg = config::rad_to_degrees(out_rad);
   if (!has(key)) return;
+  double deg = config::rad_to_degrees(out_rad);
   number(key, deg, lo_deg, hi_deg);
   out_rad = config::degrees_to_rad(deg);
 }
