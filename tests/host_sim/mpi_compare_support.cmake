@@ -6,16 +6,24 @@ string(REPLACE "|" ";" MPIEXEC "${MPIEXEC}")
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 
-# Runs a command; fails the test with its output unless it exits 0. Leaves its stdout and
+# Runs a command; fails the test with its output unless it exits with `status` within
+# run_timeout_s (a command that hangs ends the test, not the test run). Leaves its stdout and
 # stderr in last_out and last_err.
-function(run_checked)
+function(run_expecting status)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
                   TIMEOUT ${run_timeout_s})
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "failed (${rc}): ${ARGN}\nstdout:\n${out}\nstderr:\n${err}")
+  if(NOT rc STREQUAL "${status}")
+    message(FATAL_ERROR "status '${rc}', not ${status}: ${ARGN}\nstdout:\n${out}\nstderr:\n${err}")
   endif()
   set(last_out "${out}" PARENT_SCOPE)
   set(last_err "${err}" PARENT_SCOPE)
+endfunction()
+
+# run_expecting(0 ...).
+function(run_checked)
+  run_expecting(0 ${ARGN})
+  set(last_out "${last_out}" PARENT_SCOPE)
+  set(last_err "${last_err}" PARENT_SCOPE)
 endfunction()
 
 # Fails the test unless file a is non-empty and b has exactly its content.

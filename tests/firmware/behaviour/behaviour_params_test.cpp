@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 namespace {
 
@@ -103,25 +104,19 @@ TEST(BehaviourParams, TheNavigationTimeoutIsPositive) {
 // NaN fails every comparison, so each range check alone would let it through: only the
 // finiteness check refuses it, field by field. An infinity is refused as well.
 TEST(BehaviourParams, ANonFiniteValueInAnyFieldIsRefused) {
+  constexpr std::pair<const char*, double BehaviourParams::*> kFields[] = {
+      {"track_in_s", &BehaviourParams::track_in_s},
+      {"lambda_s", &BehaviourParams::lambda_s},
+      {"beta_rad", &BehaviourParams::beta_rad},
+      {"cast_rad", &BehaviourParams::cast_rad},
+      {"t_max_s", &BehaviourParams::t_max_s},
+      {"navigation_timeout_s", &BehaviourParams::navigation_timeout_s}};
   for (const double bad : {kNaN, kInf, -kInf}) {
-    EXPECT_EQ(validate_with([bad](BehaviourParams& p) { p.track_in_s = bad; }),
-              Status::kInvalidArgument)
-        << "track_in_s " << bad;
-    EXPECT_EQ(validate_with([bad](BehaviourParams& p) { p.lambda_s = bad; }),
-              Status::kInvalidArgument)
-        << "lambda_s " << bad;
-    EXPECT_EQ(validate_with([bad](BehaviourParams& p) { p.beta_rad = bad; }),
-              Status::kInvalidArgument)
-        << "beta_rad " << bad;
-    EXPECT_EQ(validate_with([bad](BehaviourParams& p) { p.cast_rad = bad; }),
-              Status::kInvalidArgument)
-        << "cast_rad " << bad;
-    EXPECT_EQ(validate_with([bad](BehaviourParams& p) { p.t_max_s = bad; }),
-              Status::kInvalidArgument)
-        << "t_max_s " << bad;
-    EXPECT_EQ(validate_with([bad](BehaviourParams& p) { p.navigation_timeout_s = bad; }),
-              Status::kInvalidArgument)
-        << "navigation_timeout_s " << bad;
+    for (const auto& [name, field] : kFields) {
+      EXPECT_EQ(validate_with([&](BehaviourParams& p) { p.*field = bad; }),
+                Status::kInvalidArgument)
+          << name << " " << bad;
+    }
   }
 }
 

@@ -12,18 +12,13 @@ set(common tune --param siz.eps_f_m --runs 2 --seed 4 --max-evals 2 --validate-r
 # Runs the tune under mpirun; fails the test unless it ends (within the timeout) with status
 # 1, the validation printed and `message` on stderr.
 function(expect_output_failure message)
-  execute_process(COMMAND ${MPIEXEC} "${CPT_SIM}" ${common} ${ARGN}
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-                  TIMEOUT ${run_timeout_s})
-  if(NOT rc STREQUAL "1")
-    message(FATAL_ERROR "status '${rc}', not 1: ${ARGN}\nstdout:\n${out}\nstderr:\n${err}")
+  run_expecting(1 ${MPIEXEC} "${CPT_SIM}" ${common} ${ARGN})
+  if(NOT last_out MATCHES "validation: 2 runs of seed 1004")
+    message(FATAL_ERROR "no validation on stdout: ${ARGN}\nstdout:\n${last_out}\nstderr:\n${last_err}")
   endif()
-  if(NOT out MATCHES "validation: 2 runs of seed 1004")
-    message(FATAL_ERROR "no validation on stdout: ${ARGN}\nstdout:\n${out}\nstderr:\n${err}")
-  endif()
-  string(FIND "${err}" "${message}" at)
+  string(FIND "${last_err}" "${message}" at)
   if(at EQUAL -1)
-    message(FATAL_ERROR "stderr does not say '${message}': ${ARGN}\nstderr:\n${err}")
+    message(FATAL_ERROR "stderr does not say '${message}': ${ARGN}\nstderr:\n${last_err}")
   endif()
 endfunction()
 
