@@ -86,9 +86,10 @@ CampaignSummary summarize(const std::vector<MissionResult>& results, std::size_t
 
 // The summary as JSON. Keys, in this order: requested, runs, interrupted, successes,
 // success_rate, success_ci95 [lo, hi], declared_wrong, over_time, aborted, declared,
-// declared_near_source, declared_deadline, deadline_successes, home_reached, mean_time_s, median_time_s, p90_time_s, max_time_s, mean_error_m,
-// median_error_m, p90_error_m, max_error_m, mean_error_success_m, median_error_success_m,
-// max_error_success_m, mean_distance_m, mean_mission_time_s. Undefined values are null.
+// declared_near_source, declared_deadline, deadline_successes, home_reached, mean_time_s,
+// median_time_s, p90_time_s, max_time_s, mean_error_m, median_error_m, p90_error_m,
+// max_error_m, mean_error_success_m, median_error_success_m, max_error_success_m,
+// mean_distance_m, mean_mission_time_s. Undefined values are null.
 nlohmann::ordered_json to_json(const CampaignSummary& s);
 
 // The summary for people, several lines, each ending in '\n'.

@@ -516,13 +516,14 @@ void add_tune_command(CLI::App& app) {
                   "objective, best_so_far")
       ->type_name("FILE");
   cmd->add_option("--validate-runs", a->validate_runs,
-                  "missions M flown with the start and the best parameters after tuning (0 .. 1000000; 0: "
-                  "none)")
+                  "missions M flown with the start and the best parameters after tuning "
+                  "(0 .. 1000000; 0: none)")
       ->check(plain_decimal())
       ->type_name("M")
       ->capture_default_str();
   cmd->add_option("--validate-seed", a->validate_seed,
-                  "seed V of the validation runs; must differ from S (default S + 1000, modulo 2^64)")
+                  "seed V of the validation runs; must differ from S (default S + 1000, "
+                  "modulo 2^64)")
       ->type_name("V");
   cmd->callback([a, cmd] {
     refuse_empty_file_names(*cmd, {"--scenario", "--params", "--out", "--trace"});
