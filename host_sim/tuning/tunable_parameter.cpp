@@ -70,10 +70,10 @@ std::vector<TunableParameter> build_catalogue() {
   return out;
 }
 
-// The first step of an integer on a bound whose quarter step would round back onto it, as a
-// fraction of its range (see initial_step in the header): BOBYQA refuses a step above half
-// the range, and one of exactly half may fail its check after it rescales the steps.
-constexpr double kOnBoundIntegerStep = 0.45;
+// The largest first step of an integer, as a fraction of its range (see initial_step in the
+// header): BOBYQA refuses a step above half the range, and one of exactly half may fail its
+// check after it rescales the steps.
+constexpr double kMaxIntegerStep = 0.45;
 
 std::string in_quotes(std::string_view s) { return "'" + std::string(s) + "'"; }
 
@@ -158,14 +158,18 @@ double TunedParameter::initial_step(double start_x) const {
     const double inward = start_x <= search_lo() ? quarter : -quarter;
     // From 2 in [1, 2] the quarter step reaches 1.75, and twice that 1.5, both 2 again.
     if (integer() && from_search(start_x + inward) == from_search(start_x)) {
-      return kOnBoundIntegerStep * range;
+      return kMaxIntegerStep * range;
     }
     return quarter;
   }
   const double step = std::max(0.01 * range, std::min(quarter, to_bound));
   // An integer's first steps must land on its neighbours: from 2 in [1, 3] a step of 0.5
-  // reaches 2.5 (3) but 1.5 rounds back to 2, a cache hit that never tries 1.
-  if (integer() && to_bound >= 1.0) return std::max(step, 1.0);
+  // reaches 2.5 (3) but 1.5 rounds back to 2, a cache hit that never tries 1. Any step in
+  // (0.5, 1.5) reaches both; 1 is half of [1, 3], which BOBYQA may refuse after it rescales
+  // the steps ("insufficient space between the bounds"), so that range steps 0.9.
+  if (integer() && to_bound >= 1.0) {
+    return std::min(std::max(step, 1.0), kMaxIntegerStep * range);
+  }
   return step;
 }
 

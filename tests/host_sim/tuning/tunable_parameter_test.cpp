@@ -158,11 +158,13 @@ TEST(TuningCatalogue, AStartNearABoundStepsNoFartherThanThatBound) {
 TEST(TuningCatalogue, AnIntegersFirstStepsReachBothNeighbours) {
   const TunedParameter confirm = parse_parameter_spec("near_source.confirm_samples=1:3");
   const double step = confirm.initial_step(2.0);
-  EXPECT_DOUBLE_EQ(step, 1.0);  // a quarter of the range would be 0.5
+  EXPECT_DOUBLE_EQ(step, 0.9);  // a quarter would be 0.5, half the range BOBYQA may refuse
   EXPECT_EQ(confirm.from_search(2.0 - step), 1.0);
   EXPECT_EQ(confirm.from_search(2.0 + step), 3.0);
-  // A wider range keeps its quarter step; a start on a bound keeps the quarter too.
+  // A wider range keeps its quarter step, or 1 where the quarter is less; a start on a bound
+  // keeps the quarter too.
   EXPECT_DOUBLE_EQ(parse_parameter_spec("siz.n_min=3:8").initial_step(5.0), 1.25);
+  EXPECT_DOUBLE_EQ(parse_parameter_spec("siz.n_min=3:6").initial_step(4.0), 1.0);
   EXPECT_DOUBLE_EQ(confirm.initial_step(1.0), 0.5);
 }
 

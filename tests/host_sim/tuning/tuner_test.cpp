@@ -138,6 +138,38 @@ TEST(TuningLoop, ALogScaleStartFliesWithItsExactValue) {
   EXPECT_FALSE(r.trace.front().cached);
 }
 
+// A bowl over the near-source rule's sample count, lowest at 1, and the detection threshold.
+double confirm_bowl(const PayloadParams& p) {
+  const double dc = p.near_source.confirm_samples - 1.0;
+  const double dt = std::log10(p.detector.threshold) - 9.0;
+  return dc * dc + dt * dt;
+}
+
+// An integer with a range of 2 started inside it (2 in [1, 3]) next to a log10 parameter:
+// a first step of half the range made BOBYQA refuse to start ("insufficient space between
+// the bounds") once it had rescaled the steps. BOBYQA now starts, and its first steps reach
+// both neighbours.
+TEST(TuningLoop, BobyqaStartsOnAnIntegerWithARangeOfTwo) {
+  PayloadParams start;
+  start.detector.threshold = 6e9;
+  start.near_source.concentration = 3.5e10;
+  start.near_source.confirm_samples = 2;
+  const std::vector<TunedParameter> params = {
+      parse_parameter_spec("detector.threshold"),
+      parse_parameter_spec("near_source.confirm_samples=1:3")};
+  CountingEval eval;
+  TuneResult r;
+  ASSERT_NO_THROW(r = tune(start, params, eval.fn(confirm_bowl), with(Algorithm::kBobyqa, 8)));
+  ASSERT_GE(eval.seen.size(), 3u);
+  std::vector<int> counts;
+  for (const PayloadParams& p : eval.seen) counts.push_back(p.near_source.confirm_samples);
+  EXPECT_EQ(counts.front(), 2);
+  EXPECT_NE(std::find(counts.begin(), counts.end(), 1), counts.end());
+  EXPECT_NE(std::find(counts.begin(), counts.end(), 3), counts.end());
+  ASSERT_TRUE(r.best_row.has_value());
+  EXPECT_EQ(r.best_params.near_source.confirm_samples, 1);
+}
+
 // A bowl over the cast angle, lowest at 40 degrees.
 double cast_bowl(const PayloadParams& p) {
   const double d = p.behaviour.cast_rad - degrees_to_rad(40.0);
