@@ -33,7 +33,9 @@ inline double rad_to_degrees(double rad) {
   }
   return deg;
 }
-inline double us_to_seconds(std::uint64_t us) { return static_cast<double>(us) * 1e-6; }
+// Divided, not multiplied by 1e-6 (which is not exact): the result is the double nearest to
+// the exact seconds, so 396600000 us print as 396.6, not 396.59999999999997.
+inline double us_to_seconds(std::uint64_t us) { return static_cast<double>(us) / 1e6; }
 // `s` is already inside the key's range (at most an hour or so), so llround cannot overflow.
 inline std::uint64_t seconds_to_us(double s) {
   return static_cast<std::uint64_t>(std::llround(s * 1e6));

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "firmware/config/key_units.hpp"
 #include "host_sim/plume/plume_model.hpp"
 
 namespace cpt::sim {
@@ -18,7 +19,7 @@ app::PayloadHal payload_hal(const SimHal& h) {
   return {h.clock, h.chemical, h.flow, h.navigation, h.vehicle_command, h.log, h.watchdog};
 }
 
-double seconds(std::uint64_t us) { return static_cast<double>(us) * 1e-6; }
+using config::us_to_seconds;
 
 bool terminal(Behaviour b) { return b == Behaviour::kAtHome || b == Behaviour::kAbort; }
 
@@ -53,7 +54,7 @@ class MissionObserver {
  private:
   TraceRow row(const VehicleTruth& truth, const app::Telemetry& t) const {
     TraceRow r;
-    r.t_s = seconds(world_.now_us() - t.mission_start_us);
+    r.t_s = us_to_seconds(world_.now_us() - t.mission_start_us);
     r.position_m = truth.position_m;
     r.heading_rad = truth.heading_rad;
     r.believed_m = t.navigation.position_m;
@@ -87,7 +88,7 @@ MissionResult outcome_of(const Scenario& sc, const app::Telemetry& t, const Worl
   r.lcdps = t.lcdps;
   r.distance_m = distance_m;
   // A mission that never started (navigation never valid) never left home: 0.
-  r.mission_time_s = t.mission_started ? seconds(world.now_us() - t.mission_start_us) : 0.0;
+  r.mission_time_s = t.mission_started ? us_to_seconds(world.now_us() - t.mission_start_us) : 0.0;
   r.home_reached = t.behaviour == Behaviour::kAtHome &&
                    hal::norm(world.vehicle().truth().position_m - sc.firmware.mission.home_m) <=
                        sc.home_radius_m;
@@ -97,7 +98,7 @@ MissionResult outcome_of(const Scenario& sc, const app::Telemetry& t, const Worl
     r.source_m = t.source_m;
     r.declared_by = t.declared_by;
     r.error_m = hal::norm(t.source_m - true_source(sc));
-    r.identification_time_s = seconds(t.declared_at_us - t.mission_start_us);
+    r.identification_time_s = us_to_seconds(t.declared_at_us - t.mission_start_us);
   }
   if (t.behaviour == Behaviour::kAbort || !r.home_reached) {
     r.outcome = Outcome::kAborted;
@@ -138,7 +139,7 @@ MissionResult run_mission(const Scenario& placed, std::uint64_t seed,
   world.set_firmware(&tick);
 
   MissionObserver observer(world, *app, options.trace);
-  // Counted from the run's beginning, in whole microseconds (not seconds(now) against a
+  // Counted from the run's beginning, in whole microseconds (not the seconds now against a
   // double, which cut some limits a step early and others not).
   const std::uint64_t limit_us = hal::seconds_to_us(scenario.firmware.behaviour.t_max_s) +
                                  hal::seconds_to_us(scenario.return_limit_s);
