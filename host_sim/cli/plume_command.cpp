@@ -3,7 +3,6 @@
 // (text, or one JSON object with --json), optionally one CSV row per step with the
 // concentration at each probe, and an SVG picture of the final state.
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -17,6 +16,7 @@
 #include "host_sim/cli/command_error.hpp"
 #include "host_sim/cli/command_support.hpp"
 #include "host_sim/cli/commands.hpp"
+#include "host_sim/cli/staged_output.hpp"
 #include "host_sim/plume/plume_model.hpp"
 #include "host_sim/plume/plume_svg.hpp"
 
@@ -58,6 +58,16 @@ struct Running {
     m2 += d * (v - mean);
   }
   double std() const { return n > 1 ? std::sqrt(m2 / static_cast<double>(n - 1)) : 0.0; }
+};
+
+// The current at the area's centre over the run: its components, and its heading relative to
+// the mean flow's direction.
+struct CentreWind {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  Running u;
+  Running v;
+  Running heading_deg;
 };
 
 double parse_number(const std::string& text, const std::string& what) {
@@ -138,6 +148,75 @@ std::string probe_label(const Probe& p) {
   return s.str();
 }
 
+// The final state, with the probes and home marked.
+void write_picture(std::ostream& out, const PlumeOptions& o, std::uint64_t seed,
+                   const PlumeModel& plume, const std::vector<Probe>& probes) {
+  SvgOptions so;
+  for (std::size_t k = 0; k < probes.size(); ++k) {
+    so.probes.push_back({{probes[k].x_m, probes[k].y_m}, "probe " + std::to_string(k + 1)});
+  }
+  so.home = SvgMarker{{110.0, 40.0}, "home"};
+  std::ostringstream title;
+  title << "Filament plume (Farrell et al. 2002), " << o.meander << " meander, seed " << seed
+        << ", t = " << plume.time_s() << " s, " << plume.filaments().size()
+        << " filaments; discs: 2R, arrows: 2 s of current";
+  so.title = title.str();
+  write_plume_svg(out, plume, so);
+}
+
+void print_json_summary(const PlumeOptions& o, std::uint64_t seed, const PlumeModel& plume,
+                        const CentreWind& wind, const std::vector<Probe>& probes) {
+  const auto n = static_cast<double>(wind.u.n);
+  nlohmann::ordered_json out;
+  out["seed"] = seed;
+  out["seconds"] = plume.time_s();
+  out["dt"] = o.dt_s;
+  out["meander"] = o.meander;
+  out["filaments"] = plume.filaments().size();
+  out["released"] = plume.filaments().released();
+  out["removed"] = plume.filaments().removed();
+  out["dropped"] = plume.filaments().dropped_releases();
+  out["center"] = {wind.x_m, wind.y_m};
+  out["center_u_mean"] = wind.u.mean;
+  out["center_v_mean"] = wind.v.mean;
+  out["center_u_std"] = wind.u.std();
+  out["center_v_std"] = wind.v.std();
+  out["center_heading_std_deg"] = wind.heading_deg.std();
+  out["threshold"] = o.threshold;
+  auto list = nlohmann::ordered_json::array();
+  for (const Probe& p : probes) {
+    nlohmann::ordered_json j;
+    j["x"] = p.x_m;
+    j["y"] = p.y_m;
+    j["z"] = p.z_m;
+    j["fraction_above"] = static_cast<double>(p.above) / n;
+    list.push_back(j);
+  }
+  out["probes"] = list;
+  out["wind_solver_steps"] = plume.wind().solver_steps();
+  out["wind_solver_substeps"] = plume.wind().solver_substeps();
+  std::cout << out.dump() << '\n';
+}
+
+void print_text_summary(const PlumeOptions& o, std::uint64_t seed, const PlumeModel& plume,
+                        const CentreWind& wind, const std::vector<Probe>& probes) {
+  const auto n = static_cast<double>(wind.u.n);
+  std::cout << "plume: " << o.meander << " meander, seed " << seed << ", t = " << plume.time_s()
+            << " s, dt = " << o.dt_s << " s\n"
+            << "filaments: " << plume.filaments().size() << " alive, "
+            << plume.filaments().released() << " released, " << plume.filaments().removed()
+            << " removed, " << plume.filaments().dropped_releases() << " dropped\n"
+            << "wind at the area's centre (" << wind.x_m << ", " << wind.y_m << "): u mean "
+            << wind.u.mean << " m/s, u std " << wind.u.std() << " m/s, v mean " << wind.v.mean
+            << " m/s, v std " << wind.v.std() << " m/s, heading std " << wind.heading_deg.std()
+            << " deg\n";
+  for (std::size_t k = 0; k < probes.size(); ++k) {
+    std::cout << "probe " << k + 1 << " (" << probe_label(probes[k]) << ", z " << probes[k].z_m
+              << "): above " << o.threshold << " for "
+              << 100.0 * static_cast<double>(probes[k].above) / n << " % of the time\n";
+  }
+}
+
 void run_plume(const PlumeOptions& o) {
   const std::uint64_t seed = parse_u64(o.seed, "--seed");
   check_run_options(o);
@@ -150,110 +229,52 @@ void run_plume(const PlumeOptions& o) {
   std::vector<Probe> probes;
   for (const auto& text : o.probes) probes.push_back(parse_probe(text, params.source_depth_m));
 
-  // Open the outputs before the run, so that a bad path fails at once.
-  std::ofstream csv;
+  // Opened now, so that a path that cannot be written fails before the run; each replaces
+  // its file only once complete, after the summary is printed.
+  std::unique_ptr<StagedOutput> csv, svg;
   if (!o.csv.empty()) {
-    csv.open(o.csv);
-    if (!csv) throw CommandError("--csv: cannot write '" + o.csv + "'");
-    csv.precision(9);
-    csv << "t_s";
-    for (std::size_t k = 0; k < probes.size(); ++k) csv << ",c" << k + 1;
-    csv << '\n';
+    csv = std::make_unique<StagedOutput>(o.csv, "--csv");
+    csv->stream().precision(9);
+    csv->stream() << "t_s";
+    for (std::size_t k = 0; k < probes.size(); ++k) csv->stream() << ",c" << k + 1;
+    csv->stream() << '\n';
   }
-  std::ofstream svg;
-  if (!o.svg.empty()) {
-    svg.open(o.svg);
-    if (!svg) throw CommandError("--svg: cannot write '" + o.svg + "'");
-  }
+  if (!o.svg.empty()) svg = std::make_unique<StagedOutput>(o.svg, "--svg");
 
   PlumeModel plume(params, seed);
   const auto steps = static_cast<std::uint64_t>(std::llround(o.seconds / o.dt_s));
-  const double cx = 0.5 * (params.area_x_min_m + params.area_x_max_m);
-  const double cy = 0.5 * (params.area_y_min_m + params.area_y_max_m);
-  Running u_stat;
-  Running v_stat;
-  Running heading_stat;
+  CentreWind wind;
+  wind.x_m = 0.5 * (params.area_x_min_m + params.area_x_max_m);
+  wind.y_m = 0.5 * (params.area_y_min_m + params.area_y_max_m);
   for (std::uint64_t s = 0; s < std::max<std::uint64_t>(steps, 1); ++s) {
     plume.advance(o.dt_s);
-    const hal::Vec2 w = plume.flow().velocity_at(cx, cy);
+    const hal::Vec2 w = plume.flow().velocity_at(wind.x_m, wind.y_m);
     const hal::Vec2 mean = plume.mean_flow();
-    u_stat.add(w.x);
-    v_stat.add(w.y);
+    wind.u.add(w.x);
+    wind.v.add(w.y);
     // Heading relative to the current mean flow's direction, wrapped to (-180, 180].
     double rel = std::atan2(w.y, w.x) - std::atan2(mean.y, mean.x);
     rel = std::remainder(rel, 2.0 * std::numbers::pi);
-    heading_stat.add(rel * 180.0 / std::numbers::pi);
-    if (csv.is_open()) csv << plume.time_s();
+    wind.heading_deg.add(rel * 180.0 / std::numbers::pi);
+    if (csv) csv->stream() << plume.time_s();
     for (Probe& p : probes) {
       const double c = plume.chemistry().concentration_at(p.x_m, p.y_m, p.z_m);
       if (c > o.threshold) ++p.above;
-      if (csv.is_open()) csv << ',' << c;
+      if (csv) csv->stream() << ',' << c;
     }
-    if (csv.is_open()) csv << '\n';
-  }
-  if (csv.is_open() && !csv.flush()) throw OutputError("--csv: writing '" + o.csv + "' failed");
-
-  if (svg.is_open()) {
-    SvgOptions so;
-    for (std::size_t k = 0; k < probes.size(); ++k) {
-      so.probes.push_back({{probes[k].x_m, probes[k].y_m}, "probe " + std::to_string(k + 1)});
-    }
-    so.home = SvgMarker{{110.0, 40.0}, "home"};
-    std::ostringstream title;
-    title << "Filament plume (Farrell et al. 2002), " << o.meander << " meander, seed " << seed
-          << ", t = " << plume.time_s() << " s, " << plume.filaments().size()
-          << " filaments; discs: 2R, arrows: 2 s of current";
-    so.title = title.str();
-    write_plume_svg(svg, plume, so);
-    if (!svg.flush()) throw OutputError("--svg: writing '" + o.svg + "' failed");
+    if (csv) csv->stream() << '\n';
   }
 
-  const auto n = static_cast<double>(u_stat.n);
+  if (svg) write_picture(svg->stream(), o, seed, plume, probes);
+
   if (o.json) {
-    nlohmann::ordered_json out;
-    out["seed"] = seed;
-    out["seconds"] = plume.time_s();
-    out["dt"] = o.dt_s;
-    out["meander"] = o.meander;
-    out["filaments"] = plume.filaments().size();
-    out["released"] = plume.filaments().released();
-    out["removed"] = plume.filaments().removed();
-    out["dropped"] = plume.filaments().dropped_releases();
-    out["center"] = {cx, cy};
-    out["center_u_mean"] = u_stat.mean;
-    out["center_v_mean"] = v_stat.mean;
-    out["center_u_std"] = u_stat.std();
-    out["center_v_std"] = v_stat.std();
-    out["center_heading_std_deg"] = heading_stat.std();
-    out["threshold"] = o.threshold;
-    auto list = nlohmann::ordered_json::array();
-    for (const Probe& p : probes) {
-      nlohmann::ordered_json j;
-      j["x"] = p.x_m;
-      j["y"] = p.y_m;
-      j["z"] = p.z_m;
-      j["fraction_above"] = static_cast<double>(p.above) / n;
-      list.push_back(j);
-    }
-    out["probes"] = list;
-    out["wind_solver_steps"] = plume.wind().solver_steps();
-    out["wind_solver_substeps"] = plume.wind().solver_substeps();
-    std::cout << out.dump() << '\n';
-    return;
+    print_json_summary(o, seed, plume, wind, probes);
+  } else {
+    print_text_summary(o, seed, plume, wind, probes);
   }
-  std::cout << "plume: " << o.meander << " meander, seed " << seed << ", t = " << plume.time_s()
-            << " s, dt = " << o.dt_s << " s\n"
-            << "filaments: " << plume.filaments().size() << " alive, "
-            << plume.filaments().released() << " released, " << plume.filaments().removed()
-            << " removed, " << plume.filaments().dropped_releases() << " dropped\n"
-            << "wind at the area's centre (" << cx << ", " << cy << "): u mean " << u_stat.mean
-            << " m/s, u std " << u_stat.std() << " m/s, v mean " << v_stat.mean << " m/s, v std "
-            << v_stat.std() << " m/s, heading std " << heading_stat.std() << " deg\n";
-  for (std::size_t k = 0; k < probes.size(); ++k) {
-    std::cout << "probe " << k + 1 << " (" << probe_label(probes[k]) << ", z " << probes[k].z_m
-              << "): above " << o.threshold << " for "
-              << 100.0 * static_cast<double>(probes[k].above) / n << " % of the time\n";
-  }
+  std::cout.flush();
+  // After the summary, which a file that cannot be written now (a full disk) must not cost.
+  commit_together({csv.get(), svg.get()}, "the summary above is the plume's");
 }
 
 }  // namespace
@@ -293,7 +314,12 @@ void add_plume_command(CLI::App& app) {
   cmd->add_option("--svg", o->svg, "write a picture of the final state to this file");
   cmd->add_option("--csv", o->csv, "write t_s and the concentration at each probe, per step");
   cmd->add_flag("--json", o->json, "print the summary as one JSON object");
-  cmd->callback([o] { run_plume(*o); });
+  cmd->callback([o, cmd] {
+    refuse_empty_file_names(*cmd, {"--svg", "--csv"});
+    refuse_dash_file_names(*cmd, {"--svg", "--csv"});
+    refuse_same_file({"--svg", o->svg}, {{"--csv", o->csv}});
+    run_plume(*o);
+  });
 }
 
 }  // namespace cpt::sim

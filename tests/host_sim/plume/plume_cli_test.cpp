@@ -95,6 +95,9 @@ TEST(PlumeCli, BadArgumentsExitWithStatus2) {
       {"plume", "--threshold", "-1"},
       {"plume", "--source-depth", "-2"},
       {"plume", "--seconds", "1", "--csv", "/nonexistent-dir/x.csv"},
+      {"plume", "--seconds", "1", "--csv", "-"},
+      {"plume", "--seconds", "1", "--svg", ""},
+      {"plume", "--seconds", "1", "--csv", "same.out", "--svg", "./same.out"},
   };
   for (const auto& args : bad) {
     const auto r = run_cpt_sim(args);
@@ -104,6 +107,29 @@ TEST(PlumeCli, BadArgumentsExitWithStatus2) {
     EXPECT_TRUE(r.out.empty()) << joined << "\n" << r.out;
     EXPECT_FALSE(r.err.empty()) << joined;
   }
+}
+
+// A file that cannot be written at the end (/dev/full, where every write fails) costs the
+// files, not the summary: it is printed first, the other file is not replaced either, and
+// the status is 1, not bad input's 2.
+TEST(PlumeCli, AFileThatCannotBeWrittenAtTheEndCostsTheFilesNotTheSummary) {
+  const std::string svg = cpt::test::write_temp_file("kept_plume.svg", "earlier\n");
+  const auto r = run_cpt_sim({"plume", "--seconds", "2", "--probe", "20,0", "--csv", "/dev/full",
+                              "--svg", svg});
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(r.out.rfind("plume: large meander, seed 1, t = 2 s", 0), 0u) << r.out;
+  EXPECT_NE(r.err.find("writing '/dev/full' failed (the summary above is the plume's; no file "
+                       "was replaced)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(read_text_file(svg), "earlier\n");
+
+  const std::string csv = cpt::test::write_temp_file("kept_plume.csv", "t_s\n");
+  const auto j = run_cpt_sim({"plume", "--seconds", "2", "--json", "--csv", csv, "--svg",
+                              "/dev/full"});
+  EXPECT_EQ(j.status, 1) << j.err;
+  EXPECT_EQ(nlohmann::json::parse(j.out)["seed"], 1) << j.out;
+  EXPECT_EQ(read_text_file(csv), "t_s\n");
 }
 
 }  // namespace
