@@ -83,11 +83,12 @@ class TunedParameter {
   // a bound is kept. The step is at least 1 % of the range, so a start closer than that to
   // a bound may still be moved, by less than 1 % of the range. An integer's step is at least
   // 1 when the start lies a whole step inside both bounds, so that both first steps reach
-  // another integer, but at most 0.45 of its range (2 in [1, 3] steps 0.9). An integer on a bound whose quarter step would round back onto it
-  // (from 6 in [4, 6], 5.5 rounds to 6) steps 0.45 of its range instead: as far as BOBYQA
-  // allows (it refuses a step above half the range) with a margin for its rescaling, so
-  // that the first step reaches the neighbour (5.1 rounds to 5), and BOBYQA's second, twice
-  // as far, the other bound (4.2); with a range of 1 only the second step can get there.
+  // another integer, but at most 0.45 of its range (2 in [1, 3] steps 0.9). An integer on a
+  // bound whose quarter step would round back onto it (from 6 in [4, 6], 5.5 rounds to 6)
+  // steps 0.45 of its range instead: as far as BOBYQA allows (it refuses a step above half
+  // the range) with a margin for its rescaling, so that the first step reaches the neighbour
+  // (5.1 rounds to 5), and BOBYQA's second, twice as far, the other bound (4.2); with a range
+  // of 1 only the second step can get there.
   double initial_step(double start_x) const;
 
   double clamp(double value) const;
