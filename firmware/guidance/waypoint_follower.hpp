@@ -5,6 +5,7 @@
 // would otherwise circle a goal that lies inside its turning circle for ever.
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "firmware/guidance/angles.hpp"
 #include "hal/status.hpp"
@@ -38,7 +39,7 @@ class WaypointFollower {
     if (has_goal_ && goal_ == goal_m) return;
     goal_ = goal_m;
     has_goal_ = true;
-    closest_m_ = INFINITY;
+    closest_m_ = std::numeric_limits<double>::infinity();
   }
 
   // Heading to steer now; `reached` is set when the goal counts as reached.
@@ -56,7 +57,7 @@ class WaypointFollower {
  private:
   WaypointParams params_{};
   hal::Vec2 goal_{};
-  double closest_m_ = INFINITY;
+  double closest_m_ = std::numeric_limits<double>::infinity();
   bool has_goal_ = false;
 };
 
