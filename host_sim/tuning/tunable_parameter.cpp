@@ -154,23 +154,20 @@ double TunedParameter::initial_step(double start_x) const {
   const double range = search_hi() - search_lo();
   const double quarter = 0.25 * range;
   const double to_bound = std::min(start_x - search_lo(), search_hi() - start_x);
-  if (!(to_bound > 0.0)) {  // on a bound (or outside): BOBYQA keeps it and steps inward
-    const double inward = start_x <= search_lo() ? quarter : -quarter;
-    // From 2 in [1, 2] the quarter step reaches 1.75, and twice that 1.5, both 2 again.
-    if (integer() && from_search(start_x + inward) == from_search(start_x)) {
-      return kMaxIntegerStep * range;
-    }
-    return quarter;
-  }
-  const double step = std::max(0.01 * range, std::min(quarter, to_bound));
-  // An integer's first steps must land on its neighbours: from 2 in [1, 3] a step of 0.5
-  // reaches 2.5 (3) but 1.5 rounds back to 2, a cache hit that never tries 1. Any step in
-  // (0.5, 1.5) reaches both; 1 is half of [1, 3], which BOBYQA may refuse after it rescales
-  // the steps ("insufficient space between the bounds"), so that range steps 0.9.
-  if (integer() && to_bound >= 1.0) {
-    return std::min(std::max(step, 1.0), kMaxIntegerStep * range);
-  }
-  return step;
+  // On a bound (or outside) BOBYQA keeps the start and steps inward; inside, the step stays
+  // within the nearer bound, so that BOBYQA does not move the start.
+  const double step =
+      to_bound > 0.0 ? std::max(0.01 * range, std::min(quarter, to_bound)) : quarter;
+  if (!integer()) return step;
+  // An integer's first steps must land on other integers. From inside, a step of 0.5 from 2
+  // reaches 2.5 (3) but 1.5 rounds back to 2, a cache hit that never tries 1; any step in
+  // (0.5, 1.5) reaches both neighbours. From a bound BOBYQA steps once and then twice as far
+  // inward: from 4 in [2, 4] a step of 0.75 reaches 3.25 (3) and then 2.5 (3 again); a step
+  // in (0.75, 1.25) reaches both 3 and 2. So at least 1, and at most 0.45 of the range:
+  // BOBYQA refuses a step above half, and one of exactly half may fail its check after it
+  // rescales the steps ("insufficient space between the bounds"). With a range of 1 only
+  // BOBYQA's second step from a bound (0.9) can reach the other one.
+  return std::min(std::max(step, 1.0), kMaxIntegerStep * range);
 }
 
 double TunedParameter::clamp(double value) const { return std::clamp(value, lo_, hi_); }

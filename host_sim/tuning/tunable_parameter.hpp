@@ -82,13 +82,11 @@ class TunedParameter {
   // step from it), so its first evaluation would not be the start the user gave; a start on
   // a bound is kept. The step is at least 1 % of the range, so a start closer than that to
   // a bound may still be moved, by less than 1 % of the range. An integer's step is at least
-  // 1 when the start lies a whole step inside both bounds, so that both first steps reach
-  // another integer, but at most 0.45 of its range (2 in [1, 3] steps 0.9). An integer on a
-  // bound whose quarter step would round back onto it (from 6 in [4, 6], 5.5 rounds to 6)
-  // steps 0.45 of its range instead: as far as BOBYQA allows (it refuses a step above half
-  // the range) with a margin for its rescaling, so that the first step reaches the neighbour
-  // (5.1 rounds to 5), and BOBYQA's second, twice as far, the other bound (4.2); with a range
-  // of 1 only the second step can get there.
+  // 1, so that BOBYQA's first steps reach other integers (both neighbours from inside; from
+  // a bound the neighbour and then, twice as far, the next), and at most 0.45 of its range:
+  // BOBYQA refuses a step above half the range, and one of exactly half may fail its check
+  // after it rescales the steps (2 in [1, 3] steps 0.9). With a range of 1 only BOBYQA's
+  // second step from a bound (0.9, from 2 in [1, 2] to 1.1) reaches the other integer.
   double initial_step(double start_x) const;
 
   double clamp(double value) const;

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <utility>
@@ -48,9 +49,19 @@ const char* describe(nlopt::result r) {
 // comparison orders a NaN, so a NaN best would never be beaten.
 bool beats(double j, double best) { return std::isnan(best) ? !std::isnan(j) : j < best; }
 
-// Stop when a step moves every variable by less than this (see tuner.hpp).
-double step_tolerance(const TunedParameter& p) {
-  return p.integer() ? 0.05 : 1e-4 * (p.search_hi() - p.search_lo());
+// Stop when a step moves every variable by less than this (see tuner.hpp). The same share of
+// the range for an integer: BOBYQA and COBYLA keep one trust radius for all the variables and
+// stop at the coarsest tolerance, so an integer's 0.05 once stopped them with every other
+// variable still moving by a hundred times its own.
+double step_tolerance(const TunedParameter& p) { return 1e-4 * (p.search_hi() - p.search_lo()); }
+
+// Whether search variable `x` is the start's `start_x` but for NLopt's rescaling: BOBYQA and
+// COBYLA search x / s and call back with (x / s) * s, which may be an ulp or two off. No step
+// of the search is that small (its tolerance is 1e-4 of the range).
+bool at_start(double x, double start_x) {
+  constexpr double kRescalingUlps = 8.0;
+  return std::abs(x - start_x) <=
+         kRescalingUlps * std::numeric_limits<double>::epsilon() * std::abs(start_x);
 }
 
 // The state of one tune() call, reached from NLopt's C callback through its data pointer.
@@ -115,10 +126,11 @@ double Loop::objective(const double* x) {
 }
 
 // At the start's own search variable the start's value itself: 10^log10(v) is not always v
-// (6e9 comes back as 6000000000.000003), and the start must fly as the params file gave it,
-// so that its figure is the one `cpt-sim campaign --params` gives for that file.
+// (6e9 comes back as 6000000000.000003), NLopt's rescaling may return the variable an ulp
+// off (a leaf of 14 m as 14.000000000000002), and the start must fly as the params file gave
+// it, so that its figure is the one `cpt-sim campaign --params` gives for that file.
 double Loop::applied_value(std::size_t k, double x) const {
-  return x == start_x_[k] ? result_.start_values[k] : params_[k].from_search(x);
+  return at_start(x, start_x_[k]) ? result_.start_values[k] : params_[k].from_search(x);
 }
 
 EvalResult Loop::evaluate_values(const std::vector<double>& values, bool& cached) {

@@ -7,8 +7,9 @@
 //
 // What it does with each point x NLopt proposes:
 //  1. the applied values: from_search(x) per parameter (integers rounded to the nearest),
-//     except that a variable at the start's own x takes the start's value exactly (10^log10
-//     of a threshold is not always the threshold);
+//     except that a variable at the start's own x (or a few ulps from it, as NLopt's
+//     rescaling returns it) takes the start's value exactly (10^log10 of a threshold is not
+//     always the threshold);
 //  2. if these values were evaluated before, the recorded result is reused (a cache hit: not
 //     evaluated again, but still a row of the trace, marked cached, and it counts against
 //     max_evals as NLopt counts it);
@@ -19,9 +20,10 @@
 // mission gives) is worse than any number, and NLopt is given invalid_objective for it.
 //
 // Stopping: after max_evals rows; or earlier when NLopt's steps move every search variable
-// by less than 1e-4 of its range (0.05 for an integer, whose rounded value such steps can
-// hardly change); or when NLopt fails (stop_reason "NLopt failed: " and its message), with
-// the rows so far kept.
+// by less than 1e-4 of its range (an integer too: BOBYQA and COBYLA stop at the coarsest
+// tolerance of all, and the integer's rounded value, unchanged by such steps, is a cache
+// hit); or when NLopt fails (stop_reason "NLopt failed: " and its message), with the rows
+// so far kept.
 //
 // Deterministic: the same inputs give the same trace (NLopt's random generator, used by
 // CRS2, is seeded from TunerOptions::rng_seed before every run), so every MPI rank running

@@ -161,33 +161,49 @@ TEST(TuningCatalogue, AnIntegersFirstStepsReachBothNeighbours) {
   EXPECT_DOUBLE_EQ(step, 0.9);  // a quarter would be 0.5, half the range BOBYQA may refuse
   EXPECT_EQ(confirm.from_search(2.0 - step), 1.0);
   EXPECT_EQ(confirm.from_search(2.0 + step), 3.0);
-  // A wider range keeps its quarter step, or 1 where the quarter is less; a start on a bound
-  // keeps the quarter too.
+  // A wider range keeps its quarter step, or 1 where the quarter is less.
   EXPECT_DOUBLE_EQ(parse_parameter_spec("siz.n_min=3:8").initial_step(5.0), 1.25);
   EXPECT_DOUBLE_EQ(parse_parameter_spec("siz.n_min=3:6").initial_step(4.0), 1.0);
-  EXPECT_DOUBLE_EQ(confirm.initial_step(1.0), 0.5);
 }
 
-// From a bound the quarter step of a small integer range rounds back onto it (6 - 0.5 = 5.5
-// -> 6 in [4, 6]): the optimiser's first steps would never leave the start.
-TEST(TuningCatalogue, AnIntegerOnABoundStepsToAnotherIntegerWhereItsQuarterStepWouldNot) {
-  const TunedParameter n_ini = parse_parameter_spec("siz.n_ini=4:6");
-  const double step = n_ini.initial_step(6.0);
-  EXPECT_DOUBLE_EQ(step, 0.9);  // below half the range, which BOBYQA refuses
-  EXPECT_EQ(n_ini.from_search(6.0 - step), 5.0);
-  EXPECT_EQ(n_ini.from_search(6.0 - 2.0 * step), 4.0);  // BOBYQA's second step from a bound
+// From a bound BOBYQA steps inward once and then twice as far. A quarter step of a small
+// integer range rounds back onto the bound (6 - 0.5 = 5.5 -> 6 in [4, 6]), or its double onto
+// the first step's integer (5 - 1.5 = 3.5 -> 4 in [2, 5], as 5 - 0.75 = 4.25 does): the
+// optimiser's first steps would never see the far integers.
+TEST(TuningCatalogue, AnIntegerOnABoundStepsToTwoOtherIntegers) {
+  struct Case {
+    const char* spec;
+    double start;
+    double step;
+  };
+  for (const Case& c : {Case{"siz.n_ini=4:6", 6.0, 0.9}, Case{"siz.n_ini=4:6", 4.0, 0.9},
+                        Case{"siz.n_min=2:5", 5.0, 1.0}, Case{"siz.n_min=2:5", 2.0, 1.0},
+                        Case{"siz.n_ini=4:7", 4.0, 1.0}, Case{"siz.n_ini=4:7", 7.0, 1.0},
+                        Case{"cloverleaf.repetitions=2:4", 2.0, 0.9}}) {
+    const TunedParameter p = parse_parameter_spec(c.spec);
+    const double step = p.initial_step(c.start);
+    EXPECT_DOUBLE_EQ(step, c.step) << c.spec << " from " << c.start;
+    const double inward = c.start == p.lo() ? 1.0 : -1.0;
+    EXPECT_EQ(p.from_search(c.start + inward * step), c.start + inward) << c.spec;
+    EXPECT_EQ(p.from_search(c.start + 2.0 * inward * step), c.start + 2.0 * inward) << c.spec;
+  }
+  // A wider range keeps its quarter step, which reaches two other integers already.
+  EXPECT_DOUBLE_EQ(parse_parameter_spec("siz.n_min=3:8").initial_step(3.0), 1.25);
   // With a range of 1 no step BOBYQA accepts leaves 2 in [1, 2]; its second step reaches 1.
   const TunedParameter confirm = parse_parameter_spec("near_source.confirm_samples=1:2");
   EXPECT_EQ(confirm.from_search(2.0 - 2.0 * confirm.initial_step(2.0)), 1.0);
   EXPECT_EQ(confirm.from_search(1.0 + 2.0 * confirm.initial_step(1.0)), 2.0);
-  // A quarter step that reaches another integer is kept: the published tunes' N_ini in
-  // [4, 7] and N_min in [3, 6] fly as they did.
-  for (const char* spec : {"siz.n_ini=4:7", "siz.n_min=3:6"}) {
+}
+
+// Every integer step BOBYQA accepts: at most 0.45 of the range, never the half it may refuse.
+TEST(TuningCatalogue, AnIntegersStepStaysBelowHalfItsRange) {
+  for (const char* spec : {"near_source.confirm_samples=1:2", "near_source.confirm_samples=1:3",
+                           "siz.n_min=2:5", "siz.n_min=3:8", "cloverleaf.repetitions=1:10"}) {
     const TunedParameter p = parse_parameter_spec(spec);
-    EXPECT_DOUBLE_EQ(p.initial_step(p.lo()), 0.75) << spec;
-    EXPECT_DOUBLE_EQ(p.initial_step(p.hi()), 0.75) << spec;
+    for (double x = p.lo(); x <= p.hi(); x += 1.0) {
+      EXPECT_LE(p.initial_step(x), 0.45 * (p.hi() - p.lo())) << spec << " from " << x;
+    }
   }
-  EXPECT_DOUBLE_EQ(n_ini.initial_step(4.0), 0.5);  // 4.5 rounds to 5
 }
 
 TEST(TuningCatalogue, BoundsAreChecked) {

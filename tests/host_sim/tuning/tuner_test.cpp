@@ -170,6 +170,52 @@ TEST(TuningLoop, BobyqaStartsOnAnIntegerWithARangeOfTwo) {
   EXPECT_EQ(r.best_params.near_source.confirm_samples, 1);
 }
 
+// A bowl over three parameters whose first steps differ (NLopt then rescales them).
+double three_bowl(const PayloadParams& p) {
+  const double ds = (p.find_plume.lane_spacing_m - 30.0) / 48.0;
+  const double dl = (p.behaviour.lambda_s - 12.0) / 27.0;
+  const double dc = std::log10(p.near_source.concentration) - 10.7;
+  return ds * ds + dl * dl + dc * dc;
+}
+
+// BOBYQA searches x / s and calls back with (x / s) * s, an ulp or two off the start's own
+// variable where it did not move it (3.5e10 came back as 34999999999.99986, lambda 10 s as
+// 9.999999999999998): every value it flies at the start's variable is the start's value to
+// the bit, the first row among them, so the start's figure is the one its params file gives.
+TEST(TuningLoop, ARescaledStartFliesWithItsExactValues) {
+  PayloadParams start;
+  start.find_plume.lane_spacing_m = 25.0;
+  start.behaviour.lambda_s = 10.0;
+  start.near_source.concentration = 3.5e10;
+  const std::vector<TunedParameter> params = {parse_parameter_spec("find_plume.lane_spacing_m"),
+                                              parse_parameter_spec("behaviour.lambda_s"),
+                                              parse_parameter_spec("near_source.concentration")};
+  CountingEval eval;
+  tune(start, params, eval.fn(three_bowl), with(Algorithm::kBobyqa, 12));
+  ASSERT_GE(eval.seen.size(), 7u);
+  EXPECT_EQ(eval.seen.front().find_plume.lane_spacing_m, 25.0);
+  EXPECT_EQ(eval.seen.front().behaviour.lambda_s, 10.0);
+  EXPECT_EQ(eval.seen.front().near_source.concentration, 3.5e10);
+  for (const PayloadParams& p : eval.seen) {
+    // Either the start's value or a real step away from it, never an ulp off.
+    const double lambda = p.behaviour.lambda_s;
+    EXPECT_TRUE(lambda == 10.0 || std::abs(lambda - 10.0) > 1e-9) << lambda;
+    const double c = p.near_source.concentration;
+    EXPECT_TRUE(c == 3.5e10 || std::abs(c - 3.5e10) > 1.0) << c;
+  }
+}
+
+// BOBYQA keeps one trust radius for every variable and stops at the coarsest tolerance: an
+// integer's tolerance as coarse as 0.05 stopped it with eps_F still moving by half a metre.
+// With an integer in the set it now pins eps_F as closely as without one.
+TEST(TuningLoop, AnIntegerInTheSetDoesNotStopTheOthersEarly) {
+  CountingEval eval;
+  const TuneResult r = tune(bad_start(), eps_and_n_min(), eval.fn(bowl),
+                            with(Algorithm::kBobyqa, 300));
+  EXPECT_EQ(r.best_params.siz.n_min, kBestNMin);
+  EXPECT_NEAR(r.best_params.siz.eps_f_m, kBestEps, 0.05) << r.stop_reason;
+}
+
 // A bowl over the cast angle, lowest at 40 degrees.
 double cast_bowl(const PayloadParams& p) {
   const double d = p.behaviour.cast_rad - degrees_to_rad(40.0);
