@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "host_sim/text/shortest_number.hpp"
+
 namespace cpt::sim {
 
 Hydrodynamics::Hydrodynamics(const VehicleParams& p) : p_(p) {
@@ -181,14 +183,14 @@ DerivedVehicle derive_vehicle_unchecked(const VehicleParams& p) {
     const double spiral = zero_rudder_spiral_radius(h, u0);
     if (std::isfinite(spiral) && spiral < radius) {
       infeasible("min_turn_radius_m",
-                 "must be below " + std::to_string(spiral) +
+                 "must be below " + shortest_number(spiral) +
                      " m, the radius this directionally unstable vehicle turns with the rudder "
                      "amidships");
     }
     infeasible("N_uu_delta_kg_rad", "a positive rudder angle must turn the vehicle to port");
   }
   if (rudder > p.rudder_stall_rad) {
-    infeasible("min_turn_radius_m", "needs a rudder angle of " + std::to_string(rudder) +
+    infeasible("min_turn_radius_m", "needs a rudder angle of " + shortest_number(rudder) +
                                         " rad, beyond rudder_stall_rad");
   }
   if (!is_stable(sway_yaw_jacobian(h, u0, v_turn, r_turn, rudder))) {

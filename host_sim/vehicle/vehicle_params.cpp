@@ -1,10 +1,10 @@
 #include "host_sim/vehicle/vehicle_params.hpp"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "host_sim/text/shortest_number.hpp"
 #include "host_sim/vehicle/hydrodynamics.hpp"
 
 namespace cpt::sim {
@@ -12,9 +12,9 @@ namespace cpt::sim {
 namespace {
 
 [[noreturn]] void reject(std::string_view field, double value, std::string_view rule) {
-  std::ostringstream s;
-  s << "VehicleParams." << field << " must be " << rule << " (got " << value << ")";
-  throw std::invalid_argument(s.str());
+  // Shortest round-trip numbers: 0.8000001 is not shown as 0.8, inside [0.01, 0.8].
+  throw std::invalid_argument("VehicleParams." + std::string(field) + " must be " +
+                              std::string(rule) + " (got " + shortest_number(value) + ")");
 }
 
 void positive(std::string_view field, double value) {
@@ -25,7 +25,7 @@ void non_positive(std::string_view field, double value) {
 }
 void in_range(std::string_view field, double value, double lo, double hi) {
   if (!(value >= lo && value <= hi)) {
-    reject(field, value, "in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    reject(field, value, "in [" + shortest_number(lo) + ", " + shortest_number(hi) + "]");
   }
 }
 

@@ -104,6 +104,16 @@ TEST(VehicleParams, ValidateNamesTheOffendingField) {
   expect_named(p, "X_uu_kg_per_m");
 }
 
+// The range and the value print as what they are: 0.8000001 is not shown as 0.8, inside
+// [0.01, 0.8], and the bounds are not padded to six decimals.
+TEST(VehicleParams, ARangeMessageShowsTheValueAndTheBoundsExactly) {
+  VehicleParams p;
+  p.rudder_stall_rad = 0.8000001;
+  EXPECT_NE(message_of(p).find("rudder_stall_rad must be in [0.01, 0.8] (got 0.8000001)"),
+            std::string::npos)
+      << message_of(p);
+}
+
 TEST(VehicleParams, FieldsCanBeSetByName) {
   VehicleParams p;
   set_vehicle_param(p, "min_turn_radius_m", 15.0);
