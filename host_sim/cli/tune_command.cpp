@@ -491,7 +491,9 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--runs", a->runs, "missions K per evaluation (1 .. 1000000)")
       ->check(plain_decimal())->type_name("K")->capture_default_str();
   cmd->add_option("--seed", a->seed, "seed S of the tuning runs")->type_name("S")->capture_default_str();
-  cmd->add_option("--jobs", a->jobs, "worker threads per process; 0 = every core")
+  cmd->add_option("--jobs", a->jobs,
+                  "worker threads per process; 0 = every core (shared between the MPI ranks on "
+                  "one machine)")
       ->check(plain_decimal())
       ->type_name("J")
       ->capture_default_str();
