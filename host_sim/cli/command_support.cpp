@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "host_sim/cli/command_error.hpp"
+#include "host_sim/cli/staged_output.hpp"
 
 namespace cpt::sim {
 namespace {
@@ -77,7 +78,7 @@ namespace {
 // path of which nothing exists relative ("x.csv") but makes "./x.csv" absolute.
 std::optional<std::filesystem::path> resolved(const std::string& path) {
   std::error_code ec;
-  const std::filesystem::path abs = std::filesystem::absolute(path, ec);
+  const std::filesystem::path abs = std::filesystem::absolute(link_target(path), ec);
   if (ec) return std::nullopt;
   std::filesystem::path canonical = std::filesystem::weakly_canonical(abs, ec);
   if (ec) return std::nullopt;

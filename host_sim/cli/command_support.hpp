@@ -37,8 +37,8 @@ const CLI::Validator& plain_decimal();
 std::unique_ptr<std::ofstream> open_output(const std::string& path, const char* option);
 
 // Whether two paths name the same file, however spelt ("x.csv", "./x.csv", "d/../x.csv", a
-// symbolic link to it): equivalent() when both exist, otherwise their weakly canonical
-// absolute forms compared.
+// symbolic link to it, even one to a file not there yet): equivalent() when both exist,
+// otherwise their link targets' weakly canonical absolute forms compared.
 bool same_file(const std::string& a, const std::string& b);
 
 // A file option as given: its name, for messages, and its path ("" when not given).

@@ -13,12 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // What commit() replaces: the file a symbolic link names (so the link stays), else `path`.
-std::string target_of(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_symlink(path, ec)) return path;
-  const fs::path target = fs::weakly_canonical(path, ec);
-  return ec ? path : target.string();
-}
+std::string target_of(const std::string& path) { return link_target(path).string(); }
 
 bool is_special_file(const std::string& path) {
   std::error_code ec;
@@ -33,6 +28,22 @@ std::string staged_name(const std::string& target) {
 }
 
 }  // namespace
+
+std::filesystem::path link_target(const std::string& path) {
+  // Each link read by hand: weakly_canonical() follows only links whose target exists, and
+  // would leave a dangling one, whose target is the file that writing through it creates.
+  constexpr int kMaxLinks = 40;  // as the kernel's own limit (ELOOP)
+  std::error_code ec;
+  fs::path p = path;
+  for (int i = 0; i < kMaxLinks && fs::is_symlink(p, ec); ++i) {
+    const fs::path next = fs::read_symlink(p, ec);
+    if (ec) break;
+    p = next.is_absolute() ? next : p.parent_path() / next;
+  }
+  if (p == fs::path(path)) return p;
+  const fs::path canonical = fs::weakly_canonical(p, ec);
+  return ec ? p : canonical;
+}
 
 StagedOutput::StagedOutput(const std::string& path, const char* option)
     : path_(path), target_(target_of(path)) {

@@ -6,11 +6,16 @@
 // as it was; the destructor removes the temporary file. A path that exists and is not a
 // regular file (/dev/null, /dev/stdout, a pipe) is written directly: it holds no result to
 // keep, and renaming over it would replace the device itself.
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <string>
 
 namespace cpt::sim {
+
+// The file that writing `path` writes: `path` itself, or the file its chain of symbolic links
+// ends at (made absolute), whether or not that file exists yet.
+std::filesystem::path link_target(const std::string& path);
 
 class StagedOutput {
  public:

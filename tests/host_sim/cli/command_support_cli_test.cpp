@@ -93,4 +93,25 @@ TEST(FileArguments, AnOutputNamingAnInputIsRefusedAndTheInputKept) {
   EXPECT_EQ(cpt::test::read_text_file(input), "{}\n");
 }
 
+// Two outputs, one through a symbolic link to a file not yet there (the file that writing
+// through the link creates): the same file, refused, and nothing written.
+TEST(FileArguments, TwoOutputsOneThroughADanglingLinkToTheOtherAreRefused) {
+  const std::string dir = temp_dir_path() + "/dangling";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::filesystem::create_symlink("later.json", dir + "/link.json");
+  const std::vector<std::vector<std::string>> pairs = {
+      {"run", "--svg", dir + "/later.json", "--csv", dir + "/link.json"},
+      {"campaign", "--runs", "1", "--progress", "none", "--csv", dir + "/link.json", "--json",
+       dir + "/later.json"},
+      with(kTuneWithoutOut, {"--out", dir + "/later.json", "--trace", dir + "/link.json"})};
+  const std::vector<std::string> messages = {"--svg and --csv", "--csv and --json",
+                                             "--out and --trace"};
+  for (std::size_t c = 0; c < pairs.size(); ++c) {
+    expect_refused(run_cpt_sim(pairs[c]), messages[c] + " name the same file", pairs[c][0]);
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/later.json"));
+  EXPECT_TRUE(std::filesystem::is_symlink(dir + "/link.json"));
+}
+
 }  // namespace

@@ -89,6 +89,18 @@ TEST(StagedOutput, ASymbolicLinkStaysALinkToTheReplacedFile) {
   EXPECT_EQ(names_in(dir), (std::vector<std::string>{"link.json", "real.json"}));
 }
 
+// A link whose target is not there yet: the target is created and the link stays a link.
+TEST(StagedOutput, ADanglingSymbolicLinkStaysALinkToTheFileItCreates) {
+  const fs::path dir = fresh_dir("dangling");
+  fs::create_symlink("later.json", dir / "link.json");
+  StagedOutput out((dir / "link.json").string(), "--out");
+  out.stream() << "new\n";
+  out.commit();
+  EXPECT_TRUE(fs::is_symlink(dir / "link.json"));
+  EXPECT_EQ(content(dir / "later.json"), "new\n");
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"later.json", "link.json"}));
+}
+
 TEST(StagedOutput, AReplacedFileKeepsItsPermissions) {
   const fs::path dir = fresh_dir("permissions");
   std::ofstream(dir / "private.json") << "old\n";
