@@ -14,6 +14,19 @@ option(CPT_BUILD_HOST_SIM "Build the host simulator (cpt-sim) and its libraries"
 option(CPT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CPT_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 option(CPT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CPT_BUILD_FUZZERS "Build the fuzz targets with libFuzzer (clang), instrumenting everything" OFF)
+
+if(CPT_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CPT_BUILD_FUZZERS needs clang (libFuzzer): configure with the `fuzz` "
+                        "preset, or CXX=clang++")
+  endif()
+  # Coverage feedback for libFuzzer in every library the targets link, and the sanitizers that
+  # turn a silent out-of-bounds read or an undefined operation into a crash it reports.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 if(CPT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -39,4 +52,7 @@ endif()
 if(CPT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(CPT_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

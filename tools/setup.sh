@@ -11,6 +11,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libfmt-dev  # host_sim command line, JSON, formatting
   libopenmpi-dev openmpi-bin               # campaigns across MPI ranks (CPT_WITH_MPI)
   g++-aarch64-linux-gnu qemu-user          # the aarch64 cross build, its tests run under qemu
+  clang libclang-rt-14-dev                 # the fuzz preset: clang's libFuzzer and sanitizers
 )
 
 missing=()

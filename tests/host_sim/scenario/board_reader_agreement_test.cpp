@@ -19,39 +19,16 @@
 #include "firmware/config/params_text_reader.hpp"
 #include "host_sim/scenario/firmware_params_json.hpp"
 #include "host_sim/scenario/json_reader.hpp"
+#include "tests/host_sim/scenario/params_verdicts.hpp"
 
 namespace {
 
 using cpt::app::PayloadParams;
 using nlohmann::ordered_json;
 
-struct Verdict {
-  bool ok = false;
-  std::string params;  // the parameters read, as a full params file
-  std::string key;     // the key refused ("" for the file as a whole)
-};
-
-std::string dump(const PayloadParams& p) { return cpt::sim::firmware_params_to_json(p).dump(); }
-
-Verdict host_verdict(const std::string& text) {
-  try {
-    return {true, dump(cpt::sim::load_params_text(text, "f", PayloadParams{})), ""};
-  } catch (const cpt::sim::ScenarioError& e) {
-    // "f: not valid JSON: ...", "f: siz.n_min: given twice", "f: siz.eps_f_m: must be ..."
-    std::string what = e.what();
-    if (what.starts_with("f: ")) what.erase(0, 3);
-    const std::string key = what.substr(0, what.find(": "));
-    return {false, "", key == "not valid JSON" || key == "scenario" ? "" : key};
-  }
-}
-
-Verdict board_verdict(const std::string& text) {
-  static cpt::config::ParamsTextReader reader;
-  PayloadParams p;
-  const cpt::config::ParamsReadResult r = reader.read(text, p);
-  if (!r.ok()) return {false, "", std::string(r.key.view())};
-  return {true, dump(p), ""};
-}
+using Verdict = cpt::test::ParamsVerdict;
+using cpt::test::board_verdict;
+using cpt::test::host_verdict;
 
 // A full params file: every key, as the tuner writes it.
 ordered_json full_file() { return cpt::sim::firmware_params_to_json(PayloadParams{}); }
