@@ -1,6 +1,7 @@
 // `cpt-sim vehicle-check`: what the vehicle parameters give, measured on the full nonlinear
 // model (turning circle, top speed, heading/speed/depth step responses), so a user who changes
 // a parameter sees its effect.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -14,6 +15,7 @@
 
 #include "host_sim/cli/command_error.hpp"
 #include "host_sim/cli/commands.hpp"
+#include "host_sim/text/shortest_number.hpp"
 #include "host_sim/vehicle/hydrodynamics.hpp"
 #include "host_sim/vehicle/performance.hpp"
 #include "host_sim/vehicle/vehicle_params.hpp"
@@ -101,14 +103,24 @@ void run_vehicle_check(const VehicleCheckOptions& options) {
   const TurnMeasurement stbd = measure_turn(p, -1.0);
   const double top = measure_top_speed_mps(p);
   const double u0 = p.cruise_speed_mps;
-  const std::vector<NamedStep> steps = {
+  std::vector<NamedStep> steps = {
       {"heading_10deg", "deg", kRadToDeg, measure_heading_step(p, 10.0 / kRadToDeg)},
       {"heading_90deg", "deg", kRadToDeg, measure_heading_step(p, 90.0 / kRadToDeg)},
-      {"speed_cruise_to_max", "m/s", 1.0, measure_speed_step(p, u0, p.max_speed_mps)},
-      {"speed_cruise_to_half", "m/s", 1.0, measure_speed_step(p, u0, 0.5 * u0)},
-      {"speed_rest_to_cruise", "m/s", 1.0, measure_speed_step(p, 0.0, u0)},
-      {"depth_0_to_10m", "m", 1.0, measure_depth_step(p, 10.0)},
   };
+  // A step of nothing has no rise or settling time: left out, and said so below.
+  std::vector<std::string> skipped;
+  if (p.max_speed_mps > u0) {
+    steps.push_back(
+        {"speed_cruise_to_max", "m/s", 1.0, measure_speed_step(p, u0, p.max_speed_mps)});
+  } else {
+    skipped.push_back("speed_cruise_to_max (max_speed_mps is the cruise speed)");
+  }
+  steps.push_back({"speed_cruise_to_half", "m/s", 1.0, measure_speed_step(p, u0, 0.5 * u0)});
+  steps.push_back({"speed_rest_to_cruise", "m/s", 1.0, measure_speed_step(p, 0.0, u0)});
+  // 10 m, or the deepest the depth autopilot holds: the step it flies is the one measured.
+  const double depth_m = std::min(10.0, p.max_depth_m);
+  steps.push_back({"depth_0_to_" + shortest_number(depth_m) + "m", "m", 1.0,
+                   measure_depth_step(p, depth_m)});
 
   if (options.json) {
     nlohmann::ordered_json out;
@@ -134,6 +146,7 @@ void run_vehicle_check(const VehicleCheckOptions& options) {
     nlohmann::ordered_json js;
     for (const auto& s : steps) js[s.name] = step_json(s);
     out["steps"] = js;
+    out["steps_skipped"] = skipped;
     std::cout << out.dump(2) << '\n';
     return;
   }
@@ -175,6 +188,7 @@ void run_vehicle_check(const VehicleCheckOptions& options) {
     std::printf("    %-32s %8.2f s %8.3f %-4s %6.2f s\n", s.name.c_str(), s.response.rise_time_s,
                 s.response.overshoot * s.scale, s.unit.c_str(), s.response.settling_time_s);
   }
+  for (const std::string& what : skipped) std::printf("    skipped: %s\n", what.c_str());
 }
 
 }  // namespace

@@ -32,6 +32,24 @@ TEST(VehicleCheckCli, ShowsTheEffectOfAChangedParameter) {
   EXPECT_NEAR(j["top_speed_mps"].get<double>(), 2.2, 0.011);
 }
 
+// A step of nothing (top speed = cruise speed) has no figures to give: it is skipped and
+// said so. A depth below 10 m is the deepest the autopilot holds: that step is measured.
+TEST(VehicleCheckCli, SkipsAnEmptyStepAndMeasuresTheDepthStepItCanFly) {
+  const auto r = run_cpt_sim({"vehicle-check", "--json", "--set", "max_speed_mps=2", "--set",
+                              "max_depth_m=5"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["steps"].contains("speed_cruise_to_max")) << j["steps"].dump();
+  ASSERT_EQ(j["steps_skipped"].size(), 1u);
+  EXPECT_NE(j["steps_skipped"][0].get<std::string>().find("speed_cruise_to_max"),
+            std::string::npos);
+  ASSERT_TRUE(j["steps"].contains("depth_0_to_5m")) << j["steps"].dump();
+  EXPECT_EQ(j["steps"]["depth_0_to_5m"]["target"], 5.0) << j["steps"]["depth_0_to_5m"].dump();
+  EXPECT_TRUE(j["steps"]["depth_0_to_5m"]["rise_time_s"].is_number());
+  const auto table = run_cpt_sim({"vehicle-check", "--set", "max_speed_mps=2"});
+  EXPECT_NE(table.out.find("skipped: speed_cruise_to_max"), std::string::npos) << table.out;
+}
+
 TEST(VehicleCheckCli, PrintsATable) {
   const auto r = run_cpt_sim({"vehicle-check"});
   ASSERT_EQ(r.status, 0) << r.err;
