@@ -150,7 +150,7 @@ double TunedParameter::from_search(double x) const {
   return spec_->integer ? std::round(inside) : inside;
 }
 
-double TunedParameter::initial_step(double start_x) const {
+double TunedParameter::initial_step(double start_x, StepRule rule) const {
   const double range = search_hi() - search_lo();
   const double quarter = 0.25 * range;
   const double to_bound = std::min(start_x - search_lo(), search_hi() - start_x);
@@ -163,11 +163,14 @@ double TunedParameter::initial_step(double start_x) const {
   // reaches 2.5 (3) but 1.5 rounds back to 2, a cache hit that never tries 1; any step in
   // (0.5, 1.5) reaches both neighbours. From a bound BOBYQA steps once and then twice as far
   // inward: from 4 in [2, 4] a step of 0.75 reaches 3.25 (3) and then 2.5 (3 again); a step
-  // in (0.75, 1.25) reaches both 3 and 2. So at least 1, and at most 0.45 of the range:
-  // BOBYQA refuses a step above half, and one of exactly half may fail its check after it
+  // in (0.75, 1.25) reaches both 3 and 2. So at least 1, and for BOBYQA at most 0.45 of the
+  // range: it refuses a step above half, and one of exactly half may fail its check after it
   // rescales the steps ("insufficient space between the bounds"). With a range of 1 only
-  // BOBYQA's second step from a bound (0.9) can reach the other one.
-  return std::min(std::max(step, 1.0), kMaxIntegerStep * range);
+  // BOBYQA's second step from a bound (0.9) can reach the other one; the others step back
+  // inside from a bound a step would cross, so 1 reaches it at once.
+  const double at_least_one = std::max(step, 1.0);
+  return rule == StepRule::kBobyqa ? std::min(at_least_one, kMaxIntegerStep * range)
+                                   : std::min(at_least_one, range);
 }
 
 double TunedParameter::clamp(double value) const { return std::clamp(value, lo_, hi_); }

@@ -82,12 +82,14 @@ class TunedParameter {
   // step from it), so its first evaluation would not be the start the user gave; a start on
   // a bound is kept. The step is at least 1 % of the range, so a start closer than that to
   // a bound may still be moved, by less than 1 % of the range. An integer's step is at least
-  // 1, so that BOBYQA's first steps reach other integers (both neighbours from inside; from
-  // a bound the neighbour and then, twice as far, the next), and at most 0.45 of its range:
-  // BOBYQA refuses a step above half the range, and one of exactly half may fail its check
-  // after it rescales the steps (2 in [1, 3] steps 0.9). With a range of 1 only BOBYQA's
-  // second step from a bound (0.9, from 2 in [1, 2] to 1.1) reaches the other integer.
-  double initial_step(double start_x) const;
+  // 1, so that the first steps reach other integers (both neighbours from inside; from a
+  // bound the neighbour and then, with BOBYQA's second step twice as far, the next), and at
+  // most its range; with kBobyqa at most 0.45 of its range: BOBYQA refuses a step above half
+  // the range, and one of exactly half may fail its check after it rescales the steps (2 in
+  // [1, 3] steps 0.9). With a range of 1 only BOBYQA's second step from a bound (0.9, from 2
+  // in [1, 2] to 1.1) reaches the other integer; COBYLA, Sbplx and Nelder-Mead step 1.
+  enum class StepRule { kBobyqa, kOther };
+  double initial_step(double start_x, StepRule rule = StepRule::kBobyqa) const;
 
   double clamp(double value) const;
 

@@ -171,10 +171,13 @@ nlopt::opt Loop::make_optimiser(const std::vector<double>& start_x) {
   const auto n = static_cast<unsigned>(params_.size());
   nlopt::opt opt(nlopt_algorithm(options_.algorithm), n);
   std::vector<double> lo(n), hi(n), step(n), xtol(n);
+  const auto step_rule = options_.algorithm == Algorithm::kBobyqa
+                             ? TunedParameter::StepRule::kBobyqa
+                             : TunedParameter::StepRule::kOther;
   for (unsigned k = 0; k < n; ++k) {
     lo[k] = params_[k].search_lo();
     hi[k] = params_[k].search_hi();
-    step[k] = params_[k].initial_step(start_x[k]);
+    step[k] = params_[k].initial_step(start_x[k], step_rule);
     xtol[k] = step_tolerance(params_[k]);
   }
   opt.set_lower_bounds(lo);

@@ -170,6 +170,35 @@ TEST(TuningLoop, BobyqaStartsOnAnIntegerWithARangeOfTwo) {
   EXPECT_EQ(r.best_params.near_source.confirm_samples, 1);
 }
 
+// A bowl lowest at one confirming sample.
+double one_sample_bowl(const PayloadParams& p) {
+  const double dc = p.near_source.confirm_samples - 1.0;
+  return dc * dc;
+}
+
+// The other algorithms take one first step from a bound, not BOBYQA's two: a range-1
+// integer's step of 0.45 (BOBYQA's limit) rounded back onto the start, so they never saw the
+// other integer. They step 1 and reach it at once.
+class ARangeOneInteger : public ::testing::TestWithParam<Algorithm> {};
+
+TEST_P(ARangeOneInteger, ReachesItsOtherValueInTheFirstSteps) {
+  PayloadParams start;
+  start.near_source.concentration = 3.5e10;
+  start.near_source.confirm_samples = 2;
+  const std::vector<TunedParameter> params = {
+      parse_parameter_spec("near_source.confirm_samples=1:2")};
+  CountingEval eval;
+  const TuneResult r = tune(start, params, eval.fn(one_sample_bowl), with(GetParam(), 4));
+  ASSERT_FALSE(eval.seen.empty());
+  EXPECT_EQ(eval.seen.front().near_source.confirm_samples, 2);
+  EXPECT_EQ(r.best_params.near_source.confirm_samples, 1) << r.trace.size() << " rows";
+}
+
+INSTANTIATE_TEST_SUITE_P(LocalAlgorithms, ARangeOneInteger,
+                         ::testing::Values(Algorithm::kBobyqa, Algorithm::kCobyla,
+                                           Algorithm::kSbplx, Algorithm::kNelderMead),
+                         name_of);
+
 // A bowl over three parameters whose first steps differ (NLopt then rescales them).
 double three_bowl(const PayloadParams& p) {
   const double ds = (p.find_plume.lane_spacing_m - 30.0) / 48.0;
