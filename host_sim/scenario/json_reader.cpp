@@ -95,6 +95,11 @@ nlohmann::json parse_json_file(const std::string& path) {
 }
 
 nlohmann::json parse_json_text(std::string_view text, const std::string& name) {
+  // nlohmann ends its input at a NUL byte, so "{}" and then a NUL and anything at all would
+  // read as "{}". JSON allows no NUL byte anywhere, and the board's reader refuses it.
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    throw ScenarioError(name + ": not valid JSON: a NUL byte at byte " + std::to_string(nul));
+  }
   ParsePosition position;
   try {
     return nlohmann::json::parse(text, DuplicateKeyCheck(name, position));

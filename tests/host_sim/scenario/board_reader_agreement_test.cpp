@@ -161,6 +161,16 @@ TEST(BoardReaderAgreement, OnDamagedTextBothGiveTheSameVerdict) {
   expect_both_verdicts(accepted, 3000);
 }
 
+// A NUL byte is not JSON anywhere. nlohmann ends its input at one, so the simulator read
+// "{}", a NUL and whatever followed as "{}" (found by tests/fuzz/params_readers_agree_fuzz).
+TEST(BoardReaderAgreement, ANulByteAnywhereIsRefusedByBoth) {
+  using namespace std::string_literals;
+  for (const std::string& text : {"{}\0"s, "{}\0garbage"s, "{\"siz\": {}}\0\0\0"s,
+                                  "{\"siz\": {\"eps_f_m\": 25\0}}"s, "\0{}"s}) {
+    EXPECT_FALSE(expect_agreement(text, true)) << text.size() << " bytes";
+  }
+}
+
 TEST(BoardReaderAgreement, OnHandWrittenEdgeCases) {
   for (const char* text : {
            "{}", "[]", "5", "", " ", "{\"siz\": {}}", "\xEF\xBB\xBF{}",
