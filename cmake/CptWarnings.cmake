@@ -17,6 +17,10 @@ endfunction()
 
 # cpt_host_rules(<target>): host code (host_sim, tests, benchmarks) keeps exceptions and RTTI
 # (CLI11, nlohmann-json and GoogleTest need them) but is held to the same warning level.
+# GCC 12 at -O3 (a Release build) warns falsely that std::string's operator+ copies
+# overlapping memory (-Wrestrict; GCC bug 105329, fixed in GCC 13), at any "," + std::string:
+# off there, so that -Werror does not stop a Release build on code that is correct.
 function(cpt_host_rules target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Werror)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Werror
+    $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 endfunction()

@@ -22,22 +22,12 @@ std::string trace_csv_header(const std::vector<TunedParameter>& params) {
 std::string trace_csv_row(const TraceRow& row) {
   const EvalResult& r = row.result;
   std::string line = std::to_string(row.eval);
-  // Each field appended on its own: GCC 12 at -O3 warns falsely (-Wrestrict, its bug 105329)
-  // on "," + std::string, and host code builds with -Werror.
-  const auto field = [&line](const std::string& text) {
-    line += ',';
-    line += text;
-  };
-  for (double v : row.values) field(number(v));
-  field(r.valid ? "1" : "0");
-  field(row.cached ? "1" : "0");
-  field(r.valid ? std::to_string(r.successes) : "");
-  field(number(r.success_rate));
-  field(number(r.mean_time_s));
-  field(number(r.mean_error_m));
-  field(number(r.objective));
-  field(number(row.best_so_far));
-  return line;
+  for (double v : row.values) line += "," + number(v);
+  line += r.valid ? ",1" : ",0";
+  line += row.cached ? ",1," : ",0,";
+  if (r.valid) line += std::to_string(r.successes);
+  line += "," + number(r.success_rate) + "," + number(r.mean_time_s) + "," + number(r.mean_error_m);
+  return line + "," + number(r.objective) + "," + number(row.best_so_far);
 }
 
 TraceCsvWriter::TraceCsvWriter(std::ostream& out, const std::vector<TunedParameter>& params)
