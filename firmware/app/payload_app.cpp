@@ -24,6 +24,9 @@ sensing::ContentCheck check_navigation(const hal::NavigationSample& s) {
       !std::isfinite(s.depth_m)) {
     return sensing::ContentCheck::kNonFinite;
   }
+  // A fix beyond the bound on every point of a mission is no position the vehicle can hold,
+  // and squared distances from one (SIZ_F's) would overflow.
+  if (!guidance::within_reach(s.position_m)) return sensing::ContentCheck::kOutOfRange;
   return sensing::ContentCheck::kOk;
 }
 
@@ -150,7 +153,12 @@ void PayloadApp::take_chemical_sample(const hal::ChemicalSample& s, std::uint64_
   const bool located = navigation_fresh(now_us);
   const sensing::SampleVerdict v =
       located ? detector_.update(s, now_us, navigation_.position_m) : detector_.update(s, now_us);
-  if (!sensing::accepted(v)) return;
+  // The near-source rule counts consecutive samples: a refused one (invalid, stale, above
+  // full scale) breaks its run, as one it cannot locate does below.
+  if (!sensing::accepted(v)) {
+    near_source_.break_run();
+    return;
+  }
   if (detector_.newest_is_detection()) pending_detection_ = true;
   // A faint trace (too weak for a detection) focuses the search for the plume.
   const double trace = params_.find_plume.trace_threshold;
@@ -163,6 +171,7 @@ void PayloadApp::take_chemical_sample(const hal::ChemicalSample& s, std::uint64_
   }
   if (!located) {
     detection_peaks_.end_run();
+    near_source_.break_run();
     return;
   }
   detection_peaks_.note(detector_.newest_is_detection(),
@@ -174,9 +183,11 @@ void PayloadApp::take_chemical_sample(const hal::ChemicalSample& s, std::uint64_
 }
 
 void PayloadApp::check_near_source(std::uint64_t now_us) {
-  // Only while searching: the states in which the behaviour machine takes a declaration.
+  // Only while searching: the states in which the behaviour machine takes a declaration. A
+  // sample outside them is one the rule does not see, so its run starts again.
   if (telemetry_.source_declared ||
       !behaviour::has_transition(machine_.behaviour, behaviour::Event::kSourceDeclared)) {
+    near_source_.break_run();
     return;
   }
   // The up-flow direction of the last valid flow estimate (refreshed by the control task);
@@ -336,17 +347,30 @@ void PayloadApp::check_deadline(std::uint64_t now_us) {
     return;
   }
   // validate() keeps lead_s < t_max_s, so the difference is positive. The machine's own
-  // start time, the one T_max is counted from.
+  // start time, the one T_max is counted from. Due from T_max - lead_s, and at the last
+  // control step within T_max at the latest: with a T_max off the control grid and a lead
+  // shorter than the step, no step would fall between the two.
+  const std::uint64_t t_max_us = seconds_to_us(params_.behaviour.t_max_s);
   const std::uint64_t due_us = seconds_to_us(params_.behaviour.t_max_s - d.lead_s);
   const std::uint64_t start_us = machine_.mission_start_us;
-  if (now_us < start_us || now_us - start_us < due_us) return;
+  if (now_us < start_us) return;
+  const std::uint64_t elapsed_us = now_us - start_us;
+  const bool last_step = elapsed_us + kTasks[kControlTask].period_us > t_max_us;
+  if (elapsed_us < due_us && !last_step) return;
   // The LCDPs' own direction: the last valid estimate, not refreshed (steer() does that).
   const siz::DeadlineEstimate e =
       siz::deadline_estimate(d, siz_, lcdps_, detection_peaks_, siz_flow_dir(last_upflow()));
-  telemetry_.deadline_basis = e.basis;
-  if (e.basis == siz::DeadlineBasis::kNone) return;
-  telemetry_.siz_anchored = e.anchored;
+  if (e.basis == siz::DeadlineBasis::kNone) {
+    telemetry_.deadline_basis = e.basis;
+    return;
+  }
   declare_source(e.source_m, DeclaredBy::kDeadline, now_us);
+  // What the declaration stood on, only once it is made (declare_source refuses one after
+  // T_max).
+  if (telemetry_.source_declared && telemetry_.declared_by == DeclaredBy::kDeadline) {
+    telemetry_.deadline_basis = e.basis;
+    telemetry_.siz_anchored = e.anchored;
+  }
 }
 
 hal::Vec2 PayloadApp::goal_for_behaviour(hal::Vec2 p, bool& waypoint_goal) const {

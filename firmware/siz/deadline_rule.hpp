@@ -22,10 +22,11 @@
 // each of the last 64 runs of detections). The declaration says which rule made it
 // (DeclaredBy::kDeadline), so a user can weigh it: it is a last estimate, less sure than
 // SIZ_F's or the near-source rule's. lead_s = 0 (the default) turns the rule off, as in the
-// paper; a lead shorter than the control period (0.1 s) fires on the T_max step itself, which
-// the behaviour machine still takes (a declaration outranks T_max). The application tries the
-// rule at every control step from T_max - lead_s until something is declared or the search
-// ends.
+// paper; a lead shorter than the control period (0.1 s) fires on the last control step within
+// T_max (the T_max step itself when T_max is on the control grid), which the behaviour machine
+// still takes (a declaration outranks T_max). The application tries the rule at every control
+// step from T_max - lead_s, or that last step if it comes first, until something is declared
+// or the search ends.
 #include <cstddef>
 #include <cstdint>
 

@@ -52,6 +52,9 @@ class NearSourceRule {
   bool evaluate(double concentration, hal::Vec2 position_m, bool upflow_known, double upflow_rad,
                 hal::Vec2& source_m);
   std::uint32_t rejected_non_finite() const { return rejected_non_finite_; }
+  // A sample the rule was not given (refused by the detector, taken without a position, or
+  // outside a search): the next sample above the threshold starts a new run.
+  void break_run() { above_in_a_row_ = 0; }
 
  private:
   NearSourceParams params_{};

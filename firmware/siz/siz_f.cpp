@@ -32,19 +32,40 @@ hal::Vec2 mean_of(std::span<const RankedLcdp> kept) {
 // points would change which one is dropped.
 constexpr double kTieTolerance = 1e-9;
 
-std::size_t farthest_from(std::span<const RankedLcdp> kept, hal::Vec2 centre, double& distance2) {
-  double d2_max = 0.0;
+// The largest coordinate offset from `centre`: what squared distances are scaled by when they
+// would overflow.
+double largest_offset(std::span<const RankedLcdp> kept, hal::Vec2 centre) {
+  double largest = 0.0;
   for (const RankedLcdp& r : kept) {
     const hal::Vec2 d = r.position_m - centre;
-    d2_max = std::max(d2_max, hal::dot(d, d));
+    largest = std::max({largest, std::abs(d.x), std::abs(d.y)});
+  }
+  return largest;
+}
+
+std::size_t farthest_from(std::span<const RankedLcdp> kept, hal::Vec2 centre, double& distance2) {
+  const auto squared = [&](const RankedLcdp& r, double scale) {
+    const hal::Vec2 d = r.position_m - centre;
+    const hal::Vec2 scaled{d.x / scale, d.y / scale};  // exact for a scale of 1
+    return hal::dot(scaled, scaled);
+  };
+  double scale = 1.0;
+  double d2_max = 0.0;
+  for (const RankedLcdp& r : kept) d2_max = std::max(d2_max, squared(r, scale));
+  // Beyond about 1e154 m a squared distance overflows to inf (and the tolerance below with
+  // it, to NaN): then every one is compared divided by the largest offset, which keeps their
+  // order. Only then, so that the usual case rounds as it always has.
+  if (!std::isfinite(d2_max)) {
+    scale = largest_offset(kept, centre);
+    d2_max = 0.0;
+    for (const RankedLcdp& r : kept) d2_max = std::max(d2_max, squared(r, scale));
   }
   const double tied = d2_max - kTieTolerance * d2_max;
   std::size_t index = 0;
   for (std::size_t i = 0; i < kept.size(); ++i) {
-    const hal::Vec2 d = kept[i].position_m - centre;
-    if (hal::dot(d, d) >= tied) index = i;
+    if (squared(kept[i], scale) >= tied) index = i;
   }
-  distance2 = d2_max;
+  distance2 = d2_max * scale * scale;  // inf when it overflows: farther than any eps_F
   return index;
 }
 

@@ -140,6 +140,59 @@ TEST_F(DeadlineAppTest, ALeadShorterThanTheControlPeriodStillDeclaresInTime) {
   EXPECT_EQ(reports[0].values[2], static_cast<double>(DeclaredBy::kDeadline));
 }
 
+// Control steps fall every 0.1 s after the start. With T_max 1.25 s and a lead of 0.01 s the
+// rule is due from 1.24 s, and no step falls between that and T_max: the step at 1.2 s is
+// the last one within T_max, so the rule is due there at the latest. Before, it waited for
+// the step at 1.3 s, where the declaration was refused as after T_max and the run ended
+// over time.
+TEST_F(DeadlineAppTest, WithTMaxOffTheControlGridTheLastStepWithinItDeclares) {
+  params.behaviour.t_max_s = 1.25;
+  params.deadline.lead_s = 0.01;
+  configure();
+  run(0.3, params.mission.home_m);
+  run(0.3, {95, 40});
+  ASSERT_EQ(app->telemetry().behaviour, Behaviour::kFindPlume);
+  run(0.05, {30, 5}, kContact);  // a detection: its peak is held
+  run(1.5, {30, 5});
+  const auto& t = app->telemetry();
+  ASSERT_TRUE(t.source_declared);
+  EXPECT_EQ(t.declared_by, DeclaredBy::kDeadline);
+  EXPECT_EQ(t.deadline_basis, cpt::siz::DeadlineBasis::kPeakOnly);
+  EXPECT_EQ(t.source_m, (Vec2{30, 5}));
+  EXPECT_EQ(t.declared_at_us - t.mission_start_us, 1'200'000u);  // the step at 1.2 s
+  EXPECT_EQ(t.declarations_after_t_max, 0u);
+  EXPECT_FALSE(t.over_time);
+  EXPECT_EQ(t.behaviour, Behaviour::kReturnHome);
+  const auto reports = source_reports();
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_EQ(reports[0].values[2], static_cast<double>(DeclaredBy::kDeadline));
+}
+
+// The telemetry's deadline_basis says what a deadline declaration stood on, so it is set only
+// once the declaration is made. Here the only detection comes after the last step within
+// T_max (1.2 s); the step at 1.3 s has an estimate, but a declaration past T_max is refused.
+// Before, deadline_basis said peak_only for a source that was never declared.
+TEST_F(DeadlineAppTest, ADeclarationRefusedAfterTMaxLeavesNoDeadlineBasis) {
+  params.behaviour.t_max_s = 1.25;
+  params.deadline.lead_s = 0.01;
+  configure();
+  run(0.3, params.mission.home_m);
+  run(0.3, {95, 40});
+  ASSERT_EQ(app->telemetry().behaviour, Behaviour::kFindPlume);
+  run_until_mission_time(1.21, {30, 5});
+  EXPECT_EQ(app->telemetry().deadline_basis, cpt::siz::DeadlineBasis::kNone);  // nothing at 1.2 s
+  run(0.03, {30, 5}, kContact);
+  run(0.5, {30, 5});
+  const auto& t = app->telemetry();
+  EXPECT_FALSE(t.source_declared);
+  EXPECT_GE(t.declarations_after_t_max, 1u);  // the step at 1.3 s tried
+  EXPECT_EQ(t.deadline_basis, cpt::siz::DeadlineBasis::kNone);
+  EXPECT_FALSE(t.siz_anchored);
+  EXPECT_TRUE(t.over_time);
+  EXPECT_EQ(t.behaviour, Behaviour::kReturnHome);
+  EXPECT_TRUE(source_reports().empty());
+}
+
 TEST_F(DeadlineAppTest, NothingIsDeclaredOnTheWayHomeAfterTMax) {
   params.deadline.min_concentration = 10.0 * kContact;
   configure();

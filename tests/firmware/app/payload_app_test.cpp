@@ -1001,6 +1001,72 @@ TEST_F(ConfirmingNearSourceAppTest, OneStrongSampleAloneIsNotEnough) {
   EXPECT_TRUE(app->telemetry().source_declared);
 }
 
+// confirm_samples counts consecutive samples the rule is given. One taken while navigation is
+// stale cannot be located, so the rule never sees it: it breaks the run, as it ends a run of
+// detection peaks. Before, two strong samples 2 s and 40 m apart, with clean water sampled
+// between them without a fix, counted as consecutive and declared.
+TEST_F(ConfirmingNearSourceAppTest, SamplesWithoutNavigationBreakTheRunOfStrongSamples) {
+  run(0.5, params.mission.home_m);
+  run(0.5, {95, 40});
+  ASSERT_EQ(behaviour(), Behaviour::kFindPlume);
+  // 10 ms: the navigation fix fresh or frozen, one chemical sample or none.
+  const auto step = [&](Vec2 p, bool nav_fresh, bool sample, double concentration) {
+    hal.now += 10'000;
+    const auto frozen = hal.nav;
+    hal.sense(p, 0.0, concentration);
+    if (!nav_fresh) hal.nav = frozen;
+    if (!sample) hal.chemical.pop_back();
+    app->run_once(hal.now);
+  };
+  step({30, 5}, true, false, 0.0);                              // the last fix for a while
+  for (int i = 0; i < 80; ++i) step({30, 5}, false, false, 0.0);  // the sensor silent
+  step({30, 5}, false, true, strong());  // strong, located: the fix is 0.81 s old
+  for (int i = 0; i < 30; ++i) step({30, 5}, false, false, 0.0);  // the fix now over 1 s old
+  for (int i = 0; i < 200; ++i) step({30, 5}, false, true, 0.0);  // 2 s of clean water, unlocated
+  ASSERT_FALSE(app->telemetry().navigation_ok);
+  ASSERT_TRUE(cpt::behaviour::is_searching(behaviour()));  // under the 5 s timeout: no abort
+  ASSERT_FALSE(app->telemetry().source_declared);
+  // Navigation is back, 40 m away: one strong sample starts a run, the second declares.
+  step({70, -20}, true, true, strong());
+  step({70, -20}, true, false, 0.0);  // an acquire tick reads it
+  EXPECT_FALSE(app->telemetry().source_declared);
+  step({70, -20}, true, true, strong());
+  step({70, -20}, true, false, 0.0);
+  ASSERT_TRUE(app->telemetry().source_declared);
+  EXPECT_EQ(app->telemetry().declared_by, cpt::app::DeclaredBy::kNearSource);
+  EXPECT_NEAR(app->telemetry().source_m.x, 68.0, 1e-6);
+  EXPECT_NEAR(app->telemetry().source_m.y, -20.0, 1e-6);
+}
+
+// A sample the detector refuses (here flagged invalid by the device) is not one the rule is
+// given either: it breaks the run. Before, the strong samples on either side of it counted as
+// consecutive and declared.
+TEST_F(ConfirmingNearSourceAppTest, ASampleTheDetectorRefusesBreaksTheRunOfStrongSamples) {
+  run(0.5, params.mission.home_m);
+  run(0.5, {95, 40});
+  ASSERT_EQ(behaviour(), Behaviour::kFindPlume);
+  const auto rejected_before = app->detector().health().counters().rejected_invalid;
+  // Strong, strong but invalid, strong: 10 ms apart, navigation fresh; the acquire task
+  // (every 20 ms) has read them all after four steps.
+  const bool valid[] = {true, false, true};
+  for (int i = 0; i < 4; ++i) {
+    hal.now += 10'000;
+    hal.sense({30, 5}, 0.0, strong());
+    if (i < 3) {
+      hal.chemical.back().valid = valid[i];
+    } else {
+      hal.chemical.pop_back();
+    }
+    app->run_once(hal.now);
+  }
+  ASSERT_TRUE(hal.chemical.empty());
+  EXPECT_EQ(app->detector().health().counters().rejected_invalid, rejected_before + 1);
+  EXPECT_FALSE(app->telemetry().source_declared);
+  run(0.02, {30, 5}, strong());  // the second of a new run
+  ASSERT_TRUE(app->telemetry().source_declared);
+  EXPECT_EQ(app->telemetry().declared_by, cpt::app::DeclaredBy::kNearSource);
+}
+
 TEST(AppParams, ANearSourceThresholdAtOrBelowTheDetectorsIsRejected) {
   PayloadParams p;
   p.near_source.concentration = p.detector.threshold;
@@ -1074,6 +1140,33 @@ TEST_F(AppTest, StaleNavigationHoldsTheLastSetPointThenAborts) {
   EXPECT_EQ(behaviour(), Behaviour::kAbort);
   EXPECT_DOUBLE_EQ(hal.commands.back().speed_mps, 0.0);
   EXPECT_DOUBLE_EQ(hal.commands.back().depth_m, 0.0);  // Abort surfaces
+}
+
+// A fix beyond guidance::within_reach (1e6 m on either axis, the bound on every point of a
+// mission) is no position the vehicle can hold, and squared distances from one overflow
+// (SIZ_F's cluster step). It is refused and counted as out of range, not steered on; the
+// bound itself is within reach. Before, any finite fix was accepted.
+TEST_F(AppTest, ANavigationFixBeyondReachIsRefusedAsOutOfRange) {
+  run(0.5, params.mission.home_m);
+  const auto& c = app->navigation_health().counters();
+  ASSERT_EQ(c.rejected_out_of_range, 0u);
+  const std::uint32_t accepted = c.accepted;
+  run(0.2, {1e155, -3e200});  // 10 acquire ticks, a new fix at each
+  EXPECT_EQ(c.rejected_out_of_range, 10u);
+  EXPECT_EQ(c.accepted, accepted);
+  EXPECT_EQ(app->telemetry().navigation.position_m, params.mission.home_m);
+  run(0.2, {1e6 + 1.0, 0.0});
+  run(0.2, {0.0, -1e6 - 1.0});
+  EXPECT_EQ(c.rejected_out_of_range, 30u);
+  EXPECT_EQ(c.accepted, accepted);
+  run(1.0, {1e7, 1e7});  // over navigation_max_age_s without a usable fix
+  EXPECT_FALSE(app->telemetry().navigation_ok);
+  EXPECT_EQ(app->telemetry().navigation.position_m, params.mission.home_m);
+  run(0.2, {1e6, -1e6});
+  EXPECT_EQ(c.rejected_out_of_range, 80u);
+  EXPECT_EQ(c.accepted, accepted + 10);
+  EXPECT_TRUE(app->telemetry().navigation_ok);
+  EXPECT_EQ(app->telemetry().navigation.position_m, (Vec2{1e6, -1e6}));
 }
 
 TEST_F(AppTest, InvalidChemicalSamplesAreCountedAndNeverDetections) {

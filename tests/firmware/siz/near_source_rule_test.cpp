@@ -83,6 +83,26 @@ TEST(NearSourceRule, ConfirmationNeedsThatManySamplesAboveInARow) {
   EXPECT_TRUE(other.evaluate(2.0, {4, 0}, true, kUpflowWest, source));
 }
 
+TEST(NearSourceRule, ABrokenRunStartsAgainAtTheNextSample) {
+  // break_run() stands for a sample the rule was not given (refused by the detector, taken
+  // without a position, or outside a search): the samples on either side of it are not
+  // consecutive.
+  NearSourceRule rule = configured(1.0, 0.0, 2);
+  Vec2 source{-1, -1};
+  EXPECT_FALSE(rule.evaluate(2.0, {1, 0}, true, kUpflowWest, source));
+  rule.break_run();
+  EXPECT_FALSE(rule.evaluate(2.0, {2, 0}, true, kUpflowWest, source));
+  EXPECT_EQ(source, (Vec2{-1, -1}));
+  ASSERT_TRUE(rule.evaluate(2.0, {3, 0}, true, kUpflowWest, source));
+  EXPECT_EQ(source, (Vec2{3, 0}));
+  // Breaking before the first sample changes nothing.
+  NearSourceRule other = configured(1.0, 0.0, 2);
+  other.break_run();
+  EXPECT_FALSE(other.evaluate(2.0, {1, 0}, true, kUpflowWest, source));
+  EXPECT_TRUE(other.evaluate(2.0, {2, 0}, true, kUpflowWest, source));
+  EXPECT_EQ(rule.rejected_non_finite(), 0u);
+}
+
 TEST(NearSourceRule, ANonFiniteSampleIsCountedAndDeclaresNothing) {
   NearSourceRule rule = configured(1.0, 2.5);
   const double inf = std::numeric_limits<double>::infinity();

@@ -94,6 +94,29 @@ TEST(SizF, RanksAlongTheCurrentFlowDirection) {
   EXPECT_EQ(r.source_m, (Vec2{1, -2}));
 }
 
+TEST(SizF, AnLcdpSoFarAwayThatItsSquaredDistanceOverflowsIsDropped) {
+  // 1e155 m down-flow: every squared distance from the mean (2.5e154, 0) overflows to inf.
+  // The tie tolerance inf - 1e-9 * inf used to be NaN, which no distance matched: the first
+  // LCDP, the most up-flow, was dropped instead, round after round, and nothing was declared.
+  // The far one goes, and the three left declare.
+  const auto r = evaluate({{0, 0}, {0, 1}, {0, 2}, {1e155, 0}}, kFlowEast, params(5, 4, 3));
+  EXPECT_EQ(r.outcome, SizOutcome::kDeclared);
+  EXPECT_EQ(r.kept, 3);
+  EXPECT_EQ(r.source_m, (Vec2{0, 0}));
+  EXPECT_EQ(r.source_sequence, 0u);
+  // The same LCDP 1e155 m up-flow instead: the far one goes all the same (comparing the
+  // distances scaled, not dropping whichever ranks last).
+  const auto upflow = evaluate({{0, 0}, {0, 1}, {0, 2}, {-1e155, 0}}, kFlowEast, params(5, 4, 3));
+  EXPECT_EQ(upflow.outcome, SizOutcome::kDeclared);
+  EXPECT_EQ(upflow.kept, 3);
+  EXPECT_EQ(upflow.source_m, (Vec2{0, 0}));
+  // 1e150 m: no overflow, the same result.
+  const auto finite = evaluate({{0, 0}, {0, 1}, {0, 2}, {1e150, 0}}, kFlowEast, params(5, 4, 3));
+  EXPECT_EQ(finite.outcome, SizOutcome::kDeclared);
+  EXPECT_EQ(finite.kept, 3);
+  EXPECT_EQ(finite.source_m, (Vec2{0, 0}));
+}
+
 TEST(SizF, NothingIsDeclaredBelowNIni) {
   const auto r = evaluate({{10, 0}, {10, 1}, {10, 2}}, kFlowEast, params(5, 4, 3));
   EXPECT_EQ(r.outcome, SizOutcome::kTooFewLcdps);
