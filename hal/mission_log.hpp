@@ -12,8 +12,9 @@ enum class LogEvent : std::uint16_t {
   kBoot = 0,
   kBehaviourChange,    // values: from, to
   kDetection,          // values: x, y, concentration
-  kLcdp,               // values: x, y, up-flow direction (rad), sequence
-  kSourceDeclared,     // values: x, y, rule (app::DeclaredBy: 1 SIZ_F, 2 near-source), LCDPs queued
+  kLcdp,               // values: x, y, up-flow direction (rad), LCDPs recorded (its sequence + 1)
+  kSourceDeclared,     // values: x, y, rule (app::DeclaredBy: 1 SIZ_F, 2 near-source,
+                       // 3 deadline), LCDPs queued
   kFault,              // values: fault code, detail
   kCounterSnapshot,    // values: LCDPs, chemical, DVL and navigation samples rejected
 };

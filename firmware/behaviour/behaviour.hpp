@@ -9,7 +9,8 @@ enum class Behaviour : std::uint8_t {
   kTransit,        // from home to the search area
   kFindPlume,      // cross-flow lawn-mower search moving up-flow
   kTrackIn,        // in contact: head up-flow with an offset beta
-  kTrackOut,       // contact lost: counter-turn across the flow for up to lambda seconds
+  kTrackOut,       // contact lost: counter-turn across the flow until lambda s after the last
+                   // detection (lambda - Track-In, unless a detection comes first)
   kReacquire,      // cloverleaf cast around the LCDP, N_re times
   kDeclareSource,  // a source was declared (SIZ_F, near-source or deadline rule): report it
   kReturnHome,     // to home, after a declaration or past T_max
