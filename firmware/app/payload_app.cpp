@@ -144,7 +144,10 @@ void PayloadApp::acquire_chemistry(std::uint64_t now_us) {
   for (std::size_t i = 0; i < kChemicalReadsPerTick; ++i) {
     hal::ChemicalSample s{};
     if (!read_succeeded(hal_.chemical.read(s), telemetry_.chemical_device_errors)) break;
-    take_chemical_sample(s, now_us);
+    // Vetted against the clock read after the sample left the queue: one that arrived while
+    // this pass ran is stamped after the pass's time, and, read off the queue, could never be
+    // offered again (navigation and DVL samples are, by latest()).
+    take_chemical_sample(s, std::max(now_us, hal_.clock.now_us()));
   }
   telemetry_.chemical_overruns = hal_.chemical.overruns();
 }

@@ -1181,6 +1181,24 @@ TEST_F(AppTest, InvalidChemicalSamplesAreCountedAndNeverDetections) {
   EXPECT_EQ(app->detector().health().counters().rejected_non_finite, 50u);  // each one, once
 }
 
+// A sample that arrives while a pass runs is stamped after the pass's time. Read off the
+// queue, it could never be offered again, so it is vetted against the clock as it is read
+// (here 60 us past the pass), not refused as from the future.
+TEST_F(AppTest, AChemicalSampleThatArrivesDuringThePassIsKept) {
+  run(0.5, params.mission.home_m);
+  const std::uint32_t accepted = app->detector().health().counters().accepted;
+  const std::uint64_t base = hal.now;
+  for (std::uint64_t i = 1; i <= 4; ++i) {
+    const std::uint64_t pass = base + 10'000 * i;
+    hal.chemical.push_back({pass + 50, 0.0, true});
+    hal.now = pass + 60;  // the clock has moved on while the pass runs
+    app->run_once(pass);
+  }
+  EXPECT_EQ(app->detector().health().counters().rejected_future, 0u);
+  EXPECT_EQ(app->detector().health().counters().accepted - accepted, 4u);
+  EXPECT_TRUE(hal.chemical.empty());
+}
+
 // The fake sensor samples every 10 ms, twice per acquire task: the application drains its
 // queue, so every sample is vetted, once.
 TEST_F(AppTest, EverySampleOfASensorFasterThanTheAcquireTaskIsVetted) {
