@@ -53,6 +53,22 @@ struct DeadlineAppTest : ::testing::Test {
   std::vector<cpt::hal::LogRecord> source_reports() const {
     return hal.records_of(cpt::hal::LogEvent::kSourceDeclared);
   }
+  // One declaration reported, the deadline rule's.
+  void expect_one_deadline_report() const {
+    const auto reports = source_reports();
+    ASSERT_EQ(reports.size(), 1u);
+    EXPECT_EQ(reports[0].values[2], static_cast<double>(DeclaredBy::kDeadline));
+  }
+  // T_max 1.25 s, off the 0.1 s control grid, with a lead of 0.01 s shorter than a control
+  // step; the vehicle is sent to the search area and is in Find-Plume at 0.6 s.
+  void search_with_t_max_off_the_control_grid() {
+    params.behaviour.t_max_s = 1.25;
+    params.deadline.lead_s = 0.01;
+    configure();
+    run(0.3, params.mission.home_m);
+    run(0.3, {95, 40});
+    ASSERT_EQ(app->telemetry().behaviour, Behaviour::kFindPlume);
+  }
 };
 
 TEST_F(DeadlineAppTest, DeclaresTheLoneLcdpLeadSecondsBeforeTMaxAndGoesHome) {
@@ -135,9 +151,7 @@ TEST_F(DeadlineAppTest, ALeadShorterThanTheControlPeriodStillDeclaresInTime) {
   EXPECT_EQ(t.declared_by, DeclaredBy::kDeadline);
   EXPECT_FALSE(t.over_time);  // the declaration outranked T_max: reported, then home
   EXPECT_EQ(t.behaviour, Behaviour::kReturnHome);
-  const auto reports = source_reports();
-  ASSERT_EQ(reports.size(), 1u);
-  EXPECT_EQ(reports[0].values[2], static_cast<double>(DeclaredBy::kDeadline));
+  expect_one_deadline_report();
 }
 
 // Control steps fall every 0.1 s after the start. With T_max 1.25 s and a lead of 0.01 s the
@@ -146,12 +160,8 @@ TEST_F(DeadlineAppTest, ALeadShorterThanTheControlPeriodStillDeclaresInTime) {
 // the step at 1.3 s, where the declaration was refused as after T_max and the run ended
 // over time.
 TEST_F(DeadlineAppTest, WithTMaxOffTheControlGridTheLastStepWithinItDeclares) {
-  params.behaviour.t_max_s = 1.25;
-  params.deadline.lead_s = 0.01;
-  configure();
-  run(0.3, params.mission.home_m);
-  run(0.3, {95, 40});
-  ASSERT_EQ(app->telemetry().behaviour, Behaviour::kFindPlume);
+  search_with_t_max_off_the_control_grid();
+  if (HasFatalFailure()) return;
   run(0.05, {30, 5}, kContact);  // a detection: its peak is held
   run(1.5, {30, 5});
   const auto& t = app->telemetry();
@@ -163,9 +173,7 @@ TEST_F(DeadlineAppTest, WithTMaxOffTheControlGridTheLastStepWithinItDeclares) {
   EXPECT_EQ(t.declarations_after_t_max, 0u);
   EXPECT_FALSE(t.over_time);
   EXPECT_EQ(t.behaviour, Behaviour::kReturnHome);
-  const auto reports = source_reports();
-  ASSERT_EQ(reports.size(), 1u);
-  EXPECT_EQ(reports[0].values[2], static_cast<double>(DeclaredBy::kDeadline));
+  expect_one_deadline_report();
 }
 
 // The telemetry's deadline_basis says what a deadline declaration stood on, so it is set only
@@ -173,12 +181,8 @@ TEST_F(DeadlineAppTest, WithTMaxOffTheControlGridTheLastStepWithinItDeclares) {
 // T_max (1.2 s); the step at 1.3 s has an estimate, but a declaration past T_max is refused.
 // Before, deadline_basis said peak_only for a source that was never declared.
 TEST_F(DeadlineAppTest, ADeclarationRefusedAfterTMaxLeavesNoDeadlineBasis) {
-  params.behaviour.t_max_s = 1.25;
-  params.deadline.lead_s = 0.01;
-  configure();
-  run(0.3, params.mission.home_m);
-  run(0.3, {95, 40});
-  ASSERT_EQ(app->telemetry().behaviour, Behaviour::kFindPlume);
+  search_with_t_max_off_the_control_grid();
+  if (HasFatalFailure()) return;
   run_until_mission_time(1.21, {30, 5});
   EXPECT_EQ(app->telemetry().deadline_basis, cpt::siz::DeadlineBasis::kNone);  // nothing at 1.2 s
   run(0.03, {30, 5}, kContact);
