@@ -353,13 +353,11 @@ void PayloadApp::check_deadline(std::uint64_t now_us) {
   // start time, the one T_max is counted from. Due from T_max - lead_s, and at the last
   // control step within T_max at the latest: with a T_max off the control grid and a lead
   // shorter than the step, no step would fall between the two.
-  const std::uint64_t t_max_us = seconds_to_us(params_.behaviour.t_max_s);
   const std::uint64_t due_us = seconds_to_us(params_.behaviour.t_max_s - d.lead_s);
   const std::uint64_t start_us = machine_.mission_start_us;
   if (now_us < start_us) return;
-  const std::uint64_t elapsed_us = now_us - start_us;
-  const bool last_step = elapsed_us + kTasks[kControlTask].period_us > t_max_us;
-  if (elapsed_us < due_us && !last_step) return;
+  const bool last_step = !within_t_max(now_us + kTasks[kControlTask].period_us);
+  if (now_us - start_us < due_us && !last_step) return;
   // The LCDPs' own direction: the last valid estimate, not refreshed (steer() does that).
   const siz::DeadlineEstimate e =
       siz::deadline_estimate(d, siz_, lcdps_, detection_peaks_, siz_flow_dir(last_upflow()));

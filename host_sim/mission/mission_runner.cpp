@@ -14,12 +14,11 @@ namespace cpt::sim {
 namespace {
 
 using behaviour::Behaviour;
+using config::us_to_seconds;
 
 app::PayloadHal payload_hal(const SimHal& h) {
   return {h.clock, h.chemical, h.flow, h.navigation, h.vehicle_command, h.log, h.watchdog};
 }
-
-using config::us_to_seconds;
 
 bool terminal(Behaviour b) { return b == Behaviour::kAtHome || b == Behaviour::kAbort; }
 
