@@ -235,9 +235,9 @@ struct OutputFailures {
   std::string trace;  // the first failed row's, or the final flush's
   std::string out;
   bool any() const { return !trace.empty() || !out.empty(); }
+  std::string message() const { return trace.empty() ? out : out.empty() ? trace : trace + "; " + out; }
   void throw_if_any() const {
-    if (!any()) return;
-    throw OutputError(trace.empty() ? out : out.empty() ? trace : trace + "; " + out);
+    if (any()) throw OutputError(message());
   }
 };
 
@@ -394,17 +394,24 @@ void run_tune(const TuneArgs& args) {
     }
   }
   if (!hal::ok(result.best_params.validate())) {
-    throw CommandError(no_valid_candidate(result, plan));  // --out is left as it was
+    // --out is left as it was. A failed evaluation says more than "nothing valid so far".
+    if (result.evaluation_error) std::rethrow_exception(result.evaluation_error);
+    throw CommandError(no_valid_candidate(result, plan));
   }
   if (root) {
     failed.out = write_params(*files.out, result.best_params);
     print_result(result, plan, args.out, failed.out.empty());
   }
-  if (result.interrupted) {
+  if (result.interrupted || result.evaluation_error) {
+    const char* why = result.interrupted ? "interrupted" : "evaluation failed";
     if (root) {
-      std::cout << (failed.out.empty()
-                        ? "interrupted: the best parameters so far are written; no validation\n"
-                        : "interrupted: no validation\n");
+      std::cout << why << (failed.out.empty() ? ": the best parameters so far are written" : "")
+                << "; no validation\n";
+    }
+    if (result.evaluation_error) {
+      // The failure is the status and the last message; a file not written is said first.
+      if (root && failed.any()) std::cerr << "tune: also: " << failed.message() << '\n';
+      std::rethrow_exception(result.evaluation_error);
     }
     failed.throw_if_any();
     throw CommandInterrupted();
@@ -460,19 +467,21 @@ std::string tune_description() {
          "The start point is the scenario's firmware parameters (after --scenario/--params)\n"
          "clamped into the bounds (so a rule that is off, 0, starts on at its lower bound);\n"
          "the first steps are a quarter of each range, or the start's distance to the nearer\n"
-         "bound if that is less (at least 1 % of the range; at least 1 for an integer a whole\n"
-         "step inside its bounds, so that both first steps reach another integer; 0.45 of the\n"
-         "range for an integer on a bound whose quarter step would round back onto it), so that\n"
-         "the first evaluation is the start itself. The run stops after --max-evals\n"
-         "evaluations, when the steps become tiny (1e-4 of a range, 0.05 for an integer), or\n"
-         "when NLopt fails (the stop reason gives its message; the best so far is kept).\n"
+         "bound if that is less (at least 1 % of the range; for an integer at least 1, so that\n"
+         "the first steps reach other integers, and at most 0.45 of its range with BOBYQA,\n"
+         "which may refuse half), so that the first evaluation is the start itself. The run\n"
+         "stops after --max-evals\n"
+         "evaluations, when the steps become tiny (1e-4 of a range), when NLopt fails (the\n"
+         "stop reason gives its message; the best so far is kept), or when an evaluation fails\n"
+         "(a mission that threw: the best so far is written, without validation, and the\n"
+         "status is the failure's, 2 for bad input, else 1).\n"
          "Then the start and the best parameters are flown on --validate-runs fresh runs of\n"
          "--validate-seed. Results do not depend on --jobs or on the MPI ranks (mpirun -n P\n"
          "cpt-sim tune ... splits each evaluation's runs; rank 0 prints and writes). Progress: one\n"
          "line per evaluation on stderr; the result on stdout. Ctrl-C (or SIGUSR1; under mpirun\n"
          "send SIGUSR1 to mpirun, as Ctrl-C makes it end the ranks) ends the tuning with the\n"
          "best parameters so far (written; no validation), or ends the validation, and exits\n"
-         "with status 130.";
+         "with status 130 (1 if an output could not be written).";
 }
 
 }  // namespace

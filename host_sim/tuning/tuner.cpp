@@ -82,6 +82,8 @@ class Loop {
   double applied_value(std::size_t k, double x) const;
   // The optimiser with its bounds, tolerances and first steps from the start `start_x`.
   nlopt::opt make_optimiser(const std::vector<double>& start_x);
+  // Ends the run after `error`, thrown by an evaluation, with the best so far (see tune()).
+  void keep_best_after(const std::exception_ptr& error);
 
   const app::PayloadParams& start_;
   const std::vector<TunedParameter>& params_;
@@ -188,6 +190,24 @@ nlopt::opt Loop::make_optimiser(const std::vector<double>& start_x) {
   return opt;
 }
 
+void Loop::keep_best_after(const std::exception_ptr& error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const campaign::Interrupted&) {
+    result_.interrupted = true;
+    result_.stop_reason = "interrupted";
+  } catch (const std::exception& e) {
+    if (result_.trace.empty()) throw;  // nothing to keep
+    result_.evaluation_error = error;
+    result_.stop_reason = "evaluation " + std::to_string(result_.trace.size() + 1) +
+                          " failed: " + e.what();
+  } catch (...) {
+    if (result_.trace.empty()) throw;
+    result_.evaluation_error = error;
+    result_.stop_reason = "evaluation " + std::to_string(result_.trace.size() + 1) + " failed";
+  }
+}
+
 TuneResult Loop::run() {
   result_.start_values = clamped_values_of(start_, params_);
   result_.start_params = with_values(start_, params_, result_.start_values);
@@ -214,14 +234,7 @@ TuneResult Loop::run() {
     result_.stop_reason = std::string("NLopt failed: ") + e.what();
   }
   opt_ = nullptr;
-  if (error_) {
-    try {
-      std::rethrow_exception(error_);
-    } catch (const campaign::Interrupted&) {
-      result_.interrupted = true;
-      result_.stop_reason = "interrupted";
-    }
-  }
+  if (error_) keep_best_after(error_);
 
   result_.best_values = result_.best_row ? result_.trace[*result_.best_row].values : result_.start_values;
   result_.best_params = with_values(start_, params_, result_.best_values);

@@ -30,6 +30,7 @@
 // this loop with the same evaluation results stays in lock-step.
 #include <cstddef>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <optional>
 #include <string>
@@ -88,13 +89,18 @@ struct TuneResult {
   std::size_t cache_hits = 0;
   std::size_t invalid = 0;     // rows rejected by validate() (cache hits excluded)
   bool interrupted = false;    // an evaluation threw campaign::Interrupted (Ctrl-C)
+  // What an evaluation threw otherwise (a mission that failed): the run ended there, and the
+  // best so far is kept as after Ctrl-C, so that hours of evaluations are not lost with it.
+  // The caller rethrows it once it has kept what it keeps.
+  std::exception_ptr evaluation_error;
   std::string stop_reason;
 };
 
 // Minimises J over `params` from `start` (its values clamped into the bounds; every other
 // field of `start` is kept in every candidate). Throws TuningError for no parameters or
-// max_evals == 0, and rethrows whatever `evaluate` throws, except campaign::Interrupted,
-// which ends the run with interrupted = true and the best point so far. An NLopt failure
+// max_evals == 0. An exception from `evaluate` ends the run with the best point so far:
+// campaign::Interrupted with interrupted = true, any other with evaluation_error holding it;
+// one thrown by the first evaluation, with nothing evaluated to keep, is rethrown. An NLopt failure
 // ends the run with the best point so far, unless it comes before the first evaluation
 // (NLopt refusing its arguments): that is thrown, as NLopt's C++ wrapper throws it.
 TuneResult tune(const app::PayloadParams& start, const std::vector<TunedParameter>& params,

@@ -454,19 +454,41 @@ TEST(TuningLoop, TheSameInputsGiveTheSameTrace) {
             csv_of(tune(bad_start(), eps_and_n_min(), e4.fn(bowl), other)));
 }
 
-TEST(TuningLoop, AnEvaluationErrorEndsTheRunWithThatError) {
+// A mission that fails ends the tuning, but not the evaluations already flown: the best so
+// far is kept, as after Ctrl-C, with the error for the caller to report.
+TEST(TuningLoop, AnEvaluationErrorEndsTheRunKeepingTheBestSoFarAndTheError) {
   int calls = 0;
   const EvalFn failing = [&](const PayloadParams& p) {
     if (++calls == 3) throw std::runtime_error("mission 7 exploded");
     return synthetic_result(bowl(p));
   };
+  const TuneResult r = tune(bad_start(), eps_and_n_min(), failing, with(Algorithm::kBobyqa, 20));
+  EXPECT_EQ(calls, 3);  // nothing evaluated after the failure
+  EXPECT_FALSE(r.interrupted);
+  ASSERT_TRUE(r.evaluation_error);
+  try {
+    std::rethrow_exception(r.evaluation_error);
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "mission 7 exploded");
+  }
+  EXPECT_EQ(r.stop_reason, "evaluation 3 failed: mission 7 exploded");
+  ASSERT_EQ(r.trace.size(), 2u);
+  ASSERT_TRUE(r.best_row.has_value());
+  EXPECT_EQ(r.best_values, r.trace[*r.best_row].values);
+  EXPECT_LE(r.trace[*r.best_row].result.objective, r.trace[0].result.objective);
+}
+
+// With nothing flown there is nothing to keep: the error is the result.
+TEST(TuningLoop, AnErrorInTheFirstEvaluationIsThrown) {
+  const EvalFn failing = [](const PayloadParams&) -> EvalResult {
+    throw std::runtime_error("the plume dropped 3 filament releases");
+  };
   try {
     (void)tune(bad_start(), eps_and_n_min(), failing, with(Algorithm::kBobyqa, 20));
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "mission 7 exploded");
+    EXPECT_STREQ(e.what(), "the plume dropped 3 filament releases");
   }
-  EXPECT_EQ(calls, 3);  // nothing evaluated after the failure
 }
 
 TEST(TuningLoop, AnInterruptionKeepsTheBestSoFar) {
