@@ -3,9 +3,13 @@
 // model computes it: the water's velocity (it carries the filaments and the vehicle alike)
 // and the chemical concentration, both at the current simulated time. The filament plume
 // model (plume_model.hpp) is the real implementation; tests may use simple ones.
+#include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 
 #include "hal/vec2.hpp"
+#include "host_sim/text/shortest_number.hpp"
 
 namespace cpt::sim {
 
@@ -15,6 +19,20 @@ class FlowField {
   virtual ~FlowField() = default;
   virtual hal::Vec2 velocity_at(double x_m, double y_m) const = 0;
 };
+
+// The flow at (x_m, y_m) for `user`, refused when not finite: a NaN current would make the
+// vehicle's state NaN for the rest of the run, and every DVL sample with it, still flagged
+// valid. The field is broken, which is the simulator's fault, so say so (the fluorometer
+// refuses a non-finite concentration the same way).
+inline hal::Vec2 finite_velocity_at(const FlowField& flow, double x_m, double y_m,
+                                    const char* user) {
+  const hal::Vec2 v = flow.velocity_at(x_m, y_m);
+  if (!std::isfinite(v.x) || !std::isfinite(v.y)) {
+    throw std::runtime_error(std::string(user) + ": the flow at (" + shortest_number(x_m) +
+                             ", " + shortest_number(y_m) + ") is not finite");
+  }
+  return v;
+}
 
 // Chemical concentration at a point (z positive down, metres), in the model's units.
 class ChemicalField {

@@ -49,7 +49,8 @@ void Dvl::update(std::uint64_t now_us, const VehicleTruth& vehicle, const FlowFi
   // The compass heading the body-frame velocities are rotated with.
   const double psi = compass_bias_rad_ == 0.0 ? vehicle.heading_rad
                                               : vehicle.heading_rad + compass_bias_rad_;
-  const hal::Vec2 current = flow.velocity_at(vehicle.position_m.x, vehicle.position_m.y);
+  const hal::Vec2 current =
+      finite_velocity_at(flow, vehicle.position_m.x, vehicle.position_m.y, "Dvl");
   // Velocity through the water from the vehicle, over ground with the current at the ping.
   const hal::Vec2 relative = vehicle.water_velocity_mps;
   const hal::Vec2 ground = relative + current;

@@ -67,7 +67,7 @@ Vehicle::State Vehicle::derivative(const State& s, const FlowField& flow) const 
   const double c = std::cos(s(5)), sn = std::sin(s(5));
   const double wx = c * nu(0) - sn * nu(1);
   const double wy = sn * nu(0) + c * nu(1);
-  const hal::Vec2 current = flow.velocity_at(s(3), s(4));
+  const hal::Vec2 current = finite_velocity_at(flow, s(3), s(4), "Vehicle");
   State d;
   d << nu_dot, wx + current.x, wy + current.y, nu(2), wx, wy;
   return d;
@@ -99,11 +99,11 @@ void Vehicle::step(double dt_s, const FlowField& flow) {
   state_ += (dt_s / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 
   depth_m_ = depth_ap_.step(setpoint_.depth_m, depth_m_, dt_s);
-  current_mps_ = flow.velocity_at(state_(3), state_(4));
+  current_mps_ = finite_velocity_at(flow, state_(3), state_(4), "Vehicle");
 }
 
 void Vehicle::refresh_current(const FlowField& flow) {
-  current_mps_ = flow.velocity_at(state_(3), state_(4));
+  current_mps_ = finite_velocity_at(flow, state_(3), state_(4), "Vehicle");
 }
 
 VehicleTruth Vehicle::truth() const {

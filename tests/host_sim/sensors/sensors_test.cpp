@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -303,6 +304,22 @@ TEST(Dvl, WithoutNoiseTheDifferenceIsTheCurrentInTheWorldFrame) {
   EXPECT_NEAR(s.water_velocity_mps.x, v.water_velocity_mps.x, 1e-15);
   EXPECT_NEAR((s.bottom_velocity_mps - s.water_velocity_mps).x, current.x, 1e-15);
   EXPECT_NEAR((s.bottom_velocity_mps - s.water_velocity_mps).y, current.y, 1e-15);
+}
+
+// A current that is not finite would give a NaN water-track or bottom-track velocity that
+// still reads as valid: the DVL says the flow field is broken instead.
+TEST(Dvl, AFlowThatIsNotFiniteIsAnErrorNotASample) {
+  Dvl dvl(noiseless_dvl(), 1, 2);
+  const VehicleTruth v = moving_vehicle(2.0, {0.0, 0.0});
+  dvl.update(0, v, UniformCurrent({0.0, 0.0}));
+  ASSERT_TRUE(dvl.latest().has_value());
+  const auto before = *dvl.latest();
+  std::uint64_t t_us = 0;
+  for (double bad : {std::nan(""), -std::numeric_limits<double>::infinity()}) {
+    t_us += 1'000'000;
+    EXPECT_THROW(dvl.update(t_us, v, UniformCurrent({bad, 0.0})), std::runtime_error);
+    EXPECT_EQ(dvl.latest()->time_us, before.time_us);  // no sample from it
+  }
 }
 
 // The instrument measures in its own frame and is rotated to the world with the compass:

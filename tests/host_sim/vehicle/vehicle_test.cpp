@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -389,6 +390,25 @@ TEST(Vehicle, ADrifterIsCarriedByTheCurrentAtItsOwnPosition) {
   EXPECT_NEAR(v.truth().position_m.x, 0.5 * 10.0, 1e-9);
   EXPECT_NEAR(v.truth().position_m.y, 5.0, 1e-12);
   EXPECT_NEAR(v.truth().ground_velocity_mps.x, 0.5, 1e-12);
+}
+
+// A current that is not finite would make the state NaN for the rest of the run; it is the
+// flow field's fault, so the vehicle says so, and it has not moved.
+TEST(Vehicle, AFlowThatIsNotFiniteIsAnErrorNotAState) {
+  Vehicle v(VehicleParams{}, VehiclePose{{3.0, 4.0}, 0.0, 0.0, 0.0});
+  v.set_setpoint({0.5, 1.0, 0.0});
+  for (double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+    const UniformCurrent broken({0.1, bad});
+    try {
+      v.step(0.01, broken);
+      FAIL() << "no exception for " << bad;
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "Vehicle: the flow at (3, 4) is not finite");
+    }
+    EXPECT_THROW(v.refresh_current(broken), std::runtime_error);
+    EXPECT_EQ(v.truth().position_m.x, 3.0);
+    EXPECT_EQ(v.truth().position_m.y, 4.0);
+  }
 }
 
 TEST(Vehicle, RejectsBadInitialPoseAndStep) {
