@@ -52,13 +52,12 @@ int read_all(int fd, std::span<std::byte> out, std::size_t& length) {
   return 0;
 }
 
-// Whether `fd` is at its end: 0 and `at_end`, or the errno of the read.
-int check_at_end(int fd, bool& at_end) {
-  std::byte probe{};
-  std::size_t length = 0;
-  const int error = read_all(fd, std::span(&probe, 1), length);
-  at_end = length == 0;
-  return error;
+// Whether the file `before` describes was changed while it was read: its size or its
+// modification time differ now. A writer in the same clock tick as the last write is not
+// seen (the kernel stamps files with a coarse clock); the blob's CRC still refuses a mix.
+bool changed_since(const struct stat& before, const struct stat& now) {
+  return now.st_size != before.st_size || now.st_mtim.tv_sec != before.st_mtim.tv_sec ||
+         now.st_mtim.tv_nsec != before.st_mtim.tv_nsec;
 }
 
 template <std::size_t N>
@@ -106,8 +105,8 @@ hal::Status FileParameterStore::load(std::span<std::byte> out, std::size_t& leng
 
   hal::Status result = hal::Status::kOk;
   struct stat info {};
+  struct stat after {};
   std::size_t read_length = 0;
-  bool at_end = true;
   if (::fstat(fd, &info) != 0) {
     result = fail(errno);
   } else if (!S_ISREG(info.st_mode)) {
@@ -116,13 +115,12 @@ hal::Status FileParameterStore::load(std::span<std::byte> out, std::size_t& leng
     result = hal::Status::kCapacity;  // checked before anything is read: nothing is copied
   } else if (const int error = read_all(fd, out, read_length); error != 0) {
     result = fail(error);
-  } else if (read_length == out.size()) {
-    if (const int probe_error = check_at_end(fd, at_end); probe_error != 0) {
-      result = fail(probe_error);
-    } else if (!at_end) {
-      // Written in place by another program while it was read: not one blob.
-      result = hal::Status::kCorrupt;
-    }
+  } else if (::fstat(fd, &after) != 0) {
+    result = fail(errno);
+  } else if (read_length != static_cast<std::size_t>(info.st_size) || changed_since(info, after)) {
+    // Written in place by another program while it was read (it grew, shrank or changed),
+    // or a file whose size says nothing of its content: not one blob.
+    result = hal::Status::kCorrupt;
   }
   if (::close(fd) != 0 && hal::ok(result)) result = fail(errno);
   if (hal::ok(result)) length = read_length;

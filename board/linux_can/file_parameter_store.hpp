@@ -33,8 +33,9 @@ class FileParameterStore final : public hal::ParameterStore {
 
   // kNoData when the file does not exist; kCapacity when it is larger than `out` (nothing
   // is copied then); kIoError when it cannot be read or is not a regular file; kCorrupt
-  // when it grew while it was read (another program writing it in place: `out` then holds
-  // part of it and must not be used).
+  // when the bytes read are not the size the file had when it was opened, or its size or
+  // modification time changed while it was read (another program writing it in place: `out`
+  // then holds part of it and must not be used).
   hal::Status load(std::span<std::byte> out, std::size_t& length) override;
   // All or nothing, as described above. A kIoError before the rename leaves the old blob in
   // place; one from flushing the directory after it means the new blob is in place (it

@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
 #include <cstdlib>
 #include <filesystem>
@@ -166,6 +167,22 @@ TEST(FileParameterStore, AFifoWhereTheBlobShouldBeIsRefusedWithoutBlocking) {
   load_all(store, status);  // a blocking open would wait here for a writer forever
   EXPECT_EQ(status, Status::kIoError);
   EXPECT_EQ(store.last_errno(), EINVAL);
+}
+
+// The bytes read must be the size the file had when it was opened: a file written in place
+// while it is read (it grew or shrank) is not one blob. A file of the kernel's, whose size
+// (0) says nothing of its content, shows the check without a second writer.
+TEST(FileParameterStore, BytesReadThatAreNotTheFilesSizeAreCorruptNotABlob) {
+  struct stat info {};
+  ASSERT_EQ(::stat("/proc/self/status", &info), 0);
+  ASSERT_TRUE(S_ISREG(info.st_mode));
+  ASSERT_EQ(info.st_size, 0);
+  FileParameterStore store("/proc/self/status");
+  std::array<std::byte, 8192> out{};
+  std::size_t length = 7;
+  EXPECT_EQ(store.load(out, length), Status::kCorrupt);
+  EXPECT_EQ(length, 7u);  // left as it was
+  EXPECT_EQ(store.io_errors(), 0u);
 }
 
 TEST(FileParameterStore, AMissingDirectoryIsAnIoError) {
