@@ -818,4 +818,24 @@ TEST(CampaignCluster, ABuildWithoutMpiRefusesToRunAsOneOfSeveralRanks) {
   ::unsetenv("OMPI_COMM_WORLD_SIZE");
 }
 
+// A PMIx-only launcher (srun --mpi=pmix) gives each rank its number and not how many there
+// are: every rank after the first refuses, so the job fails instead of flying P campaigns.
+TEST(CampaignCluster, ABuildWithoutMpiRefusesToRunAsASecondRank) {
+  if (built_with_mpi()) GTEST_SKIP() << "this build has the MPI back end";
+  if (launched_by_mpi()) GTEST_SKIP() << "running under an MPI launcher";
+  for (const char* name : {"PMIX_RANK", "PMI_RANK", "OMPI_COMM_WORLD_RANK"}) {
+    ::setenv(name, "1", 1);
+    try {
+      (void)process_cluster();
+      ADD_FAILURE() << name << "=1 was not refused";
+    } catch (const ClusterError& e) {
+      EXPECT_NE(std::string(e.what()).find("as rank 1, but this build has no MPI"),
+                std::string::npos) << e.what();
+    }
+    ::setenv(name, "0", 1);  // the first rank cannot tell: it runs
+    EXPECT_EQ(process_cluster().size(), 1) << name;
+    ::unsetenv(name);
+  }
+}
+
 }  // namespace
