@@ -13,7 +13,11 @@
 namespace cpt::hal {
 
 struct ChemicalSample {
-  std::uint64_t time_us = 0;   // when the sample was taken, HAL clock
+  // When the sample was taken, HAL clock; strictly after the sample before it. A driver that
+  // stamps a burst with its time of receipt breaks this: the firmware takes a sample with its
+  // predecessor's time for the same one delivered twice, drops it and counts it
+  // (Telemetry::chemical_repeats), and one with an earlier time as out of order.
+  std::uint64_t time_us = 0;
   double concentration = 0.0;  // sensor units (molecules/cm^3 in the simulator)
   bool valid = false;          // the device's own validity flag
 };

@@ -15,6 +15,7 @@ enum class FaultCode : std::uint8_t {
   // The clock stepped back: the scheduler runs no task until it passes the newest time it
   // saw. Logged once when such a stall begins, the detail the scheduler's clock-fault count.
   kClockBehind,
+  kChemicalRepeats,          // Telemetry::chemical_repeats
 };
 
 }  // namespace cpt::app

@@ -150,6 +150,7 @@ void PayloadApp::acquire_chemistry(std::uint64_t now_us) {
     take_chemical_sample(s, std::max(now_us, hal_.clock.now_us()));
   }
   telemetry_.chemical_overruns = hal_.chemical.overruns();
+  telemetry_.chemical_repeats = detector_.health().counters().duplicates;
 }
 
 void PayloadApp::take_chemical_sample(const hal::ChemicalSample& s, std::uint64_t now_us) {
@@ -489,6 +490,7 @@ void PayloadApp::log_grown_fault_counters() {
   const Telemetry& t = telemetry_;
   const std::array<std::pair<FaultCode, std::uint32_t>, kFaultCounters> now{{
       {FaultCode::kChemicalOverruns, t.chemical_overruns},
+      {FaultCode::kChemicalRepeats, t.chemical_repeats},
       {FaultCode::kChemicalDeviceErrors, t.chemical_device_errors},
       {FaultCode::kDvlDeviceErrors, t.dvl_device_errors},
       {FaultCode::kNavigationDeviceErrors, t.navigation_device_errors},

@@ -88,6 +88,10 @@ struct Telemetry {
   std::uint32_t declarations_after_t_max = 0;
   // counted troubles
   std::uint32_t chemical_overruns = 0;  // samples the sensor's queue had no room for (its count)
+  // Samples off the queue stamped with the time of the one before: not a new sample (one
+  // sensor takes two at different times), so dropped as the same one delivered twice.
+  // Counted here because, unlike a latest() stream's repeats, each is a read the queue gave.
+  std::uint32_t chemical_repeats = 0;
   // Sensor reads that failed (the device's error: not "nothing new"), per sensor.
   std::uint32_t navigation_device_errors = 0;
   std::uint32_t chemical_device_errors = 0;
@@ -227,7 +231,7 @@ class PayloadApp {
   double tracking_upflow_rad_ = 0.0;  // last_upflow() on entering Track-In from outside it
 
   Telemetry telemetry_{};
-  static constexpr std::size_t kFaultCounters = 4;
+  static constexpr std::size_t kFaultCounters = 5;
   std::array<std::uint32_t, kFaultCounters> logged_fault_counts_{};
   bool clock_was_behind_ = false;  // the last pass was refused: its stall is logged
   sched::Scheduler<PayloadApp, kTaskCount> scheduler_;

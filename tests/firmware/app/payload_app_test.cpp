@@ -1232,6 +1232,34 @@ TEST_F(AppTest, ABurstLongerThanOneTicksReadsWaitsForTheNextTicks) {
   EXPECT_EQ(app->detector().health().counters().rejected(), 0u);
 }
 
+// One sensor never takes two samples at one time: a sample off the queue stamped with its
+// predecessor's time is the same one delivered twice (or a driver stamping a burst with its
+// time of receipt, against the HAL contract). It is dropped, counted in the telemetry, and
+// the count reaches the mission log at the next health tick.
+TEST_F(AppTest, AQueuedSampleStampedLikeTheOneBeforeIsARepeatCountedAndLogged) {
+  run(0.5, params.mission.home_m);
+  hal.records.clear();
+  const std::uint32_t accepted = app->detector().health().counters().accepted;
+  const std::uint64_t t = hal.now + 1;
+  for (std::uint64_t stamp : {t, t, t, t + 1}) hal.chemical.push_back({stamp, 0.0, true});
+  hal.now += 20'000;  // the next acquire release
+  hal.nav.time_us = hal.now;
+  hal.dvl.time_us = hal.now;
+  app->run_once(hal.now);
+  EXPECT_TRUE(hal.chemical.empty());
+  EXPECT_EQ(app->detector().health().counters().accepted - accepted, 2u);
+  EXPECT_EQ(app->telemetry().chemical_repeats, 2u);
+  EXPECT_EQ(app->detector().health().counters().rejected(), 0u);
+  run(1.0, params.mission.home_m);  // past the health tick at 1.05 s
+  std::vector<double> logged;
+  for (const auto& r : hal.records_of(cpt::hal::LogEvent::kFault)) {
+    if (r.values[0] == static_cast<double>(cpt::app::FaultCode::kChemicalRepeats)) {
+      logged.push_back(r.values[1]);
+    }
+  }
+  EXPECT_EQ(logged, std::vector<double>{2.0});
+}
+
 // Samples the sensor's queue had no room for are the HAL's to count; the telemetry carries
 // its count.
 TEST_F(AppTest, TheSensorsOverrunsReachTheTelemetry) {
