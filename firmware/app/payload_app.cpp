@@ -449,7 +449,10 @@ void PayloadApp::steer(std::uint64_t now_us) {
   }
   telemetry_.goal_m = goal;
   telemetry_.geofence_clamps = geofence_.clamps();
-  // Steer so that the track over ground, not the bow, points at the goal.
+  // Steer so that the track over ground, not the bow, points at the goal. With the window's
+  // mean current whatever the estimate's status: a current too slow or too variable to give a
+  // direction (kTooSlow, kCancelled) still sets the vehicle off its track by that mean, which
+  // is then small; a window emptied of samples gives zero, no crab.
   if (has_upflow_) {
     heading = guidance::crab_heading(heading, telemetry_.flow.mean_flow_mps,
                                      params_.mission.cruise_speed_mps);
