@@ -1,5 +1,6 @@
 #include "host_sim/cli/command_line.hpp"
 
+#include <cstdio>
 #include <exception>
 #include <iostream>
 #include <stdexcept>
@@ -11,8 +12,19 @@
 #include "host_sim/scenario/json_reader.hpp"
 
 namespace cpt::sim {
+namespace {
 
-int run_command_line(CLI::App& app, int argc, char** argv, const std::string& program) {
+// The result of run, siz, vehicle-check and plume is (also) their standard output: one that
+// could not be written (a full disk behind `> result.json`, a closed pipe) is an output not
+// written, not a success. Both streams are flushed: vehicle-check prints with printf.
+bool standard_output_written() {
+  std::cout.flush();
+  const bool cout_ok = static_cast<bool>(std::cout);
+  const bool stdio_ok = std::fflush(stdout) == 0 && std::ferror(stdout) == 0;
+  return cout_ok && stdio_ok;
+}
+
+int dispatch(CLI::App& app, int argc, char** argv, const std::string& program) {
   const auto error = [&](const std::exception& e, const char* kind, int status) {
     std::cerr << program << ": " << kind << e.what() << '\n';
     return status;
@@ -40,6 +52,15 @@ int run_command_line(CLI::App& app, int argc, char** argv, const std::string& pr
     return error(e, "internal error: ", 1);
   }
   return 0;
+}
+
+}  // namespace
+
+int run_command_line(CLI::App& app, int argc, char** argv, const std::string& program) {
+  const int status = dispatch(app, argc, argv, program);
+  if (status != 0 || standard_output_written()) return status;
+  std::cerr << program << ": error: writing the standard output failed\n";
+  return kExitOutputFailed;
 }
 
 }  // namespace cpt::sim

@@ -7,7 +7,8 @@
 //        opened for writing, a value out of range (CommandError, ScenarioError, a parameter
 //        struct's std::invalid_argument, a campaign run refused as bad input);
 //   1    the result is printed but an output could not be written at the end (OutputError),
-//        or an internal error ("PROGRAM: internal error: ...");
+//        the standard output itself could not be written (a full disk behind `> FILE`), or
+//        an internal error ("PROGRAM: internal error: ...");
 //   130  interrupted, after the partial result (CommandInterrupted).
 // cpt-sim's main() and the test driver that stands in for it both end here.
 #include <string>

@@ -46,19 +46,34 @@ std::string read_text_file(const std::string& path) {
 
 CommandResult run_cpt_sim(const std::vector<std::string>& args) { return run_cpt_sim_in("", args); }
 
-CommandResult run_cpt_sim_in(const std::string& dir, const std::vector<std::string>& args) {
-  const auto out_path = temp_dir() / "stdout.txt";
+namespace {
+
+CommandResult run_shell(const std::string& dir, const std::vector<std::string>& args,
+                        const std::string& stdout_path) {
   const auto err_path = temp_dir() / "stderr.txt";
   std::string cmd = dir.empty() ? "" : "cd " + quote(dir) + " && ";
   cmd += quote(CPT_SIM_PATH);
   for (const auto& a : args) cmd += " " + quote(a);
-  cmd += " >" + quote(out_path.string()) + " 2>" + quote(err_path.string()) + " </dev/null";
+  cmd += " >" + quote(stdout_path) + " 2>" + quote(err_path.string()) + " </dev/null";
   const int raw = std::system(cmd.c_str());
   CommandResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = read_text_file(out_path);
   r.err = read_text_file(err_path);
   return r;
+}
+
+}  // namespace
+
+CommandResult run_cpt_sim_in(const std::string& dir, const std::vector<std::string>& args) {
+  const std::string out_path = (temp_dir() / "stdout.txt").string();
+  CommandResult r = run_shell(dir, args, out_path);
+  r.out = read_text_file(out_path);
+  return r;
+}
+
+CommandResult run_cpt_sim_with_stdout(const std::string& stdout_path,
+                                      const std::vector<std::string>& args) {
+  return run_shell("", args, stdout_path);
 }
 
 namespace {

@@ -15,6 +15,10 @@ struct CommandResult {
 CommandResult run_cpt_sim(const std::vector<std::string>& args);
 // The same, run from directory `dir` (for relative paths among the args).
 CommandResult run_cpt_sim_in(const std::string& dir, const std::vector<std::string>& args);
+// The same, with stdout sent to `stdout_path` instead (/dev/full: a full disk behind
+// `> result.json`); `out` is then "".
+CommandResult run_cpt_sim_with_stdout(const std::string& stdout_path,
+                                      const std::vector<std::string>& args);
 
 // Runs cpt-sim, waits until its stderr shows `cue` (so it is under way), then sends it one
 // SIGINT, as Ctrl-C would, and waits for it to end. If it ends before the cue, no signal.

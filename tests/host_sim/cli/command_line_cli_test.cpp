@@ -1,0 +1,44 @@
+// How a cpt-sim command ends when its standard output, which is its result, cannot be
+// written: a script that runs `cpt-sim run --json > result.json` on a full disk must not be
+// told that it succeeded.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "run_command.hpp"
+
+namespace {
+
+using cpt::test::run_cpt_sim;
+using cpt::test::run_cpt_sim_with_stdout;
+
+const std::string kExamples = CPT_EXAMPLES_DIR;
+
+// Commands whose result is what they print, each as cheap as it gets.
+const std::vector<std::vector<std::string>> kPrintingCommands = {
+    {"siz", "--eps-f", "25", "--n-min", "5", "--n-ini", "6", kExamples + "/lcdps_paper.csv"},
+    {"params-blob", "--check", "--help"},
+    {"plume", "--seconds", "1"},
+    {"siz", "--help"},
+};
+
+TEST(StandardOutput, ACommandWhoseOutputCannotBeWrittenFailsWithStatus1) {
+  for (const auto& args : kPrintingCommands) {
+    const std::string what = args[0] + " " + args[1];
+    ASSERT_EQ(run_cpt_sim(args).status, 0) << what;  // it works when the output has room
+    const auto r = run_cpt_sim_with_stdout("/dev/full", args);
+    EXPECT_EQ(r.status, 1) << what << "\n" << r.err;
+    EXPECT_NE(r.err.find("cpt-sim: error: writing the standard output failed\n"), std::string::npos)
+        << what << "\n" << r.err;
+  }
+}
+
+// A failure keeps its own status and message: the standard output is not blamed for it.
+TEST(StandardOutput, BadInputKeepsStatus2WhenTheOutputIsFullToo) {
+  const auto r = run_cpt_sim_with_stdout("/dev/full", {"siz", "--eps-f", "-1", "x.csv"});
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err.find("standard output"), std::string::npos) << r.err;
+}
+
+}  // namespace
