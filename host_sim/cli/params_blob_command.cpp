@@ -15,6 +15,7 @@
 #include "host_sim/cli/command_error.hpp"
 #include "host_sim/cli/command_support.hpp"
 #include "host_sim/cli/commands.hpp"
+#include "host_sim/cli/staged_output.hpp"
 #include "host_sim/scenario/firmware_params_json.hpp"
 #include "host_sim/scenario/json_reader.hpp"
 #include "host_sim/sim_hal/sim_devices.hpp"
@@ -47,15 +48,21 @@ void check_as_the_board_does(const std::string& name, std::string_view text) {
   }
 }
 
+// File `path`, read no further than the `max_bytes` a blob (or its text) may hold: more is
+// refused as "PATH: more than N bytes, WHAT", so /dev/zero is not read until memory runs out.
+std::string read_at_most(const std::string& path, std::size_t max_bytes, const char* what) {
+  try {
+    return read_whole_file(path, max_bytes);
+  } catch (const InputTooLarge& e) {
+    throw CommandError(std::string(e.what()) + ", " + what);
+  }
+}
+
 void check_blob(const ParamsBlobOptions& o) {
   MemoryParameterStore store(config::kMaxParamsBlobSize);
-  const std::string file = read_whole_file(o.file);
+  const std::string file =
+      read_at_most(o.file, config::kMaxParamsBlobSize, "more than the board loads");
   const auto blob = std::as_bytes(std::span(file));
-  if (blob.size() > config::kMaxParamsBlobSize) {
-    throw CommandError(o.file + ": " + std::to_string(blob.size()) +
-                       " bytes, more than the board loads (" +
-                       std::to_string(config::kMaxParamsBlobSize) + ")");
-  }
   if (!hal::ok(store.store(blob))) throw CommandError(o.file + ": cannot store the blob");
   static config::StoredParamsLoader loader;
   app::PayloadParams params;
@@ -66,7 +73,9 @@ void check_blob(const ParamsBlobOptions& o) {
 }
 
 void write_blob(const ParamsBlobOptions& o) {
-  const std::string text = read_whole_file(o.file);
+  const std::string text =
+      read_at_most(o.file, config::kMaxParamsBlobSize - config::kParamsBlobHeaderSize,
+                   "more than a parameter blob holds");
   check_as_the_board_does(o.file, text);
   std::vector<std::byte> blob(config::kMaxParamsBlobSize);
   std::size_t length = 0;
@@ -76,9 +85,12 @@ void write_blob(const ParamsBlobOptions& o) {
                        std::to_string(config::kMaxParamsBlobSize -
                                       config::kParamsBlobHeaderSize) + ")");
   }
-  const auto out = open_output(o.out, "--out");
-  out->write(reinterpret_cast<const char*>(blob.data()), static_cast<std::streamsize>(length));
-  finish_output(*out, o.out);
+  // Staged and renamed into place: a write that fails leaves a blob already there whole, and
+  // a board reading it never sees half of a new one.
+  StagedOutput out(o.out, "--out");
+  out.stream().write(reinterpret_cast<const char*>(blob.data()),
+                     static_cast<std::streamsize>(length));
+  out.commit();
   char crc[16];
   std::snprintf(crc, sizeof crc, "%08x",
                 config::crc32(std::span(blob).subspan(config::kParamsBlobHeaderSize, text.size())));
@@ -101,13 +113,17 @@ void add_params_blob_command(CLI::App& app) {
       ->required();
   cmd->add_option("--out", options->out, "the blob to write");
   cmd->add_flag("--check", options->check, "FILE is a blob: check it as the board would");
-  cmd->callback([options] {
+  cmd->callback([options, cmd] {
+    refuse_empty_file_names(*cmd, {"FILE", "--out"});
+    refuse_dash_file_names(*cmd, {"--out"});
     if (options->check == !options->out.empty()) {
       throw CommandError("params-blob: give --out BLOB, or --check for a blob");
     }
     if (options->check) {
       check_blob(*options);
     } else {
+      // The blob would replace the params file it is made of.
+      refuse_same_file({"--out", options->out}, {{"FILE", options->file}});
       write_blob(*options);
     }
   });

@@ -1,5 +1,7 @@
 #include "host_sim/scenario/json_reader.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -73,7 +75,7 @@ class DuplicateKeyCheck {
 
 }  // namespace
 
-std::string read_whole_file(const std::string& path) {
+std::string read_whole_file(const std::string& path, std::size_t max_bytes) {
   // An ifstream opens a directory on Linux, and libstdc++'s first read of it then throws
   // ios_base::failure ("basic_filebuf::underflow ...: Is a directory"), naming no file.
   std::error_code ec;
@@ -81,12 +83,21 @@ std::string read_whole_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path + ": cannot open file");
   std::string text;
+  std::array<char, 65536> chunk{};
   try {
-    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    while (text.size() <= max_bytes) {
+      in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+      const auto got = static_cast<std::size_t>(in.gcount());
+      if (got == 0) break;
+      text.append(chunk.data(), std::min(got, max_bytes + 1 - text.size()));
+    }
   } catch (const std::ios_base::failure&) {  // the same throw for any other read error
     throw ScenarioError(path + ": cannot read file");
   }
   if (in.bad()) throw ScenarioError(path + ": cannot read file");
+  if (text.size() > max_bytes) {
+    throw InputTooLarge(path + ": more than " + std::to_string(max_bytes) + " bytes");
+  }
   return text;
 }
 

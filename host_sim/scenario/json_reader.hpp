@@ -3,6 +3,7 @@
 // default stands), but a key that is present must have the right type and lie in its range,
 // and a key nobody reads is an error. Every error names the full key path, for example
 // "firmware.siz.eps_f_m: must be in (0, 1000], got -1".
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <set>
@@ -20,11 +21,21 @@ struct ScenarioError : std::runtime_error {
   explicit ScenarioError(const std::string& what) : std::runtime_error(what) {}
 };
 
+// read_whole_file()'s refusal of a file larger than it may be.
+struct InputTooLarge : ScenarioError {
+  explicit InputTooLarge(const std::string& what) : ScenarioError(what) {}
+};
+
 using config::Bound;
 
+// The most an input file read whole may hold, 64 MiB: a scenario, params or LCDP file is a few
+// kilobytes, and /dev/zero or a stray log given by mistake must not fill the memory first.
+inline constexpr std::size_t kMaxInputFileBytes = std::size_t{64} << 20;
+
 // The whole content of file `path`, byte for byte; ScenarioError "PATH: is a directory" /
-// "PATH: cannot open file" / "PATH: cannot read file".
-std::string read_whole_file(const std::string& path);
+// "PATH: cannot open file" / "PATH: cannot read file", or InputTooLarge "PATH: more than MAX
+// bytes" (read no further than one byte past `max_bytes`).
+std::string read_whole_file(const std::string& path, std::size_t max_bytes = kMaxInputFileBytes);
 // The JSON in file `path`; read_whole_file()'s errors, or "PATH: not valid JSON: ...".
 // A key given twice in one object is refused ("PATH: siz.n_min: given twice"), and so is a
 // number beyond a double's range, naming its key ("PATH: siz.eps_f_m: out of range, beyond a

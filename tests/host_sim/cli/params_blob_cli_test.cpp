@@ -12,6 +12,7 @@ namespace {
 
 using cpt::test::read_text_file;
 using cpt::test::run_cpt_sim;
+using cpt::test::run_cpt_sim_in;
 using cpt::test::write_temp_file;
 
 // A path in the test's temporary directory where no file is yet.
@@ -74,6 +75,57 @@ TEST(ParamsBlobCli, NeedsExactlyOneOfOutAndCheck) {
                  "give --out BLOB, or --check");
   expect_refused(run_cpt_sim({"params-blob", "missing.json", "--out", temp_path("x.blob")}),
                  "missing.json: cannot open file");
+}
+
+// The blob would replace the very file it is made of, however the path is spelt.
+TEST(ParamsBlobCli, AnOutNamingTheParamsFileIsRefusedAndTheFileKept) {
+  const std::string text = read_text_file(CPT_EXAMPLES_DIR "/params/tuned.json");
+  const std::string file = write_temp_file("victim.json", text);
+  const std::string link = temp_path("victim_link.json");
+  std::filesystem::create_symlink(file, link);
+  for (const std::string& out : {file, link}) {
+    expect_refused(run_cpt_sim({"params-blob", file, "--out", out}),
+                   "--out and FILE name the same file");
+    EXPECT_EQ(read_text_file(file), text) << out;
+  }
+}
+
+// "" is not "no file", and "-" is not stdout here: each is refused naming the option, and
+// no file named "-" appears.
+TEST(ParamsBlobCli, AnEmptyOrDashOutIsRefused) {
+  const std::string tuned = CPT_EXAMPLES_DIR "/params/tuned.json";
+  expect_refused(run_cpt_sim({"params-blob", tuned, "--out", ""}), "--out: empty file name");
+  expect_refused(run_cpt_sim_in(cpt::test::temp_dir_path(), {"params-blob", tuned, "--out", "-"}),
+                 "--out: '-' is not stdout here");
+  EXPECT_FALSE(std::filesystem::exists(cpt::test::temp_dir_path() + "/-"));
+}
+
+// A new blob is written beside the old one and renamed over it, never written into it: a
+// write that fails then leaves the old blob whole, and a board that reads the file sees the
+// old blob or the new one. Shown with a second name (a hard link) for the old blob's file,
+// which keeps the old bytes: written in place, it would hold the new ones (or half of them).
+TEST(ParamsBlobCli, ABlobTakesTheOldOnesPlaceByRenameNotByRewriting) {
+  const std::string old_blob = "an old blob";
+  const std::string blob = write_temp_file("replaced.blob", old_blob);
+  const std::string second_name = temp_path("replaced_hard_link.blob");
+  std::filesystem::create_hard_link(blob, second_name);
+  ASSERT_EQ(run_cpt_sim({"params-blob", CPT_EXAMPLES_DIR "/params/tuned.json", "--out", blob})
+                .status,
+            0);
+  EXPECT_EQ(read_text_file(blob).substr(0, 4), "CPTP");
+  EXPECT_EQ(read_text_file(second_name), old_blob);
+  for (const auto& entry : std::filesystem::directory_iterator(cpt::test::temp_dir_path())) {
+    EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << entry.path();
+  }
+}
+
+// /dev/zero, given by mistake, is read no further than the largest blob the board loads (or
+// the largest text a blob holds), then refused: not read until the memory runs out.
+TEST(ParamsBlobCli, AnEndlessInputIsRefusedAfterTheMostABlobHolds) {
+  expect_refused(run_cpt_sim({"params-blob", "--check", "/dev/zero"}),
+                 "/dev/zero: more than 8192 bytes, more than the board loads");
+  expect_refused(run_cpt_sim({"params-blob", "/dev/zero", "--out", temp_path("zero.blob")}),
+                 "/dev/zero: more than 8176 bytes, more than a parameter blob holds");
 }
 
 }  // namespace

@@ -55,6 +55,29 @@ TEST(ReadWholeFile, ADirectoryIsNamedAsOne) {
   EXPECT_EQ(refusal(dir + "/"), dir + "/: is a directory");
 }
 
+// A file is read up to its limit and no further: exactly the limit is read (across the
+// reader's 64 KiB chunks too), one byte more is refused, and an endless device is refused
+// after one byte past the limit instead of filling the memory.
+TEST(ReadWholeFile, AFileLargerThanItsLimitIsRefused) {
+  const std::string path = (scratch_dir() / "limit.json").string();
+  const std::string bytes(200'000, 'x');
+  std::ofstream(path, std::ios::binary) << bytes;
+  EXPECT_EQ(read_whole_file(path, bytes.size()), bytes);
+  try {
+    (void)read_whole_file(path, bytes.size() - 1);
+    FAIL() << "read past its limit";
+  } catch (const cpt::sim::InputTooLarge& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": more than 199999 bytes");
+  }
+  try {
+    (void)read_whole_file("/dev/zero", 100);
+    FAIL() << "/dev/zero was read";
+  } catch (const cpt::sim::InputTooLarge& e) {
+    EXPECT_EQ(std::string(e.what()), "/dev/zero: more than 100 bytes");
+  }
+  EXPECT_EQ(refusal("/dev/zero"), "/dev/zero: more than 67108864 bytes");  // the default
+}
+
 TEST(ParseJsonFile, ReportsTheReadersErrors) {
   const std::string dir = (scratch_dir() / "parsed_dir.json").string();
   std::filesystem::create_directories(dir);
