@@ -100,6 +100,10 @@ bool same_file(const std::string& a, const std::string& b) {
 
 void refuse_same_file(const FileOption& output, std::initializer_list<FileOption> others) {
   if (output.path.empty()) return;
+  // Nothing written to /dev/null is kept, so two outputs there destroy nothing.
+  // (equivalent() is no help: libstdc++ refuses it for a device.)
+  std::error_code ec;
+  if (std::filesystem::canonical(output.path, ec) == "/dev/null") return;
   for (const FileOption& other : others) {
     if (!other.path.empty() && same_file(output.path, other.path)) {
       throw CommandError(std::string(output.option) + " and " + other.option +

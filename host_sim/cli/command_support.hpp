@@ -50,7 +50,7 @@ struct FileOption {
 // A CommandError "OUTPUT and OTHER name the same file" when `output` names the same file
 // (same_file) as one of `others`, another output or an input: writing both outputs would leave
 // only the second, and writing an input destroys it, perhaps before it is read. Options not
-// given are skipped.
+// given are skipped, and so is an output to /dev/null, which keeps nothing to lose.
 void refuse_same_file(const FileOption& output, std::initializer_list<FileOption> others);
 
 // Flushes `f` and checks that everything written to `path` got there; OutputError otherwise.

@@ -1,8 +1,14 @@
 #include "host_sim/cli/staged_output.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstdio>
 #include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string_view>
 #include <system_error>
 
 #include "host_sim/cli/command_error.hpp"
@@ -19,6 +25,56 @@ bool is_special_file(const std::string& path) {
   std::error_code ec;
   const fs::file_status s = fs::status(path, ec);
   return fs::exists(s) && !fs::is_regular_file(s);
+}
+
+// Whether `dir` is this process's table of open descriptors, /proc/PID/fd (/proc/self/fd
+// and /dev/fd resolve there).
+bool is_own_descriptor_table(const fs::path& dir) {
+  std::error_code ec;
+  const fs::path real = fs::canonical(dir, ec);
+  return !ec && real == fs::path("/proc") / std::to_string(::getpid()) / "fd";
+}
+
+// N when writing `path` writes this process's open descriptor N: /dev/stdout, /dev/fd/N,
+// /proc/self/fd/N, or a link to one. Its link leads on to whatever the descriptor is (the
+// file stdout was redirected to, a pipe): opened by that name, the file would get a second
+// offset and the two writers would overwrite each other, and staging beside it and renaming
+// over it would replace the file the shell opened or fail for a pipe.
+std::optional<int> descriptor_of(const std::string& path) {
+  constexpr int kMaxLinks = 40;
+  std::error_code ec;
+  fs::path p = path;
+  for (int i = 0; i < kMaxLinks; ++i) {
+    if (is_own_descriptor_table(p.parent_path().empty() ? "." : p.parent_path())) {
+      const std::string n = p.filename().string();
+      if (n.empty() || n.size() > 9 || n.find_first_not_of("0123456789") != std::string::npos) {
+        return std::nullopt;
+      }
+      return std::stoi(n);
+    }
+    if (!fs::is_symlink(p, ec)) return std::nullopt;
+    const fs::path next = fs::read_symlink(p, ec);
+    if (ec) return std::nullopt;
+    p = next.is_absolute() ? next : p.parent_path() / next;
+  }
+  return std::nullopt;
+}
+
+// Whether descriptor `fd` is open for writing.
+bool writable(int fd) {
+  const int flags = ::fcntl(fd, F_GETFL);
+  return flags != -1 && (flags & O_ACCMODE) != O_RDONLY;
+}
+
+// Writes all of `bytes` to `fd`; false on an error.
+bool write_all(int fd, std::string_view bytes) {
+  while (!bytes.empty()) {
+    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    bytes.remove_prefix(static_cast<std::size_t>(n));
+  }
+  return true;
 }
 
 // The temporary file beside `target`: the process id keeps two commands writing one path
@@ -40,13 +96,30 @@ std::filesystem::path link_target(const std::string& path) {
     if (ec) break;
     p = next.is_absolute() ? next : p.parent_path() / next;
   }
-  if (p == fs::path(path)) return p;
+  if (p == fs::path(path) || fs::is_symlink(p, ec)) return p;  // nothing followed, or a loop
   const fs::path canonical = fs::weakly_canonical(p, ec);
   return ec ? p : canonical;
 }
 
-StagedOutput::StagedOutput(const std::string& path, const char* option)
-    : path_(path), target_(target_of(path)) {
+StagedOutput::StagedOutput(const std::string& path, const char* option) : path_(path) {
+  if (const std::optional<int> fd = descriptor_of(path)) {
+    // Kept in memory and written to the descriptor itself by finish(), after what the
+    // command has printed there.
+    if (!writable(*fd)) {
+      throw CommandError(std::string(option) + ": cannot open '" + path +
+                         "' for writing (descriptor " + std::to_string(*fd) +
+                         " is not open for writing)");
+    }
+    descriptor_ = *fd;
+    target_ = path;
+    return;
+  }
+  target_ = target_of(path);
+  std::error_code ec;
+  if (fs::is_symlink(target_, ec)) {  // a loop of links: open() would fail with ELOOP
+    throw CommandError(std::string(option) + ": cannot open '" + path +
+                       "' for writing (too many levels of symbolic links)");
+  }
   if (!is_special_file(target_)) staged_ = staged_name(target_);
   file_.open(staged_.empty() ? target_ : staged_);
   if (!file_) {
@@ -62,10 +135,24 @@ StagedOutput::~StagedOutput() {
   fs::remove(staged_, ec);  // nothing more to do if it fails: the file at the path is intact
 }
 
+std::ostream& StagedOutput::stream() {
+  if (descriptor_ >= 0) return buffer_;
+  return file_;
+}
+
 void StagedOutput::finish() {
   if (finished_) return;
-  file_.close();  // flushes; a failed write or close leaves the stream failed
-  if (!file_) throw OutputError("writing '" + path_ + "' failed");
+  if (descriptor_ >= 0) {
+    std::cout.flush();  // what the command printed comes first
+    std::cerr.flush();
+    (void)std::fflush(nullptr);
+    if (!buffer_ || !write_all(descriptor_, buffer_.view())) {
+      throw OutputError("writing '" + path_ + "' failed");
+    }
+  } else {
+    file_.close();  // flushes; a failed write or close leaves the stream failed
+    if (!file_) throw OutputError("writing '" + path_ + "' failed");
+  }
   finished_ = true;
 }
 

@@ -4,17 +4,22 @@
 // systems) and renamed over the path by commit(). Until then, and when commit() never comes
 // (bad input found late, an error, nothing worth writing), a file already at the path is left
 // as it was; the destructor removes the temporary file. A path that exists and is not a
-// regular file (/dev/null, /dev/stdout, a pipe) is written directly: it holds no result to
-// keep, and renaming over it would replace the device itself.
+// regular file (/dev/null, a pipe) is written directly: it holds no result to keep, and
+// renaming over it would replace the device itself. One of the process's own open
+// descriptors (/dev/stdout, /dev/fd/N, /proc/self/fd/N), whatever file or pipe it is, is
+// written to that descriptor by finish(), after what the command printed there: the shell
+// opened that file, and the command's other output is in it.
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <sstream>
 #include <string>
 
 namespace cpt::sim {
 
 // The file that writing `path` writes: `path` itself, or the file its chain of symbolic links
-// ends at (made absolute), whether or not that file exists yet.
+// ends at (made absolute), whether or not that file exists yet; a link still, when the chain
+// is a loop (or longer than the kernel follows).
 std::filesystem::path link_target(const std::string& path);
 
 class StagedOutput {
@@ -26,7 +31,7 @@ class StagedOutput {
   StagedOutput(const StagedOutput&) = delete;
   StagedOutput& operator=(const StagedOutput&) = delete;
 
-  std::ostream& stream() { return file_; }
+  std::ostream& stream();
   // Flushes and closes what was written and checks that all of it got there; OutputError
   // "writing 'PATH' failed" otherwise. The path is not touched yet: finishing every output
   // of a command before committing any lets it replace all of its files or none.
@@ -40,6 +45,8 @@ class StagedOutput {
   std::string target_;  // the file commit() replaces
   std::string staged_;  // the temporary file; empty when written directly
   std::ofstream file_;
+  int descriptor_ = -1;         // one of the process's own descriptors, written at finish()
+  std::ostringstream buffer_;   // what is written to it until then
   bool finished_ = false;
   bool committed_ = false;
 };

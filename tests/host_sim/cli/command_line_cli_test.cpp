@@ -41,4 +41,19 @@ TEST(StandardOutput, BadInputKeepsStatus2WhenTheOutputIsFullToo) {
   EXPECT_EQ(r.err.find("standard output"), std::string::npos) << r.err;
 }
 
+// `--csv /dev/stdout` with stdout redirected to a file: the file holds what the command
+// prints and then the CSV (it is not replaced by the CSV alone, nor staged beside).
+TEST(StandardOutput, AnOutputToDevStdoutFollowsWhatTheCommandPrints) {
+  const auto r = run_cpt_sim({"plume", "--seconds", "0.05", "--csv", "/dev/stdout"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("plume: large meander, seed 1, t = 0.05 s", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("\nt_s\n0.01\n0.02\n0.03\n0.04\n0.05\n"), std::string::npos) << r.out;
+}
+
+// Two outputs to /dev/null keep nothing, so they destroy nothing: not "the same file".
+TEST(StandardOutput, TwoOutputsToDevNullAreAllowed) {
+  const auto r = run_cpt_sim({"plume", "--seconds", "0.05", "--csv", "/dev/null", "--svg", "/dev/null"});
+  EXPECT_EQ(r.status, 0) << r.err;
+}
+
 }  // namespace

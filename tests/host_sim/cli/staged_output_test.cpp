@@ -3,6 +3,8 @@
 // the file at the path is as it was and no temporary file is left beside it.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -112,6 +114,22 @@ TEST(StagedOutput, AReplacedFileKeepsItsPermissions) {
             fs::perms::owner_read | fs::perms::owner_write);
 }
 
+// A loop of links names no file (open() fails with ELOOP): refused, and the links stay.
+TEST(StagedOutput, ALoopOfSymbolicLinksIsRefusedAndLeftAsItIs) {
+  const fs::path dir = fresh_dir("loop");
+  fs::create_symlink(dir / "b", dir / "a");
+  fs::create_symlink(dir / "a", dir / "b");
+  try {
+    StagedOutput out((dir / "a").string(), "--csv");
+    ADD_FAILURE() << "a loop was opened";
+  } catch (const CommandError& e) {
+    EXPECT_NE(std::string(e.what()).find("too many levels of symbolic links"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(fs::is_symlink(dir / "a"));
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"a", "b"}));
+}
+
 TEST(StagedOutput, APathThatCannotBeWrittenFailsAtOnceNamingTheOption) {
   const fs::path dir = fresh_dir("unwritable");
   for (const std::string& path : {std::string("/nonexistent/dir/out.json"), dir.string()}) {
@@ -124,6 +142,46 @@ TEST(StagedOutput, APathThatCannotBeWrittenFailsAtOnceNamingTheOption) {
     }
   }
   EXPECT_EQ(names_in(dir), std::vector<std::string>{});
+}
+
+// One of the process's own descriptors (/dev/stdout, /dev/fd/N) is the file or pipe the
+// shell opened, with the command's other output in it: the output is written to that
+// descriptor, after what is there, and the file is neither staged beside nor replaced.
+TEST(StagedOutput, AnOpenDescriptorIsWrittenThroughNotReplaced) {
+  const fs::path dir = fresh_dir("descriptor");
+  const fs::path file = dir / "redirected.txt";
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::write(fd, "summary\n", 8), 8);
+  struct stat before {};
+  ASSERT_EQ(::fstat(fd, &before), 0);
+  for (const std::string& path : {"/dev/fd/" + std::to_string(fd),
+                                  "/proc/self/fd/" + std::to_string(fd)}) {
+    StagedOutput out(path, "--csv");
+    out.stream() << "csv " << path << '\n';
+    out.commit();
+  }
+  ::close(fd);
+  EXPECT_EQ(content(file), "summary\ncsv /dev/fd/" + std::to_string(fd) + "\ncsv /proc/self/fd/" +
+                               std::to_string(fd) + "\n");
+  struct stat after {};
+  ASSERT_EQ(::stat(file.c_str(), &after), 0);
+  EXPECT_EQ(after.st_ino, before.st_ino);  // the file the descriptor holds, not a new one
+  EXPECT_EQ(names_in(dir), std::vector<std::string>{"redirected.txt"});
+}
+
+TEST(StagedOutput, ADescriptorNotOpenForWritingIsRefusedAtOnce) {
+  const int fd = ::open("/dev/null", O_RDONLY);
+  ASSERT_GE(fd, 0);
+  const std::string path = "/dev/fd/" + std::to_string(fd);
+  try {
+    StagedOutput out(path, "--csv");
+    ADD_FAILURE() << path << " was opened";
+  } catch (const CommandError& e) {
+    EXPECT_EQ(std::string(e.what()), "--csv: cannot open '" + path + "' for writing (descriptor " +
+                                         std::to_string(fd) + " is not open for writing)");
+  }
+  ::close(fd);
 }
 
 }  // namespace
