@@ -6,8 +6,10 @@
 #include <string_view>
 #include <system_error>
 
+#include "firmware/guidance/geofence.hpp"
 #include "host_sim/cli/command_error.hpp"
 #include "host_sim/scenario/json_reader.hpp"
+#include "host_sim/text/shortest_number.hpp"
 
 namespace cpt::sim {
 namespace {
@@ -33,6 +35,13 @@ double parse_number(std::string_view field, const std::string& path, std::size_t
   }
   if (!std::isfinite(value)) {
     fail(path, line, std::string(name) + " is not a finite number");
+  }
+  // The vehicle refuses a navigation fix farther out, so it never records such an LCDP, and
+  // SIZ_F's spreads of points 1e308 m apart overflow.
+  if (std::abs(value) > guidance::kMaxCoordinate_m) {
+    fail(path, line, std::string(name) + " " + shortest_number(value) + " is beyond " +
+                         shortest_number(guidance::kMaxCoordinate_m) +
+                         " m, farther out than the vehicle takes a navigation fix");
   }
   return value;
 }

@@ -63,7 +63,11 @@ std::string in_option_names(std::string message) {
 // The options are read as the "siz" section of a params file, so their ranges and the rule
 // N_min <= N_ini are the params-file reader's (the firmware's own limits), not a second copy.
 siz::SizParams to_params(const SizOptions& o) {
-  if (!std::isfinite(o.flow_dir_deg)) throw CommandError("--flow-dir-deg must be finite");
+  // Any direction is within one turn; a larger number is a typo (and 1e308 degrees would
+  // overflow to an infinite angle).
+  if (!(std::abs(o.flow_dir_deg) <= 360.0)) {
+    throw CommandError("--flow-dir-deg must be within [-360, 360]");
+  }
   const nlohmann::json file = {{"siz",
                                 {{"eps_f_m", o.eps_f_m},
                                  {"n_min", o.n_min},
@@ -127,8 +131,9 @@ void add_siz_command(CLI::App& app) {
       "   \"kept\": K, \"n_all\": N, \"outcome\": ...}\n"
       "(shift_m: how far up-flow of the front LCDP the source was declared; cross_shift_m: how\n"
       "far across the flow, left of up-flow positive)\n"
-      "Bad input prints FILE:LINE: reason on stderr and exits with status 2.");
-  cmd->add_option("--eps-f", options->eps_f_m, "SIZ_F size eps_F in metres (> 0)")
+      "Bad input prints one line on stderr (FILE:LINE: reason for a line of the file, FILE:\n"
+      "reason for the file, OPTION: reason for an option) and exits with status 2.");
+  cmd->add_option("--eps-f", options->eps_f_m, "SIZ_F size eps_F in metres, (0, 1000]")
       ->capture_default_str();
   cmd->add_option("--n-min", options->n_min, "minimum LCDPs kept to declare, 1 <= N_min <= N_ini")
       ->check(plain_decimal())
@@ -137,13 +142,15 @@ void add_siz_command(CLI::App& app) {
       ->check(plain_decimal())
       ->capture_default_str();
   cmd->add_option("--flow-dir-deg", options->flow_dir_deg,
-                  "direction the water moves toward, degrees counter-clockwise from +x (east)")
+                  "direction the water moves toward, degrees counter-clockwise from +x (east), "
+                  "[-360, 360]")
       ->capture_default_str();
   cmd->add_option("--endpoint-gap-fraction", options->endpoint_gap_fraction,
-                  "declare this many mean LCDP spacings up-flow of the front (0: the paper)")
+                  "declare this many mean LCDP spacings up-flow of the front (0: the paper), "
+                  "[0, 2]")
       ->capture_default_str();
   cmd->add_option("--endpoint-max-shift", options->endpoint_max_shift_m,
-                  "the most --endpoint-gap-fraction moves the declared point, metres")
+                  "the most --endpoint-gap-fraction moves the declared point, metres, [0, 100]")
       ->capture_default_str();
   cmd->add_flag("--hold-while-front-advances", options->hold_while_front_advances,
                 "no declaration while the newest LCDP is the cluster's front");

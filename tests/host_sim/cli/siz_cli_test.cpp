@@ -98,6 +98,19 @@ TEST(SizCli, NonFiniteNumbersAreRejected) {
   expect_rejected(run_cpt_sim(with_file(inf)), inf + ":2:");
 }
 
+// The vehicle takes no navigation fix beyond 1e6 m, so it records no LCDP there; points
+// 1e308 m apart would make SIZ_F's spreads overflow and "declare" a source at NaN.
+TEST(SizCli, CoordinatesBeyondWhereTheVehicleNavigatesAreRejected) {
+  const auto huge = write_temp_file("huge.csv", "x,y\n1,2\n1e308,0\n");
+  expect_rejected(run_cpt_sim(with_file(huge)),
+                  huge + ":3: x 1e+308 is beyond 1e+06 m, farther out than the vehicle takes a "
+                         "navigation fix");
+  const auto far = write_temp_file("far.csv", "x,y\n0,-1000000.5\n");
+  expect_rejected(run_cpt_sim(with_file(far)), far + ":2: y -1000000.5 is beyond");
+  const auto edge = write_temp_file("edge.csv", "x,y\n1000000,-1000000\n");
+  EXPECT_EQ(run_cpt_sim(with_file(edge)).status, 0);  // on the bound: a fix the vehicle takes
+}
+
 TEST(SizCli, MorePointsThanTheQueueHoldsIsAnError) {
   std::string text = "x,y\n";
   for (int i = 0; i < 129; ++i) text += std::to_string(i) + ",0\n";
@@ -118,7 +131,7 @@ TEST(SizCli, InvalidParametersAreRejected) {
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"--eps-f", "0"}, {"--eps-f", "-2"}, {"--eps-f", "nan"},  {"--n-min", "0"},
       {"--n-min", "6"}, {"--n-ini", "0"},  {"--n-ini", "129"}, {"--flow-dir-deg", "inf"},
-      {"--n-min", "x"}};
+      {"--flow-dir-deg", "1e308"}, {"--flow-dir-deg", "-360.5"}, {"--n-min", "x"}};
   for (const auto& [flag, value] : bad) {
     auto args = kParams;
     for (std::size_t i = 0; i + 1 < args.size(); ++i) {
