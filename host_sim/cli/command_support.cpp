@@ -65,6 +65,17 @@ std::uint64_t parse_u64(const std::string& text, const char* option) {
   return v;
 }
 
+std::string in_option_names(std::string message, std::span<const OptionKey> keys) {
+  for (const auto& [option, key] : keys) {
+    const std::string k = key;
+    for (std::size_t at = message.find(k); at != std::string::npos; at = message.find(k, at)) {
+      message.replace(at, k.size(), option);
+      at += std::string(option).size();
+    }
+  }
+  return message;
+}
+
 std::unique_ptr<std::ofstream> open_output(const std::string& path, const char* option) {
   auto f = std::make_unique<std::ofstream>(path);
   if (!*f) throw CommandError(std::string(option) + ": cannot open '" + path + "' for writing");

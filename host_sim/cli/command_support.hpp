@@ -7,6 +7,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <memory>
+#include <span>
 #include <string>
 
 #include "host_sim/campaign/cluster.hpp"
@@ -32,6 +33,17 @@ std::uint64_t parse_u64(const std::string& text, const char* option);
 // 16 and "+5" 5. This lets through only plain decimal ("0", "12", "-3": a sign for the
 // option's own range check to refuse with its bounds) and refuses the rest as a usage error.
 const CLI::Validator& plain_decimal();
+
+// An option and the scenario or params-file key it sets ({"--eps-f", "siz.eps_f_m"}).
+struct OptionKey {
+  const char* option;
+  const char* key;
+};
+
+// A file reader's error ("siz.n_min: must be <= siz.n_ini") in the options' names, for a
+// command whose options are read as a file's keys, so that their ranges and rules are the
+// file reader's and not a second copy.
+std::string in_option_names(std::string message, std::span<const OptionKey> keys);
 
 // An output file, opened (and so checked) before the command spends its time.
 std::unique_ptr<std::ofstream> open_output(const std::string& path, const char* option);

@@ -13,10 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "firmware/guidance/geofence.hpp"
 #include "host_sim/cli/command_error.hpp"
 #include "host_sim/cli/command_support.hpp"
 #include "host_sim/cli/commands.hpp"
 #include "host_sim/cli/staged_output.hpp"
+#include "host_sim/mission/scenario_json.hpp"
 #include "host_sim/plume/plume_model.hpp"
 #include "host_sim/plume/plume_svg.hpp"
 
@@ -98,6 +100,12 @@ Probe parse_probe(const std::string& text, double default_z) {
   p.y_m = parse_number(parts[1], "--probe " + text);
   p.z_m = parts.size() == 3 ? parse_number(parts[2], "--probe " + text) : default_z;
   if (p.z_m < 0.0) throw CommandError("--probe '" + text + "': depth Z must be >= 0");
+  // The scenario's own bounds on a point and a depth: the model keeps its filaments' positions
+  // as floats, and a probe at 1e308 m would not fit one.
+  if (std::abs(p.x_m) > guidance::kMaxCoordinate_m || std::abs(p.y_m) > guidance::kMaxCoordinate_m ||
+      p.z_m > 1e4) {
+    throw CommandError("--probe '" + text + "': X and Y must be within 1e6 m, Z at most 1e4 m");
+  }
   return p;
 }
 
@@ -117,12 +125,26 @@ PlumeParams to_params(const PlumeOptions& o) {
   } else {
     throw CommandError("--release must be 'regular' or 'poisson', not '" + o.release + "'");
   }
-  if (!std::isfinite(o.tide_deg_per_s)) throw CommandError("--tide-deg-per-s must be finite");
-  p.tide_rotation_rad_s = o.tide_deg_per_s * std::numbers::pi / 180.0;
-  p.vertical_dispersion_mps = o.vertical_dispersion_mps;
-  p.source_depth_m = o.source_depth_m;
+  // The numbers are read as a scenario file's plume keys, so that their ranges are the
+  // scenario reader's (docs/scenario.md), not a second copy: the model's own validate() only
+  // asks for finite and >= 0, and a dispersion of 1e300 would overflow its float positions.
+  constexpr OptionKey kOptionKeys[] = {
+      {"--tide-deg-per-s", "plume.tide_rotation_deg_per_s"},
+      {"--vertical-dispersion", "plume.vertical_dispersion_mps"},
+      {"--source-depth", "plume.source_depth_m"},
+  };
+  const nlohmann::json file = {{"plume",
+                                {{"tide_rotation_deg_per_s", o.tide_deg_per_s},
+                                 {"vertical_dispersion_mps", o.vertical_dispersion_mps},
+                                 {"source_depth_m", o.source_depth_m}}}};
   try {
+    const PlumeParams read = scenario_from_json(file).plume;
+    p.tide_rotation_rad_s = read.tide_rotation_rad_s;
+    p.vertical_dispersion_mps = read.vertical_dispersion_mps;
+    p.source_depth_m = read.source_depth_m;
     p.validate();
+  } catch (const ScenarioError& e) {
+    throw CommandError(in_option_names(e.what(), kOptionKeys));
   } catch (const std::invalid_argument& e) {
     throw CommandError(e.what());
   }
@@ -300,17 +322,17 @@ void add_plume_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--probe", o->probes,
                   "X,Y[,Z]: a point where the concentration is sampled every step (repeatable;"
-                  " Z = depth, default the source depth)");
+                  " Z = depth, default the source depth; |X|, |Y| <= 1e6 m, Z in [0, 1e4] m)");
   cmd->add_option("--threshold", o->threshold,
                   "detection threshold for fraction_above, molecules/m^3")
       ->capture_default_str();
   cmd->add_option("--tide-deg-per-s", o->tide_deg_per_s,
-                  "rotation rate of the mean flow's direction (tides), deg/s")
+                  "rotation rate of the mean flow's direction (tides), deg/s, [-10, 10]")
       ->capture_default_str();
   cmd->add_option("--vertical-dispersion", o->vertical_dispersion_mps,
-                  "vertical dispersion, published-step m/s (0: 2-D plume)")
+                  "vertical dispersion, published-step m/s (0: 2-D plume), [0, 1000]")
       ->capture_default_str();
-  cmd->add_option("--source-depth", o->source_depth_m, "source depth, m")->capture_default_str();
+  cmd->add_option("--source-depth", o->source_depth_m, "source depth, m, [0, 1e4]")->capture_default_str();
   cmd->add_option("--svg", o->svg, "write a picture of the final state to this file");
   cmd->add_option("--csv", o->csv, "write t_s and the concentration at each probe, per step");
   cmd->add_flag("--json", o->json, "print the summary as one JSON object");

@@ -39,7 +39,7 @@ struct SizOptions {
 };
 
 // Each option and the params-file key it sets.
-constexpr std::pair<const char*, const char*> kOptionKeys[] = {
+constexpr OptionKey kOptionKeys[] = {
     {"--eps-f", "siz.eps_f_m"},
     {"--n-min", "siz.n_min"},
     {"--n-ini", "siz.n_ini"},
@@ -47,18 +47,6 @@ constexpr std::pair<const char*, const char*> kOptionKeys[] = {
     {"--endpoint-max-shift", "siz.endpoint_max_shift_m"},
     {"--cross-flow-front-count", "siz.cross_flow_front_count"},
 };
-
-// A params-file error ("siz.n_min: must be <= siz.n_ini") in the options' names.
-std::string in_option_names(std::string message) {
-  for (const auto& [option, key] : kOptionKeys) {
-    const std::string k = key;
-    for (std::size_t at = message.find(k); at != std::string::npos; at = message.find(k, at)) {
-      message.replace(at, k.size(), option);
-      at += std::string(option).size();
-    }
-  }
-  return message;
-}
 
 // The options are read as the "siz" section of a params file, so their ranges and the rule
 // N_min <= N_ini are the params-file reader's (the firmware's own limits), not a second copy.
@@ -83,7 +71,7 @@ siz::SizParams to_params(const SizOptions& o) {
     JsonReader reader(file, "");
     read_firmware_params(reader, params);
   } catch (const ScenarioError& e) {
-    throw CommandError(in_option_names(e.what()));
+    throw CommandError(in_option_names(e.what(), kOptionKeys));
   }
   return params.siz;
 }

@@ -109,6 +109,32 @@ TEST(PlumeCli, BadArgumentsExitWithStatus2) {
   }
 }
 
+// The model's numbers have the ranges a scenario file's plume keys have (docs/scenario.md),
+// named by the option; a probe is a point the scenario could name. Beyond them the model's
+// float positions would overflow.
+TEST(PlumeCli, NumbersBeyondTheScenarioRangesAreRefusedNamingTheOption) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> bad = {
+      {{"--vertical-dispersion", "1e300"}, "--vertical-dispersion: must be in [0, 1000], got 1e+300"},
+      {{"--source-depth", "1e300"}, "--source-depth: must be in [0, 10000], got 1e+300"},
+      {{"--tide-deg-per-s", "11"}, "--tide-deg-per-s: must be in [-10, 10], got 11"},
+      {{"--probe", "1e308,0"}, "--probe '1e308,0': X and Y must be within 1e6 m, Z at most 1e4 m"},
+      {{"--probe", "13,0,1e5"}, "--probe '13,0,1e5': X and Y must be within 1e6 m, Z at most 1e4 m"},
+  };
+  for (const auto& [args, message] : bad) {
+    std::vector<std::string> command = {"plume", "--seconds", "0.1"};
+    command.insert(command.end(), args.begin(), args.end());
+    const auto r = run_cpt_sim(command);
+    EXPECT_EQ(r.status, 2) << message;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_EQ(r.err, "cpt-sim: error: " + message + "\n");
+  }
+  // On the bounds: accepted.
+  EXPECT_EQ(run_cpt_sim({"plume", "--seconds", "0.1", "--vertical-dispersion", "1000",
+                         "--tide-deg-per-s", "-10", "--probe", "1e6,-1e6,1e4"})
+                .status,
+            0);
+}
+
 // A file that cannot be written at the end (/dev/full, where every write fails) costs the
 // files, not the summary: it is printed first, the other file is not replaced either, and
 // the status is 1, not bad input's 2.
