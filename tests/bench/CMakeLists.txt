@@ -15,6 +15,10 @@ cpt_host_rules(siz_f_one_evaluation)
 # The instruction budget (1,000,000 per evaluation at 128 LCDPs) as a test. Instruction
 # counts do not depend on machine load, unlike wall-clock time.
 find_program(VALGRIND valgrind)
+if(NOT VALGRIND)
+  message(WARNING "valgrind not found: the SIZ_F instruction-budget test is not registered "
+                  "(tools/setup.sh installs valgrind)")
+endif()
 if(VALGRIND)
   add_test(NAME siz_f_full_queue_costs_at_most_1M_instructions
     COMMAND ${CMAKE_COMMAND} -DVALGRIND=${VALGRIND}

@@ -13,6 +13,12 @@ list(GET totals 0 line)
 string(REGEX MATCH "[0-9]+" instructions "${line}")
 message(STATUS "${stdout}")
 message(STATUS "one SIZ_F evaluation at full queue: ${instructions} instructions (budget ${BUDGET})")
+# A count of 0 (or none) means the toggle named nothing that ran, say after a rename: then
+# nothing was measured, which must not pass as within the budget.
+if(NOT instructions OR NOT instructions GREATER 0)
+  message(FATAL_ERROR "callgrind counted no instruction in cpt_measured_evaluation "
+                      "(${line}): the measured function was not found or did not run")
+endif()
 if(instructions GREATER BUDGET)
   message(FATAL_ERROR "${instructions} instructions exceed the budget of ${BUDGET}")
 endif()

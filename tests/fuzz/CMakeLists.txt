@@ -11,10 +11,8 @@
 #
 # The corpus: the shipped params files, the hand-written edge cases in corpus/, and the
 # inputs that once broke an invariant, kept in regressions/.
-set(cpt_fuzz_corpus ${PROJECT_SOURCE_DIR}/examples/params ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
-  list(APPEND cpt_fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
-endif()
+set(cpt_fuzz_corpus ${PROJECT_SOURCE_DIR}/examples/params ${CMAKE_CURRENT_SOURCE_DIR}/corpus
+                    ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
 
 # cpt_add_fuzzer(<name> RUNS <n> SOURCES ... LIBS ...)
 function(cpt_add_fuzzer name)

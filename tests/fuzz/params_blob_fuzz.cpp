@@ -1,7 +1,9 @@
 // Fuzz target: the parameter blob the board keeps (firmware/config/params_blob) and its
 // loader, on any bytes, taken two ways:
 //  - as a blob: decoding never reads past it, and a blob it accepts holds its text right
-//    after the header, to the blob's end;
+//    after the header, to the blob's end; StoredParamsLoader, given it in a store, refuses it
+//    as the decoder does (too large for its buffer first), or, when it decodes, gives the
+//    verdict the reader gives its text, leaving the parameters alone whenever it refuses;
 //  - as a params file's text, wrapped in a blob: decoding gives the same text back, a flipped
 //    bit anywhere in the blob is refused (CRC-32 catches every single-bit error, the header
 //    checks the rest), and StoredParamsLoader gives the verdict and the parameters that
@@ -28,14 +30,15 @@ using cpt::config::BlobError;
 namespace config = cpt::config;
 namespace hal = cpt::hal;
 
-// A store in memory holding one blob (at most the loader's limit).
+// A store in memory holding one blob; one larger than the loader's limit is kept as its size
+// only, and loads as kCapacity, as the board's file store reports it.
 class MemoryStore final : public hal::ParameterStore {
  public:
   explicit MemoryStore(std::span<const std::byte> blob) : length_(blob.size()) {
-    std::memcpy(bytes_.data(), blob.data(), blob.size());
+    if (blob.size() <= bytes_.size()) std::memcpy(bytes_.data(), blob.data(), blob.size());
   }
   hal::Status load(std::span<std::byte> out, std::size_t& length) override {
-    if (length_ > out.size()) return hal::Status::kCapacity;
+    if (length_ > out.size() || length_ > bytes_.size()) return hal::Status::kCapacity;
     std::memcpy(out.data(), bytes_.data(), length_);
     length = length_;
     return hal::Status::kOk;
@@ -56,16 +59,60 @@ void check_as_blob(std::span<const std::byte> blob) {
                  "an accepted blob's text is not the bytes after its header");
 }
 
-void check_loader_agrees(std::span<const std::byte> blob, std::string_view text) {
+config::StoredParamsLoader& the_loader() {
   static config::StoredParamsLoader loader;  // 8 KB and a reader: static, as on the board
-  static config::ParamsTextReader reader;
+  return loader;
+}
+
+// The parameters as the loader left them, compared with their bytes before the load.
+struct LoadOutcome {
+  config::StoredParamsResult result;
+  PayloadParams params;
+  bool params_unchanged = false;
+};
+
+LoadOutcome load_through_the_loader(std::span<const std::byte> blob) {
+  config::StoredParamsLoader& loader = the_loader();
   MemoryStore store(blob);
-  PayloadParams loaded;
-  unsigned char before[sizeof loaded];
-  std::memcpy(before, &loaded, sizeof loaded);
+  LoadOutcome out;
+  unsigned char before[sizeof out.params];
+  std::memcpy(before, &out.params, sizeof out.params);
   const std::uint32_t loads = loader.loaded() + loader.refused();
-  const config::StoredParamsResult r = loader.load(store, loaded);
+  out.result = loader.load(store, out.params);
   CPT_FUZZ_CHECK(loader.loaded() + loader.refused() == loads + 1, "a load not counted once");
+  out.params_unchanged = std::memcmp(before, &out.params, sizeof out.params) == 0;
+  return out;
+}
+
+// Any bytes as the stored blob: refused as the decoder refuses them (kTooLarge first, for
+// more than the loader's buffer), the parameters untouched; decoded, the text's verdict.
+void check_loader_on_raw_bytes(std::span<const std::byte> bytes) {
+  const LoadOutcome o = load_through_the_loader(bytes);
+  if (bytes.size() > config::kMaxParamsBlobSize) {
+    CPT_FUZZ_CHECK(o.result.error == BlobError::kTooLarge && o.params_unchanged,
+                   "a blob larger than the loader's buffer was not refused as too large");
+    return;
+  }
+  std::string_view text;
+  const BlobError decoded = config::decode_params_blob(bytes, text);
+  if (decoded != BlobError::kNone) {
+    CPT_FUZZ_CHECK(o.result.error == decoded && o.params_unchanged,
+                   "the loader refused a bad blob for another reason than the decoder's, or "
+                   "changed the parameters");
+    return;
+  }
+  static config::ParamsTextReader reader;
+  PayloadParams read;
+  const config::ParamsReadResult direct = reader.read(text, read);
+  CPT_FUZZ_CHECK(o.result.ok() == direct.ok(), "the loader and the reader disagree on a blob");
+  CPT_FUZZ_CHECK(o.result.ok() || o.params_unchanged, "a refused blob changed the parameters");
+}
+
+void check_loader_agrees(std::span<const std::byte> blob, std::string_view text) {
+  static config::ParamsTextReader reader;
+  const LoadOutcome o = load_through_the_loader(blob);
+  const config::StoredParamsResult& r = o.result;
+  const PayloadParams& loaded = o.params;
 
   PayloadParams read;
   const config::ParamsReadResult direct = reader.read(text, read);
@@ -77,8 +124,7 @@ void check_loader_agrees(std::span<const std::byte> blob, std::string_view text)
     CPT_FUZZ_CHECK(r.error == BlobError::kBadText && r.text.error == direct.error &&
                        r.text.offset == direct.offset,
                    "the loader refused a sound blob for another reason than its text's");
-    CPT_FUZZ_CHECK(std::memcmp(before, &loaded, sizeof loaded) == 0,
-                   "a refused blob changed the parameters");
+    CPT_FUZZ_CHECK(o.params_unchanged, "a refused blob changed the parameters");
   }
 }
 
@@ -111,6 +157,7 @@ void check_as_text(std::string_view text, std::uint8_t flip) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::span<const std::byte> bytes(reinterpret_cast<const std::byte*>(data), size);
   check_as_blob(bytes);
+  check_loader_on_raw_bytes(bytes);
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   check_as_text(text, size > 0 ? data[0] : 0);
   return 0;
