@@ -23,14 +23,17 @@ if(CPT_BUILD_FUZZERS)
   endif()
   # Coverage feedback for libFuzzer in every library the targets link, and the sanitizers that
   # turn a silent out-of-bounds read or an undefined operation into a crash it reports.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow
+                      -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
+# float-cast-overflow is not in `undefined`: a double out of an integer's (or a float's) range
+# cast to it is undefined behaviour too, and the firmware converts seconds to microseconds.
 if(CPT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 # Determinism across targets: GCC's C++ default is -ffp-contract=fast, which fuses a*b+c into
