@@ -69,15 +69,29 @@ struct NamedStep {
   StepResponse response;
 };
 
+// "12.34 s", or `otherwise` for a time the run did not reach (NaN).
+std::string seconds_or(double t_s, const char* otherwise) {
+  if (std::isnan(t_s)) return otherwise;
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f s", t_s);
+  return text;
+}
+
+// A time the run did not reach (NaN) is null in the JSON, as nlohmann writes a NaN anyway,
+// but said so here rather than left to the library.
+nlohmann::ordered_json seconds_or_null(double t_s) {
+  return std::isnan(t_s) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(t_s);
+}
+
 nlohmann::ordered_json step_json(const NamedStep& s) {
   nlohmann::ordered_json j;
   j["unit"] = s.unit;
   j["initial"] = s.response.initial * s.scale;
   j["target"] = s.response.target * s.scale;
-  j["rise_time_s"] = s.response.rise_time_s;
+  j["rise_time_s"] = seconds_or_null(s.response.rise_time_s);
   j["overshoot"] = s.response.overshoot * s.scale;
   j["overshoot_pct"] = s.response.overshoot_pct;
-  j["settling_time_s"] = s.response.settling_time_s;
+  j["settling_time_s"] = seconds_or_null(s.response.settling_time_s);
   j["settling_band"] = s.response.settling_band * s.scale;
   j["final_error"] = s.response.final_error * s.scale;
   return j;
@@ -182,11 +196,13 @@ void run_vehicle_check(const VehicleCheckOptions& options) {
               port.surge_mps, port.yaw_rate_rad_s * kRadToDeg, port.drift_angle_rad * kRadToDeg,
               port.period_s);
   std::printf("  top speed              %.3f m/s (parameter %.2f m/s)\n", top, p.max_speed_mps);
-  std::printf("  step responses         %-22s %9s %14s %16s\n", "", "rise 10-90", "overshoot",
+  std::printf("  %-34s %10s %13s %16s\n", "step responses", "rise 10-90", "overshoot",
               "settling (2 %)");
   for (const auto& s : steps) {
-    std::printf("    %-32s %8.2f s %8.3f %-4s %6.2f s\n", s.name.c_str(), s.response.rise_time_s,
-                s.response.overshoot * s.scale, s.unit.c_str(), s.response.settling_time_s);
+    std::printf("    %-32s %10s %8.3f %-4s %16s\n", s.name.c_str(),
+                seconds_or(s.response.rise_time_s, "not reached").c_str(),
+                s.response.overshoot * s.scale, s.unit.c_str(),
+                seconds_or(s.response.settling_time_s, "not settled").c_str());
   }
   for (const std::string& what : skipped) std::printf("    skipped: %s\n", what.c_str());
 }
@@ -203,7 +219,10 @@ void add_vehicle_check_command(CLI::App& app) {
       "vehicle-check",
       "Measure what the vehicle parameters give: turning radius at full rudder, top speed and\n"
       "the heading, speed and depth step responses of the vehicle's autopilots, on the full\n"
-      "nonlinear 3-DOF model with no current. Bad parameters exit with status 2.");
+      "nonlinear 3-DOF model with no current, each step for 60 s: a step that never reaches\n"
+      "90 % has no rise time, and one still outside its 2 % band at the end has no settling\n"
+      "time (\"not reached\", \"not settled\"; null in the JSON). Bad parameters exit with\n"
+      "status 2.");
   cmd->add_flag("--json", options->json, "print one JSON document instead of the table");
   cmd->add_option("--set", options->sets,
                   "change a vehicle parameter, NAME=VALUE (repeatable). Names: " + names);

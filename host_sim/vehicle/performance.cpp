@@ -42,7 +42,8 @@ StepResponse analyse(const std::vector<double>& y, double initial, double target
   s.rise_time_s = (t10 >= 0.0 && t90 >= 0.0) ? t90 - t10 : std::nan("");
   s.overshoot = peak;
   s.overshoot_pct = 100.0 * peak / std::abs(step);
-  s.settling_time_s = last_outside;
+  const bool settled = !y.empty() && std::abs(y.back() - target) <= s.settling_band;
+  s.settling_time_s = settled ? last_outside : std::nan("");
   s.final_error = y.empty() ? std::nan("") : y.back() - target;
   return s;
 }

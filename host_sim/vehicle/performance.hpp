@@ -34,10 +34,12 @@ double measure_top_speed_mps(const VehicleParams& p);
 struct StepResponse {
   double initial = 0.0;
   double target = 0.0;
-  double rise_time_s = 0.0;      // 10 % to 90 % of the step
+  double rise_time_s = 0.0;      // 10 % to 90 % of the step; NaN when 90 % is never reached
   double overshoot = 0.0;        // beyond the target, in the step's units (>= 0)
   double overshoot_pct = 0.0;    // of the step size
-  double settling_time_s = 0.0;  // last time outside the band
+  // The last time outside the band; NaN when the run ends outside it (not settled within
+  // the run: its length would only be the window's).
+  double settling_time_s = 0.0;
   double settling_band = 0.0;    // +- band around the target
   double final_error = 0.0;      // at the end of the run
   std::vector<double> samples;   // the response every 0.1 s, for plots and tests

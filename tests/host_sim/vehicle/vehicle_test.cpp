@@ -307,6 +307,17 @@ TEST(Autopilot, HeadingSetpointTakesTheShortWayRound) {
   EXPECT_NEAR(v.truth().heading_rad, -160.0 * kDeg, 0.1 * kDeg);
 }
 
+// A step still outside its band when the run ends has not settled: its settling time is
+// NaN, not the run's length (60 s), which would read as "settled just in time".
+TEST(Autopilot, AStepThatNeverSettlesHasNoSettlingTime) {
+  VehicleParams sluggish;
+  sluggish.heading_natural_frequency_rad_s = 0.01;
+  const StepResponse s = measure_heading_step(sluggish, 10.0 * kDeg);
+  EXPECT_TRUE(std::isnan(s.settling_time_s)) << s.settling_time_s;
+  EXPECT_TRUE(std::isnan(s.rise_time_s)) << s.rise_time_s;
+  EXPECT_GT(std::abs(s.final_error), s.settling_band);
+}
+
 TEST(Autopilot, SpeedStepsSettleWithBoundedOvershoot) {
   const VehicleParams p;
   for (auto [from, to] : {std::pair{2.0, 2.5}, {1.0, 2.0}, {2.0, 1.0}, {0.0, 2.0}}) {
