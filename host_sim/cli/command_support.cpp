@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <string_view>
@@ -52,6 +53,14 @@ void refuse_dash_file_names(const CLI::App& cmd, std::initializer_list<const cha
   refuse_file_name(cmd, options, "-",
                    "'-' is not stdout here (only campaign --json prints there); write ./- for "
                    "a file named '-'");
+}
+
+std::optional<double> parse_finite_number(std::string_view text) {
+  double v = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v, std::chars_format::general);
+  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(v)) return std::nullopt;
+  return v;
 }
 
 std::uint64_t parse_u64(const std::string& text, const char* option) {

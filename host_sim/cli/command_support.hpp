@@ -7,8 +7,10 @@
 #include <fstream>
 #include <initializer_list>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "host_sim/campaign/cluster.hpp"
 
@@ -25,6 +27,11 @@ void refuse_empty_file_names(const CLI::App& cmd, std::initializer_list<const ch
 // as "-": only campaign's --json prints on stdout, and elsewhere a user who wrote "-" meant
 // that, not a file named "-" (write "./-" for one).
 void refuse_dash_file_names(const CLI::App& cmd, std::initializer_list<const char*> options);
+
+// `text` as a finite number, all of it, in the plain decimal or exponent form a params file
+// uses ("30", "-2.5", "1e-3"); nullopt for anything else: leading spaces, a sign '+', hex
+// ("0x1e"), "inf", "nan", a value beyond a double's range, trailing text.
+std::optional<double> parse_finite_number(std::string_view text);
 
 // `text` as an unsigned 64-bit integer (all of it); otherwise a CommandError naming `option`.
 std::uint64_t parse_u64(const std::string& text, const char* option);

@@ -73,17 +73,9 @@ struct CentreWind {
 };
 
 double parse_number(const std::string& text, const std::string& what) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(v)) {
-    throw CommandError(what + ": '" + text + "' is not a finite number");
-  }
-  return v;
+  const std::optional<double> v = parse_finite_number(text);
+  if (!v) throw CommandError(what + ": '" + text + "' is not a finite number");
+  return *v;
 }
 
 Probe parse_probe(const std::string& text, double default_z) {

@@ -7,6 +7,8 @@
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "host_sim/cli/command_error.hpp"
+#include "host_sim/cli/command_support.hpp"
 #include "host_sim/cli/commands.hpp"
 #include "host_sim/text/shortest_number.hpp"
 #include "host_sim/vehicle/hydrodynamics.hpp"
@@ -32,24 +35,20 @@ struct VehicleCheckOptions {
 
 VehicleParams params_from(const VehicleCheckOptions& o) {
   VehicleParams p;
+  std::set<std::string> given;
   for (const std::string& s : o.sets) {
     const auto eq = s.find('=');
     if (eq == std::string::npos || eq == 0) {
       throw CommandError("--set expects NAME=VALUE, got '" + s + "'");
     }
     const std::string name = s.substr(0, eq), text = s.substr(eq + 1);
-    double value = 0.0;
-    std::size_t used = 0;
+    // As a scenario file refuses a key given twice: which one the user meant is not ours to
+    // guess.
+    if (!given.insert(name).second) throw CommandError("--set " + name + ": given twice");
+    const std::optional<double> value = parse_finite_number(text);
+    if (!value) throw CommandError("--set " + name + ": '" + text + "' is not a finite number");
     try {
-      value = std::stod(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != text.size()) {
-      throw CommandError("--set " + name + ": '" + text + "' is not a number");
-    }
-    try {
-      set_vehicle_param(p, name, value);
+      set_vehicle_param(p, name, *value);
     } catch (const std::invalid_argument& e) {
       throw CommandError(std::string(e.what()) + " (see --help for the names)");
     }

@@ -73,4 +73,19 @@ TEST(VehicleCheckCli, RejectsBadParametersWithStatus2) {
   EXPECT_NE(r.err.find("mass_kg"), std::string::npos) << r.err;
 }
 
+// A value is a number as a params file writes one, all of it; and a name given twice is
+// refused, as a scenario file refuses a key given twice, rather than the last one winning.
+TEST(VehicleCheckCli, AValueMustBeAPlainNumberAndANameIsGivenOnce) {
+  for (const std::string value : {" 30", "0x1e", "+30", "30 ", "inf", "1e400"}) {
+    const auto r = run_cpt_sim({"vehicle-check", "--set", "mass_kg=" + value});
+    EXPECT_EQ(r.status, 2) << value;
+    EXPECT_EQ(r.err, "cpt-sim: error: --set mass_kg: '" + value + "' is not a finite number\n")
+        << value;
+  }
+  const auto twice =
+      run_cpt_sim({"vehicle-check", "--set", "mass_kg=30", "--set", "mass_kg=31"});
+  EXPECT_EQ(twice.status, 2);
+  EXPECT_EQ(twice.err, "cpt-sim: error: --set mass_kg: given twice\n");
+}
+
 }  // namespace
