@@ -21,6 +21,7 @@
 #include "host_sim/mission/scenario_json.hpp"
 #include "host_sim/plume/plume_model.hpp"
 #include "host_sim/plume/plume_svg.hpp"
+#include "host_sim/text/shortest_number.hpp"
 
 namespace cpt::sim {
 namespace {
@@ -151,6 +152,13 @@ void check_run_options(const PlumeOptions& o) {
     throw CommandError("--dt must be a finite number in (0, 1] s");
   }
   if (o.seconds / o.dt_s > 1.0e9) throw CommandError("--seconds / --dt exceeds 1e9 steps");
+  // The model advances whole steps: a time that is not one would be run as another.
+  const double steps = o.seconds / o.dt_s;
+  if (steps < 0.5 || std::abs(steps - std::round(steps)) > 1e-6) {
+    throw CommandError("--seconds must be a whole number of --dt steps (" +
+                       shortest_number(o.seconds) + " s is " + shortest_number(steps) +
+                       " steps of " + shortest_number(o.dt_s) + " s)");
+  }
   if (!std::isfinite(o.threshold) || o.threshold < 0.0) {
     throw CommandError("--threshold must be a finite number >= 0");
   }
@@ -260,7 +268,7 @@ void run_plume(const PlumeOptions& o) {
   CentreWind wind;
   wind.x_m = 0.5 * (params.area_x_min_m + params.area_x_max_m);
   wind.y_m = 0.5 * (params.area_y_min_m + params.area_y_max_m);
-  for (std::uint64_t s = 0; s < std::max<std::uint64_t>(steps, 1); ++s) {
+  for (std::uint64_t s = 0; s < steps; ++s) {  // at least one: check_run_options
     plume.advance(o.dt_s);
     const hal::Vec2 w = plume.flow().velocity_at(wind.x_m, wind.y_m);
     const hal::Vec2 mean = plume.mean_flow();
@@ -303,7 +311,8 @@ void add_plume_command(CLI::App& app) {
       "fraction of time above --threshold); --json prints it as one JSON object with the keys\n"
       "filaments, center_u_mean, center_u_std, center_v_std, center_heading_std_deg, probes.\n"
       "Bad arguments print a reason on stderr and exit with status 2.");
-  cmd->add_option("--seconds", o->seconds, "simulated time, s")->capture_default_str();
+  cmd->add_option("--seconds", o->seconds, "simulated time, s: a whole number of --dt steps, (0, 1e6]")
+      ->capture_default_str();
   cmd->add_option("--seed", o->seed,
                   "run seed, an unsigned 64-bit integer (the same seed gives the same run)")
       ->capture_default_str();

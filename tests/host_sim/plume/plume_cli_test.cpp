@@ -87,6 +87,9 @@ TEST(PlumeCli, BadArgumentsExitWithStatus2) {
       {"plume", "--dt", "0"},
       {"plume", "--dt", "nan"},
       {"plume", "--seconds", "-1"},
+      {"plume", "--seconds", "1e-9"},            // less than one step
+      {"plume", "--seconds", "0.015"},           // one and a half steps of 0.01 s
+      {"plume", "--seconds", "1", "--dt", "0.3"},  // 3.33 steps
       {"plume", "--seed", "abc"},
       {"plume", "--probe", "1"},
       {"plume", "--probe", "1,x"},
