@@ -41,7 +41,7 @@ cpt_host_rules(cpt_campaign)
 
 add_library(cpt_campaign_cli STATIC
   ../cli/campaign_command.cpp ../cli/command_line.cpp ../cli/command_support.cpp
-  ../cli/staged_output.cpp)
+  ../cli/staged_output.cpp ../cli/staged_file_registry.cpp)
 add_library(cpt::campaign_cli ALIAS cpt_campaign_cli)
 target_link_libraries(cpt_campaign_cli PUBLIC cpt::campaign CLI11::CLI11)
 cpt_host_rules(cpt_campaign_cli)

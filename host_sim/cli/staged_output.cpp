@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "host_sim/cli/command_error.hpp"
+#include "host_sim/cli/staged_file_registry.hpp"
 
 namespace cpt::sim {
 namespace {
@@ -120,9 +121,13 @@ StagedOutput::StagedOutput(const std::string& path, const char* option) : path_(
     throw CommandError(std::string(option) + ": cannot open '" + path +
                        "' for writing (too many levels of symbolic links)");
   }
-  if (!is_special_file(target_)) staged_ = staged_name(target_);
+  if (!is_special_file(target_)) {
+    staged_ = staged_name(target_);
+    signal_slot_ = register_staged_file(staged_);  // before it exists: no moment unguarded
+  }
   file_.open(staged_.empty() ? target_ : staged_);
   if (!file_) {
+    if (signal_slot_) forget_staged_file(*signal_slot_);
     throw CommandError(std::string(option) + ": cannot open '" + path + "' for writing" +
                        (staged_.empty() ? "" : " (cannot create '" + staged_ + "' beside it)"));
   }
@@ -133,6 +138,7 @@ StagedOutput::~StagedOutput() {
   file_.close();
   std::error_code ec;
   fs::remove(staged_, ec);  // nothing more to do if it fails: the file at the path is intact
+  if (signal_slot_) forget_staged_file(*signal_slot_);
 }
 
 std::ostream& StagedOutput::stream() {
@@ -166,6 +172,7 @@ void StagedOutput::commit() {
     if (!ec && fs::is_regular_file(old)) fs::permissions(staged_, old.permissions(), ec);
     fs::rename(staged_, target_, ec);
     if (ec) throw OutputError("writing '" + path_ + "' failed: " + ec.message());
+    if (signal_slot_) forget_staged_file(*signal_slot_);
   }
   committed_ = true;
 }

@@ -3,7 +3,8 @@
 // file beside its path (the same directory, so that the final rename cannot cross file
 // systems) and renamed over the path by commit(). Until then, and when commit() never comes
 // (bad input found late, an error, nothing worth writing), a file already at the path is left
-// as it was; the destructor removes the temporary file. A path that exists and is not a
+// as it was; the destructor removes the temporary file, and so does SIGTERM or SIGHUP
+// (staged_file_registry.hpp). A path that exists and is not a
 // regular file (/dev/null, a pipe) is written directly: it holds no result to keep, and
 // renaming over it would replace the device itself. One of the process's own open
 // descriptors (/dev/stdout, /dev/fd/N, /proc/self/fd/N), whatever file or pipe it is, is
@@ -11,7 +12,9 @@
 // opened that file, and the command's other output is in it.
 #include <filesystem>
 #include <fstream>
+#include <cstddef>
 #include <initializer_list>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -45,6 +48,7 @@ class StagedOutput {
   std::string target_;  // the file commit() replaces
   std::string staged_;  // the temporary file; empty when written directly
   std::ofstream file_;
+  std::optional<std::size_t> signal_slot_;  // the staged file's in staged_file_registry
   int descriptor_ = -1;         // one of the process's own descriptors, written at finish()
   std::ostringstream buffer_;   // what is written to it until then
   bool finished_ = false;

@@ -3,6 +3,9 @@
 // told that it succeeded.
 #include <gtest/gtest.h>
 
+#include <csignal>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -54,6 +57,31 @@ TEST(StandardOutput, AnOutputToDevStdoutFollowsWhatTheCommandPrints) {
 TEST(StandardOutput, TwoOutputsToDevNullAreAllowed) {
   const auto r = run_cpt_sim({"plume", "--seconds", "0.05", "--csv", "/dev/null", "--svg", "/dev/null"});
   EXPECT_EQ(r.status, 0) << r.err;
+}
+
+// A command killed while its outputs are staged (SIGTERM: a kill, mpirun ending its ranks)
+// leaves no FILE.tmp.PID beside them, and the file already at the path as it was; it still
+// dies of the signal, as a script expects.
+TEST(Signals, ATerminatedCommandLeavesNoStagedFileBehind) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(cpt::test::temp_dir_path()) / "terminated";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path csv = dir / "long.csv";
+  std::ofstream(csv) << "old\n";
+  const auto staged_exists = [&] {
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.path().filename().string().rfind("long.csv.tmp.", 0) == 0) return true;
+    }
+    return false;
+  };
+  const auto r = cpt::test::run_cpt_sim_signalled(
+      {"plume", "--seconds", "100000", "--csv", csv.string()}, SIGTERM, staged_exists);
+  EXPECT_EQ(r.killed_by, SIGTERM) << r.status << "\n" << r.err;
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"long.csv"});
+  EXPECT_EQ(cpt::test::read_text_file(csv.string()), "old\n");
 }
 
 }  // namespace

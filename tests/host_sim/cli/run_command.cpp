@@ -100,26 +100,34 @@ pid_t spawn_cpt_sim(const std::vector<std::string>& args, const std::string& out
 
 }  // namespace
 
-CommandResult run_cpt_sim_interrupted(const std::vector<std::string>& args,
-                                      const std::string& cue) {
+CommandResult run_cpt_sim_signalled(const std::vector<std::string>& args, int signal,
+                                    const std::function<bool()>& ready) {
   const std::string out = (temp_dir() / "stdout.txt").string();
   const std::string err = (temp_dir() / "stderr.txt").string();
   const pid_t pid = spawn_cpt_sim(args, out, err);
   int raw = 0;
   bool ended = false;
-  while (!ended && read_text_file(err).find(cue) == std::string::npos) {
+  while (!ended && !ready()) {
     ended = ::waitpid(pid, &raw, WNOHANG) == pid;
     if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   if (!ended) {
-    ::kill(pid, SIGINT);
+    ::kill(pid, signal);
     ::waitpid(pid, &raw, 0);
   }
   CommandResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.killed_by = WIFSIGNALED(raw) ? WTERMSIG(raw) : 0;
   r.out = read_text_file(out);
   r.err = read_text_file(err);
   return r;
+}
+
+CommandResult run_cpt_sim_interrupted(const std::vector<std::string>& args,
+                                      const std::string& cue) {
+  const std::string err = (temp_dir() / "stderr.txt").string();
+  return run_cpt_sim_signalled(args, SIGINT,
+                               [&] { return read_text_file(err).find(cue) != std::string::npos; });
 }
 
 std::string temp_dir_path() { return temp_dir().string(); }

@@ -1,12 +1,14 @@
 #pragma once
 // Runs cpt-sim as a user would, capturing its exit status, stdout and stderr.
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace cpt::test {
 
 struct CommandResult {
-  int status = -1;
+  int status = -1;       // the exit status; -1 when a signal ended it
+  int killed_by = 0;     // that signal, else 0
   std::string out;
   std::string err;
 };
@@ -24,6 +26,11 @@ CommandResult run_cpt_sim_with_stdout(const std::string& stdout_path,
 // SIGINT, as Ctrl-C would, and waits for it to end. If it ends before the cue, no signal.
 CommandResult run_cpt_sim_interrupted(const std::vector<std::string>& args,
                                       const std::string& cue);
+
+// Runs cpt-sim, waits until `ready()` holds (polled every 20 ms), then sends it `signal` and
+// waits for it to end. If it ends before, no signal.
+CommandResult run_cpt_sim_signalled(const std::vector<std::string>& args, int signal,
+                                    const std::function<bool()>& ready);
 
 // The test's temporary directory, where write_temp_file() writes.
 std::string temp_dir_path();
