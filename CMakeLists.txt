@@ -28,8 +28,9 @@ if(CPT_BUILD_FUZZERS)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
-# float-cast-overflow is not in `undefined`: a double out of an integer's (or a float's) range
-# cast to it is undefined behaviour too, and the firmware converts seconds to microseconds.
+# float-cast-overflow is not in GCC's `undefined` (clang's has it; named in both for clarity):
+# a double out of an integer's (or a float's) range cast to it is undefined behaviour too, and
+# the firmware converts seconds to microseconds.
 if(CPT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)

@@ -15,8 +15,8 @@ namespace cpt::sim {
 namespace {
 
 // The result of run, siz, vehicle-check and plume is (also) their standard output: one that
-// could not be written (a full disk behind `> result.json`, a closed pipe) is an output not
-// written, not a success. Both streams are flushed: vehicle-check prints with printf.
+// could not be written (a full disk behind `> result.json`) is an output not written, not a
+// success. (A closed pipe ends the process with SIGPIPE before this.) Both streams are flushed: vehicle-check prints with printf.
 bool standard_output_written() {
   std::cout.flush();
   const bool cout_ok = static_cast<bool>(std::cout);
@@ -58,7 +58,9 @@ int dispatch(CLI::App& app, int argc, char** argv, const std::string& program) {
 
 int run_command_line(CLI::App& app, int argc, char** argv, const std::string& program) {
   const int status = dispatch(app, argc, argv, program);
-  if (status != 0 || standard_output_written()) return status;
+  // Done or interrupted, the result is on stdout: one not written is an output not written
+  // (1), which README's statuses put before an interruption's 130.
+  if ((status != 0 && status != kExitInterrupted) || standard_output_written()) return status;
   std::cerr << program << ": error: writing the standard output failed\n";
   return kExitOutputFailed;
 }

@@ -30,7 +30,8 @@ void refuse_dash_file_names(const CLI::App& cmd, std::initializer_list<const cha
 
 // `text` as a finite number, all of it, in the plain decimal or exponent form a params file
 // uses ("30", "-2.5", "1e-3"); nullopt for anything else: leading spaces, a sign '+', hex
-// ("0x1e"), "inf", "nan", a value beyond a double's range, trailing text.
+// ("0x1e"), "inf", "nan", a value beyond a double's range either way (1e400, 1e-400),
+// trailing text.
 std::optional<double> parse_finite_number(std::string_view text);
 
 // `text` as an unsigned 64-bit integer (all of it); otherwise a CommandError naming `option`.

@@ -61,7 +61,7 @@ std::string read_at_most(const std::string& path, std::size_t max_bytes, const c
 void check_blob(const ParamsBlobOptions& o) {
   MemoryParameterStore store(config::kMaxParamsBlobSize);
   const std::string file =
-      read_at_most(o.file, config::kMaxParamsBlobSize, "more than the board loads");
+      read_at_most(o.file, config::kMaxParamsBlobSize, "the most the board loads");
   const auto blob = std::as_bytes(std::span(file));
   if (!hal::ok(store.store(blob))) throw CommandError(o.file + ": cannot store the blob");
   static config::StoredParamsLoader loader;
@@ -75,7 +75,7 @@ void check_blob(const ParamsBlobOptions& o) {
 void write_blob(const ParamsBlobOptions& o) {
   const std::string text =
       read_at_most(o.file, config::kMaxParamsBlobSize - config::kParamsBlobHeaderSize,
-                   "more than a parameter blob holds");
+                   "the most a parameter blob's text holds");
   check_as_the_board_does(o.file, text);
   std::vector<std::byte> blob(config::kMaxParamsBlobSize);
   std::size_t length = 0;
@@ -94,7 +94,9 @@ void write_blob(const ParamsBlobOptions& o) {
   char crc[16];
   std::snprintf(crc, sizeof crc, "%08x",
                 config::crc32(std::span(blob).subspan(config::kParamsBlobHeaderSize, text.size())));
-  std::cout << "wrote " << o.out << " (" << length << " bytes, CRC-32 " << crc << ")\n";
+  // Not after a blob that went to stdout: the confirmation would become part of it.
+  (out.is_descriptor() ? std::cerr : std::cout)
+      << "wrote " << o.out << " (" << length << " bytes, CRC-32 " << crc << ")\n";
 }
 
 }  // namespace

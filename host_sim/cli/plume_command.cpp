@@ -75,7 +75,10 @@ struct CentreWind {
 
 double parse_number(const std::string& text, const std::string& what) {
   const std::optional<double> v = parse_finite_number(text);
-  if (!v) throw CommandError(what + ": '" + text + "' is not a finite number");
+  if (!v) {
+    throw CommandError(what + ": '" + text +
+                       "' is not a plain finite number (as a params file writes one)");
+  }
   return *v;
 }
 

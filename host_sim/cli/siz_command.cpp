@@ -54,7 +54,7 @@ siz::SizParams to_params(const SizOptions& o) {
   // Any direction is within one turn; a larger number is a typo (and 1e308 degrees would
   // overflow to an infinite angle).
   if (!(std::abs(o.flow_dir_deg) <= 360.0)) {
-    throw CommandError("--flow-dir-deg must be within [-360, 360]");
+    throw CommandError("--flow-dir-deg: must be within [-360, 360]");
   }
   const nlohmann::json file = {{"siz",
                                 {{"eps_f_m", o.eps_f_m},
@@ -119,8 +119,9 @@ void add_siz_command(CLI::App& app) {
       "   \"kept\": K, \"n_all\": N, \"outcome\": ...}\n"
       "(shift_m: how far up-flow of the front LCDP the source was declared; cross_shift_m: how\n"
       "far across the flow, left of up-flow positive)\n"
-      "Bad input prints one line on stderr (FILE:LINE: reason for a line of the file, FILE:\n"
-      "reason for the file, OPTION: reason for an option) and exits with status 2.");
+      "Bad input prints the reason on stderr (FILE:LINE: reason for a line of the file,\n"
+      "FILE: reason for the file, OPTION: reason for an option; a usage error adds a\n"
+      "pointer to --help), nothing on stdout, and exits with status 2.");
   cmd->add_option("--eps-f", options->eps_f_m, "SIZ_F size eps_F in metres, (0, 1000]")
       ->capture_default_str();
   cmd->add_option("--n-min", options->n_min, "minimum LCDPs kept to declare, 1 <= N_min <= N_ini")

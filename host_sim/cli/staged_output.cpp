@@ -36,31 +36,6 @@ bool is_own_descriptor_table(const fs::path& dir) {
   return !ec && real == fs::path("/proc") / std::to_string(::getpid()) / "fd";
 }
 
-// N when writing `path` writes this process's open descriptor N: /dev/stdout, /dev/fd/N,
-// /proc/self/fd/N, or a link to one. Its link leads on to whatever the descriptor is (the
-// file stdout was redirected to, a pipe): opened by that name, the file would get a second
-// offset and the two writers would overwrite each other, and staging beside it and renaming
-// over it would replace the file the shell opened or fail for a pipe.
-std::optional<int> descriptor_of(const std::string& path) {
-  constexpr int kMaxLinks = 40;
-  std::error_code ec;
-  fs::path p = path;
-  for (int i = 0; i < kMaxLinks; ++i) {
-    if (is_own_descriptor_table(p.parent_path().empty() ? "." : p.parent_path())) {
-      const std::string n = p.filename().string();
-      if (n.empty() || n.size() > 9 || n.find_first_not_of("0123456789") != std::string::npos) {
-        return std::nullopt;
-      }
-      return std::stoi(n);
-    }
-    if (!fs::is_symlink(p, ec)) return std::nullopt;
-    const fs::path next = fs::read_symlink(p, ec);
-    if (ec) return std::nullopt;
-    p = next.is_absolute() ? next : p.parent_path() / next;
-  }
-  return std::nullopt;
-}
-
 // Whether descriptor `fd` is open for writing.
 bool writable(int fd) {
   const int flags = ::fcntl(fd, F_GETFL);
@@ -102,8 +77,28 @@ std::filesystem::path link_target(const std::string& path) {
   return ec ? p : canonical;
 }
 
+std::optional<int> own_descriptor(const std::string& path) {
+  constexpr int kMaxLinks = 40;
+  std::error_code ec;
+  fs::path p = path;
+  for (int i = 0; i < kMaxLinks; ++i) {
+    if (is_own_descriptor_table(p.parent_path().empty() ? "." : p.parent_path())) {
+      const std::string n = p.filename().string();
+      if (n.empty() || n.size() > 9 || n.find_first_not_of("0123456789") != std::string::npos) {
+        return std::nullopt;
+      }
+      return std::stoi(n);
+    }
+    if (!fs::is_symlink(p, ec)) return std::nullopt;
+    const fs::path next = fs::read_symlink(p, ec);
+    if (ec) return std::nullopt;
+    p = next.is_absolute() ? next : p.parent_path() / next;
+  }
+  return std::nullopt;
+}
+
 StagedOutput::StagedOutput(const std::string& path, const char* option) : path_(path) {
-  if (const std::optional<int> fd = descriptor_of(path)) {
+  if (const std::optional<int> fd = own_descriptor(path)) {
     // Kept in memory and written to the descriptor itself by finish(), after what the
     // command has printed there.
     if (!writable(*fd)) {

@@ -8,8 +8,8 @@
 // regular file (/dev/null, a pipe) is written directly: it holds no result to keep, and
 // renaming over it would replace the device itself. One of the process's own open
 // descriptors (/dev/stdout, /dev/fd/N, /proc/self/fd/N), whatever file or pipe it is, is
-// written to that descriptor by finish(), after what the command printed there: the shell
-// opened that file, and the command's other output is in it.
+// written to that descriptor by finish(), after what the command printed there until then:
+// the shell opened that file, and the command's other output is in it.
 #include <filesystem>
 #include <fstream>
 #include <cstddef>
@@ -25,6 +25,13 @@ namespace cpt::sim {
 // is a loop (or longer than the kernel follows).
 std::filesystem::path link_target(const std::string& path);
 
+// N when writing `path` writes this process's open descriptor N: /dev/stdout, /dev/fd/N,
+// /proc/self/fd/N, or a link to one. Its link leads on to whatever the descriptor is (the
+// file stdout was redirected to, a pipe): opened by that name, the file would get a second
+// offset and the two writers would overwrite each other, and staging beside it and renaming
+// over it would replace the file the shell opened or fail for a pipe.
+std::optional<int> own_descriptor(const std::string& path);
+
 class StagedOutput {
  public:
   // Creates the temporary file now, so that a path that cannot be written fails before the
@@ -35,6 +42,8 @@ class StagedOutput {
   StagedOutput& operator=(const StagedOutput&) = delete;
 
   std::ostream& stream();
+  // Whether the output is one of the process's own descriptors (written by finish()).
+  bool is_descriptor() const { return descriptor_ >= 0; }
   // Flushes and closes what was written and checks that all of it got there; OutputError
   // "writing 'PATH' failed" otherwise. The path is not touched yet: finishing every output
   // of a command before committing any lets it replace all of its files or none.

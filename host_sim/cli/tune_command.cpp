@@ -332,7 +332,15 @@ void run_tune(const TuneArgs& args) {
     scenario = load_scenario(args.scenario, args.params_file);
     // --out first: a path it cannot write must not cost the file at --trace its content.
     if (root) files.out = std::make_unique<StagedOutput>(args.out, "--out");
-    if (root && !args.trace.empty()) files.trace = open_output(args.trace, "--trace");
+    if (root && !args.trace.empty()) {
+      // The trace is written row by row as the tuning goes, through a file of its own: on one
+      // of the command's own descriptors it would overwrite what is printed there.
+      if (own_descriptor(args.trace)) {
+        throw CommandError("--trace: '" + args.trace + "' is one of the command's own "
+                           "descriptors; give a file (the trace is written as the tuning goes)");
+      }
+      files.trace = open_output(args.trace, "--trace");
+    }
   } catch (const std::exception& e) {
     setup_error = e.what();
   }

@@ -46,7 +46,10 @@ VehicleParams params_from(const VehicleCheckOptions& o) {
     // guess.
     if (!given.insert(name).second) throw CommandError("--set " + name + ": given twice");
     const std::optional<double> value = parse_finite_number(text);
-    if (!value) throw CommandError("--set " + name + ": '" + text + "' is not a finite number");
+    if (!value) {
+      throw CommandError("--set " + name + ": '" + text +
+                         "' is not a plain finite number (as a params file writes one)");
+    }
     try {
       set_vehicle_param(p, name, *value);
     } catch (const std::invalid_argument& e) {
@@ -195,10 +198,10 @@ void run_vehicle_check(const VehicleCheckOptions& options) {
               port.surge_mps, port.yaw_rate_rad_s * kRadToDeg, port.drift_angle_rad * kRadToDeg,
               port.period_s);
   std::printf("  top speed              %.3f m/s (parameter %.2f m/s)\n", top, p.max_speed_mps);
-  std::printf("  %-34s %10s %13s %16s\n", "step responses", "rise 10-90", "overshoot",
+  std::printf("  %-34s %11s %13s %16s\n", "step responses", "rise 10-90", "overshoot",
               "settling (2 %)");
   for (const auto& s : steps) {
-    std::printf("    %-32s %10s %8.3f %-4s %16s\n", s.name.c_str(),
+    std::printf("    %-32s %11s %8.3f %-4s %16s\n", s.name.c_str(),
                 seconds_or(s.response.rise_time_s, "not reached").c_str(),
                 s.response.overshoot * s.scale, s.unit.c_str(),
                 seconds_or(s.response.settling_time_s, "not settled").c_str());

@@ -21,7 +21,7 @@ const std::string kExamples = CPT_EXAMPLES_DIR;
 // Commands whose result is what they print, each as cheap as it gets.
 const std::vector<std::vector<std::string>> kPrintingCommands = {
     {"siz", "--eps-f", "25", "--n-min", "5", "--n-ini", "6", kExamples + "/lcdps_paper.csv"},
-    {"params-blob", "--check", "--help"},
+    {"params-blob", "--check", kExamples + "/../tests/fuzz/corpus/tuned.blob"},
     {"plume", "--seconds", "1"},
     {"siz", "--help"},
 };
@@ -37,11 +37,18 @@ TEST(StandardOutput, ACommandWhoseOutputCannotBeWrittenFailsWithStatus1) {
   }
 }
 
-// A failure keeps its own status and message: the standard output is not blamed for it.
-TEST(StandardOutput, BadInputKeepsStatus2WhenTheOutputIsFullToo) {
-  const auto r = run_cpt_sim_with_stdout("/dev/full", {"siz", "--eps-f", "-1", "x.csv"});
-  EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_EQ(r.err.find("standard output"), std::string::npos) << r.err;
+// Interrupted, a command's partial result is on stdout too: one that could not be written
+// is an output not written, whose status 1 comes before the interruption's 130.
+TEST(StandardOutput, AnInterruptedCommandWhoseOutputCannotBeWrittenFailsWithStatus1) {
+  const std::string err = cpt::test::temp_dir_path() + "/stderr.txt";
+  const auto r = cpt::test::run_cpt_sim_signalled(
+      {"campaign", "--runs", "500", "--jobs", "1", "--progress", "lines"}, SIGINT,
+      [&] { return cpt::test::read_text_file(err).find("campaign: seed") != std::string::npos; },
+      "/dev/full");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cpt-sim: error: writing the standard output failed\n"), std::string::npos)
+      << r.err;
 }
 
 // `--csv /dev/stdout` with stdout redirected to a file: the file holds what the command

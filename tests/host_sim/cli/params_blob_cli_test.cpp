@@ -123,9 +123,24 @@ TEST(ParamsBlobCli, ABlobTakesTheOldOnesPlaceByRenameNotByRewriting) {
 // the largest text a blob holds), then refused: not read until the memory runs out.
 TEST(ParamsBlobCli, AnEndlessInputIsRefusedAfterTheMostABlobHolds) {
   expect_refused(run_cpt_sim({"params-blob", "--check", "/dev/zero"}),
-                 "/dev/zero: more than 8192 bytes, more than the board loads");
+                 "/dev/zero: more than 8192 bytes, the most the board loads");
   expect_refused(run_cpt_sim({"params-blob", "/dev/zero", "--out", temp_path("zero.blob")}),
-                 "/dev/zero: more than 8176 bytes, more than a parameter blob holds");
+                 "/dev/zero: more than 8176 bytes, the most a parameter blob's text holds");
+}
+
+// A blob sent to stdout (`--out /dev/stdout > x.blob`, or into a pipe) is the blob alone:
+// the confirmation goes to stderr, where it cannot become part of it.
+TEST(ParamsBlobCli, ABlobOnStdoutIsTheBlobAlone) {
+  const auto r = run_cpt_sim({"params-blob", CPT_EXAMPLES_DIR "/params/tuned.json", "--out",
+                              "/dev/stdout"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string text = read_text_file(CPT_EXAMPLES_DIR "/params/tuned.json");
+  ASSERT_EQ(r.out.size(), text.size() + 16);
+  EXPECT_EQ(r.out.substr(0, 4), "CPTP");
+  EXPECT_EQ(r.out.substr(16), text);
+  EXPECT_NE(r.err.find("wrote /dev/stdout (1921 bytes"), std::string::npos) << r.err;
+  const std::string blob = write_temp_file("from_stdout.blob", r.out);
+  EXPECT_EQ(run_cpt_sim({"params-blob", "--check", blob}).status, 0);
 }
 
 }  // namespace

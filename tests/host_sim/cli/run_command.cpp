@@ -101,8 +101,9 @@ pid_t spawn_cpt_sim(const std::vector<std::string>& args, const std::string& out
 }  // namespace
 
 CommandResult run_cpt_sim_signalled(const std::vector<std::string>& args, int signal,
-                                    const std::function<bool()>& ready) {
-  const std::string out = (temp_dir() / "stdout.txt").string();
+                                    const std::function<bool()>& ready,
+                                    const std::string& stdout_path) {
+  const std::string out = stdout_path.empty() ? (temp_dir() / "stdout.txt").string() : stdout_path;
   const std::string err = (temp_dir() / "stderr.txt").string();
   const pid_t pid = spawn_cpt_sim(args, out, err);
   int raw = 0;
@@ -118,7 +119,7 @@ CommandResult run_cpt_sim_signalled(const std::vector<std::string>& args, int si
   CommandResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   r.killed_by = WIFSIGNALED(raw) ? WTERMSIG(raw) : 0;
-  r.out = read_text_file(out);
+  r.out = stdout_path.empty() ? read_text_file(out) : "";
   r.err = read_text_file(err);
   return r;
 }

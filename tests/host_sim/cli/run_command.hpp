@@ -28,9 +28,11 @@ CommandResult run_cpt_sim_interrupted(const std::vector<std::string>& args,
                                       const std::string& cue);
 
 // Runs cpt-sim, waits until `ready()` holds (polled every 20 ms), then sends it `signal` and
-// waits for it to end. If it ends before, no signal.
+// waits for it to end. If it ends before, no signal. Its stdout goes to `stdout_path` when
+// one is given (`out` is then "").
 CommandResult run_cpt_sim_signalled(const std::vector<std::string>& args, int signal,
-                                    const std::function<bool()>& ready);
+                                    const std::function<bool()>& ready,
+                                    const std::string& stdout_path = "");
 
 // The test's temporary directory, where write_temp_file() writes.
 std::string temp_dir_path();

@@ -250,6 +250,9 @@ TEST(TuningCli, BadInputIsRefusedBeforeAnythingFlies) {
   expect_rejected({"--param", "siz.n_min", "--jobs", "+1"},
                   "--jobs: '+1' is not a plain decimal integer");
   expect_rejected({"--param", "siz.n_min", "--trace", "-"}, "--trace: '-' is not stdout here");
+  // Written row by row through a file of its own, it would overwrite what tune prints.
+  expect_rejected({"--param", "siz.n_min", "--trace", "/dev/stdout"},
+                  "--trace: '/dev/stdout' is one of the command's own descriptors");
   expect_rejected({"--param", "siz.n_min", "--validate-runs", "01"},
                   "--validate-runs: '01' is not a plain decimal integer");
 }

@@ -79,7 +79,8 @@ TEST(VehicleCheckCli, AValueMustBeAPlainNumberAndANameIsGivenOnce) {
   for (const std::string value : {" 30", "0x1e", "+30", "30 ", "inf", "1e400"}) {
     const auto r = run_cpt_sim({"vehicle-check", "--set", "mass_kg=" + value});
     EXPECT_EQ(r.status, 2) << value;
-    EXPECT_EQ(r.err, "cpt-sim: error: --set mass_kg: '" + value + "' is not a finite number\n")
+    EXPECT_EQ(r.err, "cpt-sim: error: --set mass_kg: '" + value +
+                         "' is not a plain finite number (as a params file writes one)\n")
         << value;
   }
   const auto twice =
