@@ -36,6 +36,19 @@ bool is_own_descriptor_table(const fs::path& dir) {
   return !ec && real == fs::path("/proc") / std::to_string(::getpid()) / "fd";
 }
 
+// The most symbolic links followed in a row, as the kernel's own limit (ELOOP).
+constexpr int kMaxLinks = 40;
+
+// Where the symbolic link at `p` points (a relative target from p's directory); nullopt when
+// `p` is not a link, or it cannot be read.
+std::optional<fs::path> link_step(const fs::path& p) {
+  std::error_code ec;
+  if (!fs::is_symlink(p, ec)) return std::nullopt;
+  const fs::path next = fs::read_symlink(p, ec);
+  if (ec) return std::nullopt;
+  return next.is_absolute() ? next : p.parent_path() / next;
+}
+
 // Whether descriptor `fd` is open for writing.
 bool writable(int fd) {
   const int flags = ::fcntl(fd, F_GETFL);
@@ -64,22 +77,19 @@ std::string staged_name(const std::string& target) {
 std::filesystem::path link_target(const std::string& path) {
   // Each link read by hand: weakly_canonical() follows only links whose target exists, and
   // would leave a dangling one, whose target is the file that writing through it creates.
-  constexpr int kMaxLinks = 40;  // as the kernel's own limit (ELOOP)
-  std::error_code ec;
   fs::path p = path;
-  for (int i = 0; i < kMaxLinks && fs::is_symlink(p, ec); ++i) {
-    const fs::path next = fs::read_symlink(p, ec);
-    if (ec) break;
-    p = next.is_absolute() ? next : p.parent_path() / next;
+  for (int i = 0; i < kMaxLinks; ++i) {
+    const std::optional<fs::path> next = link_step(p);
+    if (!next) break;
+    p = *next;
   }
+  std::error_code ec;
   if (p == fs::path(path) || fs::is_symlink(p, ec)) return p;  // nothing followed, or a loop
   const fs::path canonical = fs::weakly_canonical(p, ec);
   return ec ? p : canonical;
 }
 
 std::optional<int> own_descriptor(const std::string& path) {
-  constexpr int kMaxLinks = 40;
-  std::error_code ec;
   fs::path p = path;
   for (int i = 0; i < kMaxLinks; ++i) {
     if (is_own_descriptor_table(p.parent_path().empty() ? "." : p.parent_path())) {
@@ -89,10 +99,9 @@ std::optional<int> own_descriptor(const std::string& path) {
       }
       return std::stoi(n);
     }
-    if (!fs::is_symlink(p, ec)) return std::nullopt;
-    const fs::path next = fs::read_symlink(p, ec);
-    if (ec) return std::nullopt;
-    p = next.is_absolute() ? next : p.parent_path() / next;
+    const std::optional<fs::path> next = link_step(p);
+    if (!next) return std::nullopt;
+    p = *next;
   }
   return std::nullopt;
 }

@@ -10,9 +10,9 @@
 // descriptors (/dev/stdout, /dev/fd/N, /proc/self/fd/N), whatever file or pipe it is, is
 // written to that descriptor by finish(), after what the command printed there until then:
 // the shell opened that file, and the command's other output is in it.
+#include <cstddef>
 #include <filesystem>
 #include <fstream>
-#include <cstddef>
 #include <initializer_list>
 #include <optional>
 #include <sstream>

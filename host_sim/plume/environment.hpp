@@ -3,7 +3,6 @@
 // model computes it: the water's velocity (it carries the filaments and the vehicle alike)
 // and the chemical concentration, both at the current simulated time. The filament plume
 // model (plume_model.hpp) is the real implementation; tests may use simple ones.
-#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -27,7 +26,7 @@ class FlowField {
 inline hal::Vec2 finite_velocity_at(const FlowField& flow, double x_m, double y_m,
                                     const char* user) {
   const hal::Vec2 v = flow.velocity_at(x_m, y_m);
-  if (!std::isfinite(v.x) || !std::isfinite(v.y)) {
+  if (!hal::is_finite(v)) {
     throw std::runtime_error(std::string(user) + ": the flow at (" + shortest_number(x_m) +
                              ", " + shortest_number(y_m) + ") is not finite");
   }
