@@ -16,7 +16,8 @@ namespace {
 
 // The result of run, siz, vehicle-check and plume is (also) their standard output: one that
 // could not be written (a full disk behind `> result.json`) is an output not written, not a
-// success. (A closed pipe ends the process with SIGPIPE before this.) Both streams are flushed: vehicle-check prints with printf.
+// success. (A closed pipe ends the process with SIGPIPE before this.) Both streams are
+// flushed: vehicle-check prints with printf.
 bool standard_output_written() {
   std::cout.flush();
   const bool cout_ok = static_cast<bool>(std::cout);

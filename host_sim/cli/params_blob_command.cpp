@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -79,11 +80,9 @@ void write_blob(const ParamsBlobOptions& o) {
   check_as_the_board_does(o.file, text);
   std::vector<std::byte> blob(config::kMaxParamsBlobSize);
   std::size_t length = 0;
+  // The read above refused a text too large for a blob, the encoder's only refusal.
   if (!hal::ok(config::encode_params_blob(text, blob, length))) {
-    throw CommandError(o.file + ": " + std::to_string(text.size()) +
-                       " bytes, too large for a parameter blob (at most " +
-                       std::to_string(config::kMaxParamsBlobSize -
-                                      config::kParamsBlobHeaderSize) + ")");
+    throw std::logic_error(o.file + ": a text that fits a blob could not be encoded");
   }
   // Staged and renamed into place: a write that fails leaves a blob already there whole, and
   // a board reading it never sees half of a new one.

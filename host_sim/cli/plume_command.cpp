@@ -98,8 +98,7 @@ Probe parse_probe(const std::string& text, double default_z) {
   if (p.z_m < 0.0) throw CommandError("--probe '" + text + "': depth Z must be >= 0");
   // The scenario's own bounds on a point and a depth: the model keeps its filaments' positions
   // as floats, and a probe at 1e308 m would not fit one.
-  if (std::abs(p.x_m) > guidance::kMaxCoordinate_m || std::abs(p.y_m) > guidance::kMaxCoordinate_m ||
-      p.z_m > 1e4) {
+  if (!guidance::within_reach({p.x_m, p.y_m}) || p.z_m > 1e4) {
     throw CommandError("--probe '" + text + "': X and Y must be within 1e6 m, Z at most 1e4 m");
   }
   return p;
@@ -154,9 +153,9 @@ void check_run_options(const PlumeOptions& o) {
   if (!std::isfinite(o.dt_s) || !(o.dt_s > 0.0) || o.dt_s > 1.0) {
     throw CommandError("--dt must be a finite number in (0, 1] s");
   }
-  if (o.seconds / o.dt_s > 1.0e9) throw CommandError("--seconds / --dt exceeds 1e9 steps");
-  // The model advances whole steps: a time that is not one would be run as another.
   const double steps = o.seconds / o.dt_s;
+  if (steps > 1.0e9) throw CommandError("--seconds / --dt exceeds 1e9 steps");
+  // The model advances whole steps: a time that is not one would be run as another.
   if (steps < 0.5 || std::abs(steps - std::round(steps)) > 1e-6) {
     throw CommandError("--seconds must be a whole number of --dt steps (" +
                        shortest_number(o.seconds) + " s is " + shortest_number(steps) +
@@ -314,7 +313,8 @@ void add_plume_command(CLI::App& app) {
       "fraction of time above --threshold); --json prints it as one JSON object with the keys\n"
       "filaments, center_u_mean, center_u_std, center_v_std, center_heading_std_deg, probes.\n"
       "Bad arguments print a reason on stderr and exit with status 2.");
-  cmd->add_option("--seconds", o->seconds, "simulated time, s: a whole number of --dt steps, (0, 1e6]")
+  cmd->add_option("--seconds", o->seconds,
+                  "simulated time, s: a whole number of --dt steps, (0, 1e6]")
       ->capture_default_str();
   cmd->add_option("--seed", o->seed,
                   "run seed, an unsigned 64-bit integer (the same seed gives the same run)")
@@ -336,7 +336,8 @@ void add_plume_command(CLI::App& app) {
   cmd->add_option("--vertical-dispersion", o->vertical_dispersion_mps,
                   "vertical dispersion, published-step m/s (0: 2-D plume), [0, 1000]")
       ->capture_default_str();
-  cmd->add_option("--source-depth", o->source_depth_m, "source depth, m, [0, 1e4]")->capture_default_str();
+  cmd->add_option("--source-depth", o->source_depth_m, "source depth, m, [0, 1e4]")
+      ->capture_default_str();
   cmd->add_option("--svg", o->svg, "write a picture of the final state to this file");
   cmd->add_option("--csv", o->csv, "write t_s and the concentration at each probe, per step");
   cmd->add_flag("--json", o->json, "print the summary as one JSON object");

@@ -235,7 +235,9 @@ struct OutputFailures {
   std::string trace;  // the first failed row's, or the final flush's
   std::string out;
   bool any() const { return !trace.empty() || !out.empty(); }
-  std::string message() const { return trace.empty() ? out : out.empty() ? trace : trace + "; " + out; }
+  std::string message() const {
+    return trace.empty() ? out : out.empty() ? trace : trace + "; " + out;
+  }
   void throw_if_any() const {
     if (any()) throw OutputError(message());
   }

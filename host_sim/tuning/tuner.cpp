@@ -191,21 +191,20 @@ nlopt::opt Loop::make_optimiser(const std::vector<double>& start_x) {
 }
 
 void Loop::keep_best_after(const std::exception_ptr& error) {
+  std::string what;  // ": its message", when it has one
   try {
     std::rethrow_exception(error);
   } catch (const campaign::Interrupted&) {
     result_.interrupted = true;
     result_.stop_reason = "interrupted";
+    return;
   } catch (const std::exception& e) {
-    if (result_.trace.empty()) throw;  // nothing to keep
-    result_.evaluation_error = error;
-    result_.stop_reason = "evaluation " + std::to_string(result_.trace.size() + 1) +
-                          " failed: " + e.what();
+    what = std::string(": ") + e.what();
   } catch (...) {
-    if (result_.trace.empty()) throw;
-    result_.evaluation_error = error;
-    result_.stop_reason = "evaluation " + std::to_string(result_.trace.size() + 1) + " failed";
   }
+  if (result_.trace.empty()) std::rethrow_exception(error);  // nothing to keep
+  result_.evaluation_error = error;
+  result_.stop_reason = "evaluation " + std::to_string(result_.trace.size() + 1) + " failed" + what;
 }
 
 TuneResult Loop::run() {
