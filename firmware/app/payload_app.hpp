@@ -88,7 +88,7 @@ struct Telemetry {
   std::uint32_t declarations_after_t_max = 0;
   // counted troubles
   std::uint32_t chemical_overruns = 0;  // samples the sensor's queue had no room for (its count)
-  // Samples off the queue stamped with the time of the one before: not a new sample (one
+  // Samples off the queue stamped with the time of the one before: not another sample (one
   // sensor takes two at different times), so dropped as the same one delivered twice.
   // Counted here because, unlike a latest() stream's repeats, each is a read the queue gave.
   std::uint32_t chemical_repeats = 0;

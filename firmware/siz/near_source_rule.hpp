@@ -53,7 +53,7 @@ class NearSourceRule {
                 hal::Vec2& source_m);
   std::uint32_t rejected_non_finite() const { return rejected_non_finite_; }
   // A sample the rule was not given (refused by the detector, taken without a position, or
-  // outside a search): the next sample above the threshold starts a new run.
+  // outside a search): the count starts again at the next sample above the threshold.
   void break_run() { above_in_a_row_ = 0; }
 
  private:
